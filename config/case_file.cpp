@@ -1,0 +1,141 @@
+#include "config/case_file.hpp"
+
+#include <filesystem>
+#include <fstream>
+
+#include "config/schema.hpp"
+#include "fem/errors.hpp"
+#include "fem/text.hpp"
+
+namespace asperity::cfg {
+
+namespace {
+std::vector<std::string> split(const std::string& s, char sep) {
+  std::vector<std::string> out;
+  size_t a = 0;
+  for (size_t b; (b = s.find(sep, a)) != std::string::npos; a = b + 1) out.push_back(s.substr(a, b - a));
+  out.push_back(s.substr(a));
+  return out;
+}
+}  // namespace
+
+void apply_override(YAML::Node root, const std::string& assignment) {
+  auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw UserError("--set '" + assignment + "': expected key.path=value (e.g. time.step=0.01)");
+  std::string key = assignment.substr(0, eq), text = assignment.substr(eq + 1);
+  YAML::Node value;
+  try {
+    value = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw UserError("--set '" + assignment + "': the value is not valid YAML (" + e.msg + ")");
+  }
+  auto parts = split(key, '.');
+  YAML::Node node = root;
+  std::string where = "case";
+  for (size_t i = 0; i < parts.size(); ++i) {
+    const std::string& p = parts[i];
+    bool last = i + 1 == parts.size();
+    if (node.IsSequence()) {
+      YAML::Node found;
+      std::vector<std::string> names;
+      for (size_t k = 0; k < node.size(); ++k) {
+        YAML::Node item = node[k];
+        if (item.IsMap() && item["name"]) {
+          names.push_back(item["name"].as<std::string>());
+          if (names.back() == p) found.reset(item);
+        }
+        if (!found && p == std::to_string(k)) found.reset(item);
+      }
+      if (!found)
+        throw UserError("--set " + key + ": " + where + " has no item named '" + p + "'" +
+                        did_you_mean(p, names) + (names.empty() ? "" : " (items: " + join(names) + ")"));
+      if (last) found = value;
+      node.reset(found);
+    } else {
+      if (node.IsDefined() && !node.IsMap() && !node.IsNull())
+        throw UserError("--set " + key + ": " + where + " is not a mapping");
+      if (last) {
+        node[p] = value;
+      } else {
+        YAML::Node child = node[p];
+        if (!child) node[p] = YAML::Node(YAML::NodeType::Map);
+        YAML::Node next = node[p];
+        node.reset(next);
+      }
+    }
+    where += "." + p;
+  }
+}
+
+CaseFile CaseFile::load(const std::string& path, const std::vector<std::string>& overrides,
+                        const Schema& schema) {
+  CaseFile c;
+  c.path_ = path;
+  c.dir_ = std::filesystem::path(path).parent_path().string();
+  if (!std::filesystem::exists(path))
+    throw InputError(path, 0, 0, "case file not found", "check the path");
+  try {
+    c.root_ = YAML::LoadFile(path);
+  } catch (const YAML::ParserException& e) {
+    throw InputError(path, e.mark.line + 1, e.mark.column + 1, "YAML syntax error: " + e.msg,
+                     "check indentation and that lists use '- ' and mappings 'key: value'");
+  }
+  if (!c.root_.IsMap())
+    throw InputError(path, 1, 1, "a case file must be a mapping of top-level keys");
+  for (const auto& o : overrides) apply_override(c.root_, o);
+  // Parameters first: numbers, or expressions of the parameters above them.
+  if (YAML::Node params = c.root_["parameters"]) {
+    if (!params.IsMap())
+      c.fail(params, "parameters must be a mapping of name: value");
+    for (auto it : params) {
+      std::string name = it.first.as<std::string>();
+      double v;
+      if (!it.second.IsScalar()) c.fail(it.second, "parameter '" + name + "' must be a number");
+      if (!YAML::convert<double>::decode(it.second, v)) {
+        try {
+          v = Expression::parse(it.second.as<std::string>(), {}, c.parameters_)({});
+        } catch (const ExpressionError& e) {
+          c.fail(it.second, "parameter '" + name + "': " + e.what(),
+                 "a parameter may use the parameters defined above it");
+        }
+      }
+      c.parameters_[name] = v;
+    }
+  }
+  validate(c.root_, schema, path, c.parameters_);
+  return c;
+}
+
+std::string CaseFile::resolve_path(const std::string& p) const {
+  std::filesystem::path fp(p);
+  if (fp.is_absolute() || dir_.empty()) return fp.string();
+  return (std::filesystem::path(dir_) / fp).string();
+}
+
+Expression CaseFile::expression(const YAML::Node& node,
+                                const std::vector<std::string>& variables) const {
+  double v;
+  if (YAML::convert<double>::decode(node, v)) return Expression::constant(v);
+  try {
+    return Expression::parse(node.as<std::string>(), variables, parameters_);
+  } catch (const ExpressionError& e) {
+    fail(node, e.what());
+  }
+}
+
+double CaseFile::number(const YAML::Node& node) const { return expression(node, {})({}); }
+
+void CaseFile::fail(const YAML::Node& at, const std::string& what, const std::string& hint) const {
+  int line = at.Mark().line >= 0 ? at.Mark().line + 1 : 0;
+  int col = at.Mark().column >= 0 ? at.Mark().column + 1 : 0;
+  throw InputError(path_, line, col, what, hint);
+}
+
+std::string CaseFile::resolved_yaml() const {
+  YAML::Emitter out;
+  out << root_;
+  return std::string(out.c_str()) + "\n";
+}
+
+}  // namespace asperity::cfg

@@ -1,0 +1,220 @@
+#include "config/case_schema.hpp"
+
+namespace asperity::cfg {
+namespace {
+
+const std::vector<std::string> kXY = {"x", "y"};
+const std::vector<std::string> kXYT = {"x", "y", "t"};
+
+SchemaPtr vec2(SchemaPtr component) { return list(std::move(component), 2, 2); }
+SchemaPtr positive(const std::string& unit) { return range(number(unit), 0.0, std::nullopt, true); }
+SchemaPtr nonnegative(const std::string& unit) { return range(number(unit), 0.0, std::nullopt); }
+
+SchemaPtr curve_schema() {
+  auto s = object({optional("expression", expression({"t"}), "value as an expression of time t"),
+                   optional("table", list(list(number(), 2, 2), 1),
+                            "rows [t, value], interpolated linearly, constant outside")},
+                  "A time curve multiplies a load or prescribed value.");
+  s->one_of = {"expression", "table"};
+  s->one_of_required = true;
+  return s;
+}
+
+SchemaPtr newton_schema() {
+  return object({with_default("max_iterations", range(integer(), 1, 1000), "25",
+                              "Newton iterations per step before the step fails"),
+                 with_default("rtol", positive(""), "1e-10",
+                              "convergence: residual norm relative to the first of the step"),
+                 with_default("atol", positive("N"), "1e-12", "convergence: absolute residual norm"),
+                 with_default("stol", nonnegative(""), "1e-12",
+                              "convergence: Newton correction below stol times the solution norm "
+                              "(the residual's round-off floor of stiff materials)"),
+                 with_default("line_search", boolean(), "true", "backtracking line search")},
+                "Nonlinear solver of each step.");
+}
+
+SchemaPtr linear_solver_schema() {
+  return object({with_default("method", choice({"direct", "gmres", "cg"}), "direct",
+                              "direct = MUMPS LU; gmres/cg = preconditioned Krylov"),
+                 with_default("preconditioner", choice({"gamg", "hypre", "ilu", "jacobi"}), "gamg",
+                              "preconditioner for Krylov methods"),
+                 with_default("rtol", positive(""), "1e-10", "Krylov relative tolerance")},
+                "Linear solver of each Newton iteration.");
+}
+
+SchemaPtr time_schema() {
+  return object(
+      {with_default("mode", choice({"static", "dynamic"}), "static",
+                    "static: quasi-static load steps; dynamic: inertia and one-step-theta"),
+       with_default("end", positive("s"), "1", "end time (static: pseudo-time of the load curves)"),
+       with_default("step", positive("s"), "1", "time step (static: load step)"),
+       with_default("theta", range(number(), 0.0, 1.0, true), "1",
+                    "one-step-theta parameter: 1 = backward Euler, 0.5 = trapezoidal rule"),
+       with_default("max_cutbacks", range(integer(), 0, 20), "4",
+                    "a step whose Newton solve fails is retried as two half steps, at most this "
+                    "many times in a row"),
+       with_default("newton", newton_schema(), "{}", "Newton options"),
+       with_default("linear_solver", linear_solver_schema(), "{}", "linear solver options")},
+      "Time stepping.");
+}
+
+SchemaPtr mesh_schema() {
+  auto s = object(
+      {optional("file", string(), "Gmsh .msh 4.1 file (ASCII, quadrilaterals), relative to the case"),
+       optional("rectangle",
+                object({required("origin", vec2(number("m")), "lower-left corner [x, y]"),
+                        required("size", vec2(positive("m")), "width and height [w, h]")}),
+                "a generated rectangle"),
+       optional("quadrilateral", list(vec2(number("m")), 4, 4),
+                "a generated quadrilateral: corners counter-clockwise from the logical bottom-left"),
+       optional("cells", vec2(range(integer(), 1, 100000)), "cells [nx, ny] of a generated mesh"),
+       with_default("grading", vec2(positive("")), "[1, 1]",
+                    "ratio of last to first cell size along x and y (generated meshes)")},
+      "The body's mesh: a file or a generated structured mesh (boundaries bottom, right, top, "
+      "left; corner points bottom_left, bottom_right, top_right, top_left).");
+  s->one_of = {"file", "rectangle", "quadrilateral"};
+  s->one_of_required = true;
+  return s;
+}
+
+SchemaPtr solid_material_schema() {
+  return object(
+      {with_default("model", choice({"neo_hookean", "saint_venant_kirchhoff"}), "neo_hookean",
+                    "neo_hookean: the paper's law psi = c (tr C - 3) + c/beta (J^(-2 beta) - 1)"),
+       required("E", positive("Pa"), "Young's modulus"),
+       required("nu", range(number(), -1.0, 0.5, true, true), "Poisson's ratio"),
+       with_default("density", nonnegative("kg/m^3"), "0",
+                    "reference density (needed for dynamic runs)")},
+      "Hyperelastic material.");
+}
+
+SchemaPtr solid_bc_schema() {
+  return object(
+      {required("boundary", string(), "name of a mesh boundary (or a node set)"),
+       required("type", choice({"displacement", "traction", "force"}),
+                "displacement (Dirichlet), traction (nominal, per reference length) or force "
+                "(a total force spread uniformly over the boundary's reference length)"),
+       with_default("components", choice({"all", "x", "y", "normal"}), "all",
+                    "which components a displacement condition fixes"),
+       required("value", list(expression(kXYT), 1, 2),
+                "[vx, vy] for all/traction/force, [v] for x, y or normal; expressions of x, y "
+                "(reference position) and t"),
+       optional("curve", string(), "name of a time curve multiplying the value")},
+      "A boundary condition.");
+}
+
+
+std::vector<Field> solid_body_fields() {
+  return {
+      required("mesh", mesh_schema(), "the mesh"),
+      required("material", solid_material_schema(), "material law and parameters"),
+      with_default("kinematics", choice({"plane_strain", "plane_stress"}), "plane_strain",
+                   "2D assumption (quantities are per unit depth)"),
+      with_default("element", choice({"q1", "fbar"}), "q1",
+                   "q1: standard displacement element; fbar: locking-free F-bar element for "
+                   "nearly incompressible materials"),
+      with_default("quadrature", range(integer(), 1, 6), "2", "Gauss points per direction"),
+      with_default("boundary_conditions", list(solid_bc_schema()), "[]", "boundary conditions"),
+      optional("body_force",
+               object({required("value", vec2(expression(kXYT, "N/m^3")),
+                                "force per unit reference volume [bx, by]"),
+                       optional("curve", string(), "time curve multiplying the value")}),
+               "a volume force"),
+      optional("initial",
+               object({optional("displacement", vec2(expression(kXY, "m")), "initial displacement"),
+                       optional("velocity", vec2(expression(kXY, "m/s")), "initial velocity")}),
+               "initial state (default: at rest, undeformed)"),
+      optional("manufactured",
+               object({required("displacement", vec2(expression(kXY, "m")),
+                                "exact static displacement [ux, uy]; its body force is derived "
+                                "exactly and L2/H1 errors are reported")}),
+               "a manufactured solution for verification"),
+  };
+}
+
+SchemaPtr body_schema() {
+  auto s = object({required("name", string(), "unique name of the body")},
+                  "A body of the scene, chosen by its type.");
+  s->discriminator = "type";
+  s->variants["solid"] = solid_body_fields();
+  return s;
+}
+
+SchemaPtr monitor_schema() {
+  return object(
+      {required("name", string(), "name of the time series and of its final-value metric"),
+       required("type", choice({"point", "energy", "reaction"}),
+                "point: a nodal value at the node nearest to `point`; energy: kinetic + strain "
+                "energy of the body; reaction: total reaction force on a boundary"),
+       required("body", string(), "the body monitored"),
+       optional("point", vec2(number("m")), "reference position (type point)"),
+       optional("boundary", string(), "boundary (type reaction)"),
+       with_default("quantity", choice({"displacement", "velocity", "position"}), "displacement",
+                    "nodal quantity (type point)"),
+       with_default("component", choice({"x", "y", "magnitude"}), "y", "component"),
+       with_default("scale", expression({}), "1", "factor applied to the value (e.g. 1/load)")},
+      "A monitored quantity, written to monitors.csv every step.");
+}
+
+SchemaPtr metric_schema() {
+  return object(
+      {required("name", string(), "metric name in summary.json"),
+       required("type",
+                choice({"final", "max", "min", "amplitude", "period", "relative_drift",
+                        "relative_error"}),
+                "final/max/min/amplitude of a monitor; period: mean period from upward zero "
+                "crossings about the mean; relative_drift: max |m(t) - m(0)| / |m(0)|; "
+                "relative_error: |value - reference| / |reference| of a metric or monitor"),
+       required("of", string(), "monitor (or, for relative_error, metric) it is computed from"),
+       optional("reference", expression({}), "reference value (relative_error)")},
+      "A derived metric.");
+}
+
+SchemaPtr study_schema() {
+  return object(
+      {optional("refinement",
+                object({required("cells", list(vec2(range(integer(), 1, 100000)), 2),
+                                 "meshes [nx, ny] from coarse to fine, for every generated mesh")}),
+                "mesh refinement study: errors per level and observed rates (needs a "
+                "manufactured solution)"),
+       optional("variants",
+                list(object({required("name", string(), "prefix of the variant's metrics"),
+                             required("set", map_of(any()),
+                                      "overrides key.path: value, as with --set")})),
+                "extra runs with overrides; each metric m of variant v is reported as v_m")},
+      "Studies run inside one invocation.");
+}
+
+SchemaPtr output_schema() {
+  return object({with_default("every", range(integer(), 0, 1e9), "1",
+                              "write fields every n steps (0 = only the final state)")},
+                "Field output (HDF5 + XDMF).");
+}
+
+Schema build() {
+  auto s = object(
+      {optional("name", string(), "case name (default: the file name)"),
+       with_default("description", string(), "\"\"", "what the case shows"),
+       with_default("parameters", map_of(any()), "{}",
+                    "named numbers (or expressions of the parameters above) usable in any number "
+                    "or expression of the case"),
+       with_default("curves", map_of(curve_schema()), "{}", "named time curves"),
+       with_default("time", time_schema(), "{}", "time stepping"),
+       required("bodies", list(body_schema(), 1), "the bodies of the scene"),
+       with_default("monitors", list(monitor_schema()), "[]", "monitored time series"),
+       with_default("metrics", list(metric_schema()), "[]", "derived metrics"),
+       with_default("study", study_schema(), "{}", "refinement and variant studies"),
+       with_default("output", output_schema(), "{}", "field output")},
+      "A case describes one scene. Numbers may be written as expressions of `parameters`; SI "
+      "units throughout; 2D quantities are per unit depth.");
+  return *s;
+}
+
+}  // namespace
+
+const Schema& case_schema() {
+  static const Schema s = build();
+  return s;
+}
+
+}  // namespace asperity::cfg

@@ -1,0 +1,42 @@
+#include "config/metrics.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+namespace asperity {
+
+double series_final(const TimeSeries& s) { return s.v.empty() ? std::nan("") : s.v.back(); }
+double series_max(const TimeSeries& s) {
+  return s.v.empty() ? std::nan("") : *std::max_element(s.v.begin(), s.v.end());
+}
+double series_min(const TimeSeries& s) {
+  return s.v.empty() ? std::nan("") : *std::min_element(s.v.begin(), s.v.end());
+}
+double series_amplitude(const TimeSeries& s) { return 0.5 * (series_max(s) - series_min(s)); }
+
+double series_period(const TimeSeries& s) {
+  if (s.v.size() < 3) return std::nan("");
+  double mean = std::accumulate(s.v.begin(), s.v.end(), 0.0) / double(s.v.size());
+  std::vector<double> up;
+  for (size_t i = 1; i < s.v.size(); ++i) {
+    double a = s.v[i - 1] - mean, b = s.v[i] - mean;
+    if (a < 0 && b >= 0) up.push_back(s.t[i - 1] + (s.t[i] - s.t[i - 1]) * (-a) / (b - a));
+  }
+  if (up.size() < 2) return std::nan("");
+  return (up.back() - up.front()) / double(up.size() - 1);
+}
+
+double series_relative_drift(const TimeSeries& s) {
+  if (s.v.empty()) return std::nan("");
+  double v0 = s.v.front(), d = 0;
+  for (double v : s.v) d = std::max(d, std::abs(v - v0));
+  return v0 != 0 ? d / std::abs(v0) : std::numeric_limits<double>::infinity();
+}
+
+double observed_rate(double h_coarse, double e_coarse, double h_fine, double e_fine) {
+  return std::log(e_coarse / e_fine) / std::log(h_coarse / h_fine);
+}
+
+}  // namespace asperity

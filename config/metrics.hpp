@@ -1,0 +1,24 @@
+#pragma once
+// Derived metrics of monitored time series (shared by every solver's run driver).
+#include <map>
+#include <string>
+#include <vector>
+
+namespace asperity {
+
+struct TimeSeries {
+  std::vector<double> t, v;
+};
+
+double series_final(const TimeSeries& s);
+double series_max(const TimeSeries& s);
+double series_min(const TimeSeries& s);
+double series_amplitude(const TimeSeries& s);  // (max - min) / 2
+// Mean period from upward crossings of the mean value (linear interpolation between samples);
+// NaN with fewer than two crossings.
+double series_period(const TimeSeries& s);
+double series_relative_drift(const TimeSeries& s);  // max |v - v0| / |v0|
+// Observed convergence rate between two (h, error) pairs.
+double observed_rate(double h_coarse, double e_coarse, double h_fine, double e_fine);
+
+}  // namespace asperity

@@ -1,0 +1,74 @@
+#include "fem/linear_solver.hpp"
+
+#include <algorithm>
+
+#include "fem/petsc.hpp"
+
+namespace asperity {
+
+LinearSolver::LinearSolver(LinearSolverOptions options) : options_(std::move(options)) {
+  ensure_petsc();
+  ASP_PETSC(KSPCreate(PETSC_COMM_SELF, &ksp_));
+  PC pc;
+  ASP_PETSC(KSPGetPC(ksp_, &pc));
+  if (options_.method == "direct") {
+    ASP_PETSC(KSPSetType(ksp_, KSPPREONLY));
+    ASP_PETSC(PCSetType(pc, PCLU));
+    ASP_PETSC(PCFactorSetMatSolverType(pc, MATSOLVERMUMPS));
+  } else {
+    ASP_PETSC(KSPSetType(ksp_, options_.method == "cg" ? KSPCG : KSPGMRES));
+    ASP_PETSC(PCSetType(pc, options_.preconditioner.c_str()));
+    ASP_PETSC(KSPSetTolerances(ksp_, options_.rtol, 1e-300, PETSC_DEFAULT,
+                               options_.max_iterations));
+  }
+  ASP_PETSC(KSPSetErrorIfNotConverged(ksp_, PETSC_FALSE));
+}
+
+LinearSolver::~LinearSolver() {
+  if (b_) VecDestroy(&b_);
+  if (x_) VecDestroy(&x_);
+  if (ksp_) KSPDestroy(&ksp_);
+}
+
+void LinearSolver::solve(Mat A, std::span<const double> b, std::span<double> x) {
+  int n = int(b.size());
+  if (n != n_) {
+    if (b_) VecDestroy(&b_);
+    if (x_) VecDestroy(&x_);
+    ASP_PETSC(VecCreateSeq(PETSC_COMM_SELF, n, &b_));
+    ASP_PETSC(VecDuplicate(b_, &x_));
+    n_ = n;
+  }
+  PetscScalar* p;
+  ASP_PETSC(VecGetArray(b_, &p));
+  std::copy(b.begin(), b.end(), p);
+  ASP_PETSC(VecRestoreArray(b_, &p));
+  ASP_PETSC(KSPSetOperators(ksp_, A, A));
+  PetscErrorCode err = KSPSolve(ksp_, b_, x_);
+  KSPConvergedReason reason;
+  KSPGetConvergedReason(ksp_, &reason);
+  PCFailedReason pc_reason = PC_NOERROR;
+  PC pc;
+  KSPGetPC(ksp_, &pc);
+  PCGetFailedReason(pc, &pc_reason);
+  if (err != 0 || reason < 0 || pc_reason != PC_NOERROR) {
+    if (pc_reason == PC_FACTOR_STRUCT_ZEROPIVOT || pc_reason == PC_FACTOR_NUMERIC_ZEROPIVOT ||
+        reason == KSP_DIVERGED_PC_FAILED || err != 0)
+      throw SolverError(
+          "the linear system is singular (zero pivot in the factorisation); usually a body is not "
+          "held against rigid-body motion: add displacement conditions, or a mass (density and a "
+          "dynamic time integrator)");
+    throw SolverError("the iterative linear solver did not converge (" +
+                      std::string(KSPConvergedReasons[reason]) +
+                      "); try linear_solver: direct, or another preconditioner");
+  }
+  PetscInt its;
+  KSPGetIterationNumber(ksp_, &its);
+  iterations_ = int(its);
+  const PetscScalar* q;
+  ASP_PETSC(VecGetArrayRead(x_, &q));
+  std::copy(q, q + n, x.begin());
+  ASP_PETSC(VecRestoreArrayRead(x_, &q));
+}
+
+}  // namespace asperity

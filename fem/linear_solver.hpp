@@ -1,0 +1,36 @@
+#pragma once
+// Linear solves with PETSc KSP: a direct factorisation (MUMPS LU; symbolic factorisation reused
+// while the pattern is unchanged) or a preconditioned Krylov method for large systems.
+#include <petscksp.h>
+
+#include <span>
+#include <string>
+
+namespace asperity {
+
+struct LinearSolverOptions {
+  std::string method = "direct";  // direct | gmres | cg
+  std::string preconditioner = "gamg";  // for Krylov methods: gamg | ilu | jacobi | hypre
+  double rtol = 1e-10;
+  int max_iterations = 2000;
+};
+
+class LinearSolver {
+ public:
+  explicit LinearSolver(LinearSolverOptions options = {});
+  ~LinearSolver();
+  LinearSolver(const LinearSolver&) = delete;
+  LinearSolver& operator=(const LinearSolver&) = delete;
+
+  // Solves A x = b. Throws SolverError with a hint when the solve fails (singular matrix, ...).
+  void solve(Mat A, std::span<const double> b, std::span<double> x);
+  int last_iterations() const { return iterations_; }
+
+ private:
+  LinearSolverOptions options_;
+  KSP ksp_ = nullptr;
+  Vec b_ = nullptr, x_ = nullptr;
+  int n_ = -1, iterations_ = 0;
+};
+
+}  // namespace asperity

@@ -1,0 +1,61 @@
+#include "fem/log.hpp"
+
+#include <chrono>
+#include <mutex>
+
+namespace asperity {
+namespace {
+struct Sinks {
+  std::mutex mutex;
+  std::FILE* file = nullptr;
+  LogLevel level = LogLevel::info;
+  bool to_stderr = true;
+  std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
+};
+Sinks& sinks() {
+  static Sinks s;
+  return s;
+}
+const char* tag(LogLevel l) {
+  switch (l) {
+    case LogLevel::debug: return "debug";
+    case LogLevel::info: return "info";
+    case LogLevel::warn: return "warning";
+    case LogLevel::error: return "error";
+  }
+  return "";
+}
+}  // namespace
+
+bool Logger::enabled(LogLevel l) const { return l >= sinks().level; }
+
+void Logger::write(LogLevel level, const std::string& m) const {
+  if (!enabled(level)) return;
+  Sinks& s = sinks();
+  std::lock_guard<std::mutex> lock(s.mutex);
+  double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - s.start).count();
+  if (s.to_stderr) std::fprintf(stderr, "[%s] %s%s%s\n", name_.c_str(),
+                                level >= LogLevel::warn ? tag(level) : "",
+                                level >= LogLevel::warn ? ": " : "", m.c_str());
+  if (s.file) {
+    std::fprintf(s.file, "%9.3f %-7s [%s] %s\n", t, tag(level), name_.c_str(), m.c_str());
+    std::fflush(s.file);
+  }
+}
+
+void LogSinks::set_file(const std::string& path) {
+  Sinks& s = sinks();
+  std::lock_guard<std::mutex> lock(s.mutex);
+  if (s.file) std::fclose(s.file);
+  s.file = std::fopen(path.c_str(), "a");
+}
+void LogSinks::close_file() {
+  Sinks& s = sinks();
+  std::lock_guard<std::mutex> lock(s.mutex);
+  if (s.file) std::fclose(s.file);
+  s.file = nullptr;
+}
+void LogSinks::set_level(LogLevel l) { sinks().level = l; }
+void LogSinks::set_stderr(bool on) { sinks().to_stderr = on; }
+
+}  // namespace asperity

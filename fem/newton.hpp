@@ -1,0 +1,53 @@
+#pragma once
+// Newton's method with a backtracking line search for problems that assemble their own residual
+// and Jacobian over the free unknowns.
+#include <petscmat.h>
+
+#include <span>
+#include <string>
+#include <vector>
+
+#include "fem/linear_solver.hpp"
+#include "fem/log.hpp"
+
+namespace asperity {
+
+class NonlinearProblem {
+ public:
+  virtual ~NonlinearProblem() = default;
+  // Assembles the residual (and the Jacobian if asked) at the current state. May throw
+  // InvertedElementError, which the line search treats as a rejected step.
+  virtual void assemble(bool with_jacobian) = 0;
+  virtual std::span<const double> residual() const = 0;
+  virtual Mat jacobian() const = 0;
+  // state += alpha * (the free-unknown increment delta, expanded to the full state)
+  virtual void update(std::span<const double> delta, double alpha) = 0;
+  // Norm of the free unknowns (for the increment test).
+  virtual double state_norm() const = 0;
+};
+
+struct NewtonOptions {
+  int max_iterations = 25;
+  double rtol = 1e-10;  // on the residual norm relative to the first one of the solve
+  double atol = 1e-12;  // absolute residual norm
+  // ... or the Newton correction is below stol * |state|: reached when the residual sits at its
+  // round-off floor (stiff materials), where a residual test alone would never pass.
+  double stol = 1e-12;
+  int max_backtracks = 10;
+  bool line_search = true;
+};
+
+struct NewtonReport {
+  bool converged = false;
+  int iterations = 0;
+  std::vector<double> residuals;  // norm before each iteration and at the end
+  std::vector<double> step_lengths;
+  std::string failure;            // why it stopped, if not converged
+  double assemble_s = 0, solve_s = 0;
+  std::string history() const;    // table for error messages and logs
+};
+
+NewtonReport solve_newton(NonlinearProblem& problem, LinearSolver& solver,
+                          const NewtonOptions& options, const Logger& log);
+
+}  // namespace asperity

@@ -1,0 +1,43 @@
+#pragma once
+// Hyperelastic laws in 3D: first Piola-Kirchhoff stress P(F), its tangent A = dP/dF and the
+// strain energy density psi. Index convention: A(3*i + J, 3*k + L) = dP_iJ / dF_kL.
+#include <Eigen/Dense>
+#include <memory>
+#include <string>
+
+namespace asperity::solid {
+
+using Mat3 = Eigen::Matrix3d;
+using Tangent3 = Eigen::Matrix<double, 9, 9>;
+
+struct Response3 {
+  Mat3 P;
+  Tangent3 A;
+  double psi;
+};
+
+class Material {
+ public:
+  virtual ~Material() = default;
+  // Precondition: det F > 0 (callers check and name the element).
+  virtual void evaluate(const Mat3& F, bool with_tangent, Response3& out) const = 0;
+  // Small-strain Lame parameters, for stabilisation scales and reports.
+  virtual double shear_modulus() const = 0;
+  virtual double lame_lambda() const = 0;
+};
+
+struct ElasticConstants {
+  double E, nu;
+  double mu() const { return E / (2 * (1 + nu)); }
+  double lambda() const { return E * nu / ((1 + nu) * (1 - 2 * nu)); }
+};
+
+// The paper's Neo-Hookean law (ex1:strainenergys):
+//   psi = c (tr C - 3) + c / beta (J^(-2 beta) - 1),  c = E / (4 (1 + nu)), beta = nu / (1 - 2 nu),
+// with the beta -> 0 limit psi = c (tr C - 3) - 2 c ln J for nu = 0.
+std::unique_ptr<Material> make_neo_hookean(ElasticConstants k);
+// St. Venant-Kirchhoff: S = lambda tr(E) I + 2 mu E, E = (C - I) / 2.
+std::unique_ptr<Material> make_saint_venant_kirchhoff(ElasticConstants k);
+std::unique_ptr<Material> make_material(const std::string& model, ElasticConstants k);
+
+}  // namespace asperity::solid

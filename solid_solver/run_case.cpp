@@ -1,0 +1,377 @@
+#include "solid_solver/run_case.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <functional>
+#include <iostream>
+#include <memory>
+
+#include "config/case_schema.hpp"
+#include "config/metrics.hpp"
+#include "fem/log.hpp"
+#include "fem/text.hpp"
+#include "solid_solver/solid_case.hpp"
+
+namespace asperity::solid {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+struct Monitor {
+  std::string name;
+  std::string type, quantity, component, boundary;
+  int body = 0, node = -1;
+  double scale = 1;
+  TimeSeries series;
+};
+
+std::vector<Monitor> read_monitors(const cfg::CaseFile& c, const std::vector<std::unique_ptr<SolidField>>& fields) {
+  std::vector<Monitor> out;
+  std::vector<std::string> names;
+  for (const auto& f : fields) names.push_back(f->setup().name);
+  for (const YAML::Node& m : c.root()["monitors"]) {
+    Monitor mon;
+    mon.name = m["name"].as<std::string>();
+    mon.type = m["type"].as<std::string>();
+    mon.quantity = m["quantity"].as<std::string>();
+    mon.component = m["component"].as<std::string>();
+    mon.scale = c.number(m["scale"]);
+    std::string body = m["body"].as<std::string>();
+    auto it = std::find(names.begin(), names.end(), body);
+    if (it == names.end())
+      c.fail(m["body"], "monitor '" + mon.name + "' names body '" + body + "', which does not exist" +
+                            did_you_mean(body, names), "bodies: " + join(names));
+    mon.body = int(it - names.begin());
+    const Mesh<2>& mesh = fields[size_t(mon.body)]->mesh();
+    if (mon.type == "point") {
+      if (!m["point"]) c.fail(m, "a point monitor needs 'point: [x, y]'");
+      Eigen::Vector2d p(m["point"][0].as<double>(), m["point"][1].as<double>());
+      mon.node = mesh.nearest_node(p);
+    } else if (mon.type == "reaction") {
+      if (!m["boundary"]) c.fail(m, "a reaction monitor needs 'boundary'");
+      mon.boundary = m["boundary"].as<std::string>();
+      if (!mesh.has_boundary(mon.boundary))
+        c.fail(m["boundary"], "body '" + body + "' has no boundary '" + mon.boundary + "'",
+               "boundaries: " + mesh.boundary_names());
+    }
+    out.push_back(std::move(mon));
+  }
+  return out;
+}
+
+double pick(const Eigen::Vector2d& v, const std::string& component) {
+  return component == "x" ? v.x() : component == "y" ? v.y() : v.norm();
+}
+
+double monitor_value(const Monitor& m, const SolidField& f) {
+  if (m.type == "energy") return m.scale * (f.kinetic_energy() + f.strain_energy());
+  if (m.type == "reaction") return m.scale * pick(f.reaction(m.boundary), m.component);
+  Eigen::Vector2d v = m.quantity == "velocity" ? f.nodal_velocity(m.node) : f.nodal_displacement(m.node);
+  if (m.quantity == "position") v += f.mesh().nodes[size_t(m.node)];
+  return m.scale * pick(v, m.component);
+}
+
+void derive_metrics(const cfg::CaseFile& c, const std::vector<Monitor>& monitors,
+                    std::map<std::string, double>& metrics) {
+  for (const Monitor& m : monitors) metrics[m.name] = series_final(m.series);
+  for (const YAML::Node& d : c.root()["metrics"]) {
+    std::string name = d["name"].as<std::string>(), type = d["type"].as<std::string>();
+    std::string of = d["of"].as<std::string>();
+    const Monitor* mon = nullptr;
+    std::vector<std::string> names;
+    for (const Monitor& m : monitors) {
+      names.push_back(m.name);
+      if (m.name == of) mon = &m;
+    }
+    if (type == "relative_error") {
+      if (!d["reference"]) c.fail(d, "a relative_error metric needs 'reference'");
+      auto it = metrics.find(of);
+      if (it == metrics.end())
+        c.fail(d["of"], "metric '" + name + "' refers to '" + of + "', which is not a metric" +
+                            did_you_mean(of, names));
+      double ref = c.number(d["reference"]);
+      metrics[name] = std::abs(it->second - ref) / std::abs(ref);
+      continue;
+    }
+    if (!mon)
+      c.fail(d["of"], "metric '" + name + "' refers to monitor '" + of + "', which does not exist" +
+                          did_you_mean(of, names), "monitors: " + join(names));
+    const TimeSeries& s = mon->series;
+    metrics[name] = type == "final"       ? series_final(s)
+                    : type == "max"       ? series_max(s)
+                    : type == "min"       ? series_min(s)
+                    : type == "amplitude" ? series_amplitude(s)
+                    : type == "period"    ? series_period(s)
+                                          : series_relative_drift(s);
+  }
+}
+
+std::string newton_failure(const SolidField& f, int step, double t, const NewtonReport& rep) {
+  char head[256];
+  std::snprintf(head, sizeof head, "body '%s': Newton did not converge in step %d (t = %.6g): ",
+                f.setup().name.c_str(), step, t);
+  bool inverted = rep.failure.find("inverted") != std::string::npos;
+  return std::string(head) + rep.failure + "\n" + rep.history() + "  hint: " +
+         (inverted ? "the load step deforms elements past inversion: reduce time.step (smaller "
+                     "increments), refine the mesh, or check the loads and their units"
+                   : "reduce time.step, raise time.newton.max_iterations, or check the loads");
+}
+
+}  // namespace
+
+RunResult simulate_case(const cfg::CaseFile& c, const RunDirectory& dir, const std::string& prefix) {
+  Logger log("solid");
+  auto t_start = Clock::now();
+  std::vector<std::unique_ptr<SolidField>> fields;
+  for (const YAML::Node& body : c.root()["bodies"]) {
+    std::string type = body["type"].as<std::string>();
+    if (type != "solid") c.fail(body["type"], "solid_solver runs solid bodies only; this one is '" + type + "'");
+    fields.push_back(std::make_unique<SolidField>(solid_setup_from_case(c, body)));
+  }
+  std::vector<Monitor> monitors = read_monitors(c, fields);
+  const YAML::Node time = c.root()["time"];
+  const double t_end = time["end"].as<double>(), dt = time["step"].as<double>();
+  const int n_steps = std::max(1, int(std::ceil(t_end / dt - 1e-9)));
+  const int every = c.root()["output"]["every"].as<int>();
+
+  RunResult res;
+  std::vector<std::unique_ptr<XdmfWriter>> writers;
+  for (const auto& f : fields) {
+    const std::string base = dir.path("results/" + prefix + f->setup().name);
+    writers.push_back(std::make_unique<XdmfWriter>(base + ".h5", base + ".xdmf", f->mesh(), f->setup().name));
+    f->initialize(0.0);
+    res.dofs += f->n_free_dofs();
+    writers.back()->write_step(0.0, f->output_fields());
+  }
+  std::vector<std::string> columns{"t"};
+  for (const Monitor& m : monitors) columns.push_back(m.name);
+  TimeSeriesWriter csv(dir.path(prefix + "monitors.csv"), columns);
+  auto record = [&](double t) {
+    std::vector<double> row{t};
+    for (Monitor& m : monitors) {
+      double v = monitor_value(m, *fields[size_t(m.body)]);
+      m.series.t.push_back(t);
+      m.series.v.push_back(v);
+      row.push_back(v);
+    }
+    csv.row(row);
+  };
+  record(0.0);
+  log.info(prefix + "start: " + std::to_string(fields.size()) + " bod" + (fields.size() > 1 ? "ies" : "y") +
+           ", " + std::to_string(res.dofs) + " unknowns, " + std::to_string(n_steps) + " step" +
+           (n_steps > 1 ? "s" : ""));
+  auto last_report = Clock::now();
+  const int max_cutbacks = time["max_cutbacks"].as<int>();
+  int cutbacks_total = 0;
+  // Advances every body from the accepted time to t_target, halving the step on failure.
+  std::function<int(double, double, int, int)> advance = [&](double t_from, double t_to, int step,
+                                                             int depth) -> int {
+    std::vector<SolidField::Checkpoint> saved;
+    for (auto& f : fields) saved.push_back(f->checkpoint());
+    int its = 0;
+    for (size_t b = 0; b < fields.size(); ++b) {
+      NewtonReport rep = fields[b]->solve_step(t_to);
+      res.assemble_s += rep.assemble_s;
+      res.solve_s += rep.solve_s;
+      res.newton_iterations += rep.iterations;
+      if (!rep.converged) {
+        if (depth >= max_cutbacks) {
+          std::string msg = newton_failure(*fields[b], step, t_to, rep);
+          if (max_cutbacks > 0)
+            msg += "\n  (after " + std::to_string(depth) + " step halvings; time.max_cutbacks = " +
+                   std::to_string(max_cutbacks) + ")";
+          throw SolverError(msg);
+        }
+        for (size_t k = 0; k < fields.size(); ++k) fields[k]->restore(saved[k]);
+        ++cutbacks_total;
+        char buf[160];
+        std::snprintf(buf, sizeof buf, "step %d: Newton failed at t = %.6g (%s); halving the step",
+                      step, t_to, rep.failure.substr(0, 60).c_str());
+        log.warn(buf);
+        double t_mid = 0.5 * (t_from + t_to);
+        int first = advance(t_from, t_mid, step, depth + 1);  // sequenced: first half first
+        int second = advance(t_mid, t_to, step, depth + 1);
+        return std::max(first, second);
+      }
+      its = std::max(its, rep.iterations);
+    }
+    for (auto& f : fields) f->accept_step();
+    return its;
+  };
+  double t_now = 0;
+  for (int s = 1; s <= n_steps; ++s) {
+    const double t_new = s == n_steps ? t_end : s * dt;
+    int its = advance(t_now, t_new, s, 0);
+    t_now = t_new;
+    record(t_new);
+    bool final_step = s == n_steps;
+    if ((every > 0 && s % every == 0) || final_step)
+      for (size_t b = 0; b < fields.size(); ++b) writers[b]->write_step(t_new, fields[b]->output_fields());
+    if (final_step || since(last_report) > 2.0) {
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "%sstep %d/%d  t = %.4g  newton %d  (%.0f%%, %.1f s)", prefix.c_str(), s,
+                    n_steps, t_new, its, 100.0 * s / n_steps, since(t_start));
+      log.info(buf);
+      last_report = Clock::now();
+    }
+  }
+  res.metrics["step_cutbacks"] = cutbacks_total;
+  res.steps = n_steps;
+  derive_metrics(c, monitors, res.metrics);
+  for (const auto& f : fields) {
+    if (!f->setup().manufactured) continue;
+    ErrorNorms e = f->manufactured_errors();
+    std::string p = fields.size() > 1 ? f->setup().name + "_" : "";
+    res.metrics[p + "l2_error"] = e.l2;
+    res.metrics[p + "h1_error"] = e.h1;
+  }
+  res.wall_s = since(t_start);
+  return res;
+}
+
+namespace {
+
+void usage(std::ostream& o) {
+  o << "usage: solid_solver CASE.yaml --out DIR [--set key.path=value]... [--quiet]\n"
+       "  Runs the solid bodies of CASE and writes the run directory DIR (summary.json, logs/,\n"
+       "  results/*.h5 + *.xdmf, monitors.csv, case.yaml).\n";
+}
+
+std::string yaml_inline(const YAML::Node& n) {
+  YAML::Emitter e;
+  e << YAML::Flow << n;
+  return e.c_str();
+}
+
+}  // namespace
+
+int solid_main(int argc, char** argv) {
+  std::string case_path, out;
+  std::vector<std::string> overrides;
+  bool quiet = false;
+  for (int i = 1; i < argc; ++i) {
+    std::string a = argv[i];
+    if (a == "--help" || a == "-h") return usage(std::cout), 0;
+    if ((a == "--out" || a == "--set") && i + 1 >= argc) {
+      std::cerr << "solid_solver: " << a << " needs a value\n";
+      return usage(std::cerr), 2;
+    }
+    if (a == "--out") out = argv[++i];
+    else if (a == "--set") overrides.push_back(argv[++i]);
+    else if (a == "--quiet") quiet = true;
+    else if (!a.empty() && a[0] == '-') {
+      std::cerr << "solid_solver: unknown option '" << a << "'" << did_you_mean(a, {"--out", "--set", "--quiet", "--help"}) << "\n";
+      return usage(std::cerr), 2;
+    } else if (case_path.empty()) case_path = a;
+    else {
+      std::cerr << "solid_solver: more than one case file given ('" << case_path << "', '" << a << "')\n";
+      return 2;
+    }
+  }
+  if (case_path.empty() || out.empty()) return usage(std::cerr), 2;
+  if (quiet) LogSinks::set_level(LogLevel::warn);
+  auto t0 = Clock::now();
+  std::unique_ptr<RunDirectory> dir;
+  nlohmann::json summary;
+  summary["case"] = case_path;
+  summary["solver"] = "solid_solver";
+  try {
+    dir = std::make_unique<RunDirectory>(out);
+  } catch (const UserError& e) {
+    std::cerr << "solid_solver: " << e.what() << "\n";
+    return 2;
+  }
+  LogSinks::set_file(dir->path("logs/solid_solver.log"));
+  Logger log("solid");
+  auto fail = [&](const std::string& why, int code) {
+    log.error(why);
+    summary["status"] = "failed";
+    summary["reason"] = why;
+    summary["wall_s"] = since(t0);
+    dir->write_summary(summary);
+    return code;
+  };
+  cfg::CaseFile c;
+  try {
+    c = cfg::CaseFile::load(case_path, overrides, cfg::case_schema());
+    dir->write_text("case.yaml", c.resolved_yaml());
+  } catch (const UserError& e) {
+    return fail(e.what(), 2);
+  } catch (const YAML::Exception& e) {
+    return fail(case_path + ": " + e.what(), 2);
+  }
+  try {
+    std::map<std::string, double> metrics;
+    RunResult base;
+    const YAML::Node study = c.root()["study"];
+    if (const YAML::Node refinement = study["refinement"]) {
+      std::vector<double> h, l2, h1;
+      for (const YAML::Node& cells : refinement["cells"]) {
+        int nx = cells[0].as<int>();
+        std::vector<std::string> level = overrides;
+        for (const YAML::Node& b : c.root()["bodies"])
+          if (!b["mesh"]["file"])
+            level.push_back("bodies." + b["name"].as<std::string>() + ".mesh.cells=" + yaml_inline(cells));
+        cfg::CaseFile lc = cfg::CaseFile::load(case_path, level, cfg::case_schema());
+        std::string tag = std::to_string(nx);
+        base = simulate_case(lc, *dir, "n" + tag + "_");
+        for (const auto& [k, v] : base.metrics) metrics[k + "_" + tag] = v;
+        metrics["dofs_" + tag] = double(base.dofs);
+        metrics["wall_s_" + tag] = base.wall_s;
+        if (base.metrics.count("l2_error")) {
+          h.push_back(1.0 / nx);
+          l2.push_back(base.metrics["l2_error"]);
+          h1.push_back(base.metrics["h1_error"]);
+          if (h.size() > 1) {
+            size_t k = h.size() - 1;
+            metrics["l2_rate_" + tag] = observed_rate(h[k - 1], l2[k - 1], h[k], l2[k]);
+            metrics["h1_rate_" + tag] = observed_rate(h[k - 1], h1[k - 1], h[k], h1[k]);
+            metrics["l2_rate"] = metrics["l2_rate_" + tag];
+            metrics["h1_rate"] = metrics["h1_rate_" + tag];
+          }
+        }
+      }
+      for (const auto& [k, v] : base.metrics) metrics[k] = v;  // finest level unprefixed
+    } else {
+      base = simulate_case(c, *dir, "");
+      metrics = base.metrics;
+    }
+    for (const YAML::Node& variant : study["variants"]) {
+      std::vector<std::string> vo = overrides;
+      for (auto it : variant["set"]) vo.push_back(it.first.as<std::string>() + "=" + yaml_inline(it.second));
+      std::string name = variant["name"].as<std::string>();
+      cfg::CaseFile vc = cfg::CaseFile::load(case_path, vo, cfg::case_schema());
+      log.info("variant " + name);
+      RunResult r = simulate_case(vc, *dir, name + "_");
+      for (const auto& [k, v] : r.metrics) metrics[name + "_" + k] = v;
+      metrics[name + "_dofs"] = double(r.dofs);
+      metrics[name + "_wall_s"] = r.wall_s;
+    }
+    summary["status"] = "ok";
+    summary["wall_s"] = since(t0);
+    summary["steps"] = base.steps;
+    summary["dofs"] = base.dofs;
+    summary["participants"]["solid_solver"] = {{"dofs", base.dofs},
+                                               {"wall_s", since(t0)},
+                                               {"assemble_s", base.assemble_s},
+                                               {"solve_s", base.solve_s},
+                                               {"newton_iterations", base.newton_iterations}};
+    summary["coupling"] = {{"scheme", "none"}, {"iterations_mean", 1}, {"iterations_max", 1},
+                           {"converged_windows", base.steps}};
+    nlohmann::json m = nlohmann::json::object();
+    for (const auto& [k, v] : metrics) m[k] = std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+    summary["metrics"] = m;
+    dir->write_summary(summary);
+    log.info("results in " + out + " (summary.json, results/*.xdmf)");
+    return 0;
+  } catch (const InputError& e) {
+    return fail(e.what(), 2);
+  } catch (const UserError& e) {
+    return fail(e.what(), 1);
+  }
+}
+
+}  // namespace asperity::solid

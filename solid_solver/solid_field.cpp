@@ -1,0 +1,515 @@
+#include "solid_solver/solid_field.hpp"
+
+#include <chrono>
+#include <cmath>
+
+#include "fem/jet.hpp"
+#include "fem/q1.hpp"
+#include "solid_solver/kernels.hpp"
+
+namespace asperity::solid {
+
+using kernels::Grads;
+using kernels::LocalMat;
+using kernels::LocalVec;
+using kernels::Nodal;
+
+namespace {
+std::vector<std::vector<int>> cell_dof_lists(const Mesh<2>& m) {
+  std::vector<std::vector<int>> out(size_t(m.n_cells()));
+  for (int c = 0; c < m.n_cells(); ++c)
+    for (int a = 0; a < 4; ++a)
+      for (int i = 0; i < 2; ++i) out[size_t(c)].push_back(2 * m.cells[size_t(c)][size_t(a)] + i);
+  return out;
+}
+Nodal gather(const Mesh<2>& m, int c, std::span<const double> v) {
+  Nodal U;
+  for (int a = 0; a < 4; ++a) {
+    int n = m.cells[size_t(c)][size_t(a)];
+    U(0, a) = v[size_t(2 * n)];
+    U(1, a) = v[size_t(2 * n + 1)];
+  }
+  return U;
+}
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+}  // namespace
+
+SolidField::SolidField(SolidSetup setup)
+    : setup_(std::move(setup)),
+      dofs_(setup_.mesh.n_nodes(), 2),
+      solver_(setup_.linear),
+      log_("solid:" + setup_.name) {
+  model_ = setup_.plane_stress ? make_plane_stress(setup_.material)
+                               : make_plane_strain(setup_.material);
+  if (setup_.dynamic && !(setup_.density > 0))
+    throw UserError("body '" + setup_.name + "': a dynamic run needs material.density > 0");
+  precompute_geometry();
+  setup_constraints();
+  assembler_ = std::make_unique<Assembler>(dofs_, cell_dof_lists(setup_.mesh));
+  const size_t n = size_t(dofs_.n_dofs());
+  u_.assign(n, 0.0);
+  v_.assign(n, 0.0);
+}
+
+void SolidField::precompute_geometry() {
+  const Mesh<2>& m = setup_.mesh;
+  QuadratureRule<2> rule = gauss<2>(setup_.quadrature);
+  CellValues<2> cv(rule);
+  nq_ = rule.size();
+  dN_.resize(size_t(m.n_cells() * nq_));
+  JxW_.resize(dN_.size());
+  for (int q = 0; q < nq_; ++q) N_.push_back(cv.N(q));
+  QuadratureRule<2> centre;
+  centre.points = {Eigen::Vector2d::Zero()};
+  centre.weights = {4.0};
+  CellValues<2> cc(centre);
+  if (setup_.fbar) dN0_.resize(size_t(m.n_cells()));
+  for (int c = 0; c < m.n_cells(); ++c) {
+    auto X = cell_coords(m, c);
+    try {
+      cv.reinit(X, c);
+    } catch (const InvertedElementError&) {
+      throw UserError("mesh cell " + std::to_string(c) + " of body '" + setup_.name +
+                      "' has a non-positive Jacobian in the reference configuration; fix the "
+                      "mesh (nodes must be ordered counter-clockwise, cells convex)");
+    }
+    for (int q = 0; q < nq_; ++q) {
+      dN_[size_t(c * nq_ + q)] = cv.dN(q);
+      JxW_[size_t(c * nq_ + q)] = cv.JxW(q);
+    }
+    if (setup_.fbar) {
+      cc.reinit(X, c);
+      dN0_[size_t(c)] = cc.dN(0);
+    }
+  }
+  if (setup_.manufactured) {
+    // b = -Div P(u_exact) = -A(F) : grad grad u_exact, exact derivatives from the expressions.
+    manufactured_force_.resize(dN_.size());
+    for (int c = 0; c < m.n_cells(); ++c) {
+      auto X = cell_coords(m, c);
+      for (int q = 0; q < nq_; ++q) {
+        Vec2 x = X * N_[size_t(q)];
+        Jet<2> vars[2] = {Jet<2>::variable(x.x(), 0), Jet<2>::variable(x.y(), 1)};
+        Jet<2> u[2];
+        for (int i = 0; i < 2; ++i)
+          u[i] = (*setup_.manufactured)[size_t(i)].evaluate<Jet<2>>(std::span<const Jet<2>>(vars, 2));
+        Mat2 F = Mat2::Identity();
+        for (int i = 0; i < 2; ++i) F.row(i) += u[i].g.transpose();
+        Response2 r;
+        model_->evaluate(F, true, r);
+        Vec2 divP = Vec2::Zero();
+        for (int i = 0; i < 2; ++i)
+          for (int J = 0; J < 2; ++J)
+            for (int k = 0; k < 2; ++k)
+              for (int L = 0; L < 2; ++L) divP[i] += r.A(2 * i + J, 2 * k + L) * u[k].h(L, J);
+        manufactured_force_[size_t(c * nq_ + q)] = -divP;
+      }
+    }
+  }
+}
+
+void SolidField::setup_constraints() {
+  const Mesh<2>& m = setup_.mesh;
+  // Nodes that belong to no cell (e.g. geometry points in a Gmsh file) carry no stiffness.
+  std::vector<char> used(size_t(m.n_nodes()), 0);
+  for (const auto& c : m.cells)
+    for (int n : c) used[size_t(n)] = 1;
+  for (int n = 0; n < m.n_nodes(); ++n)
+    if (!used[size_t(n)]) dofs_.constrain_component(n, 0), dofs_.constrain_component(n, 1);
+  for (size_t k = 0; k < setup_.dirichlet.size(); ++k) {
+    const DirichletCondition& bc = setup_.dirichlet[k];
+    std::vector<int> nodes;
+    std::vector<Vec2> normals;
+    if (auto it = m.node_sets.find(bc.boundary); it != m.node_sets.end() && !m.has_boundary(bc.boundary))
+      nodes = it->second;
+    else
+      nodes = m.boundary_nodes(bc.boundary);
+    if (bc.components == DirichletCondition::Components::normal)
+      normals = m.boundary_node_normals(bc.boundary, nodes);
+    for (size_t j = 0; j < nodes.size(); ++j) {
+      int n = nodes[j];
+      const Vec2& X = m.nodes[size_t(n)];
+      using C = DirichletCondition::Components;
+      switch (bc.components) {
+        case C::all:
+          for (int i = 0; i < 2; ++i)
+            constraint_refs_.push_back({int(k), n, dofs_.constrain_component(n, i), i, X});
+          break;
+        case C::x: constraint_refs_.push_back({int(k), n, dofs_.constrain_component(n, 0), 0, X}); break;
+        case C::y: constraint_refs_.push_back({int(k), n, dofs_.constrain_component(n, 1), 1, X}); break;
+        case C::normal:
+          constraint_refs_.push_back({int(k), n, dofs_.constrain_direction(n, normals[j]), -1, X});
+          break;
+      }
+    }
+  }
+  dofs_.finalize();
+}
+
+void SolidField::set_dirichlet_values(double t) {
+  for (const ConstraintRef& r : constraint_refs_) {
+    const DirichletCondition& bc = setup_.dirichlet[size_t(r.condition)];
+    int which = r.component == 1 && bc.components == DirichletCondition::Components::all ? 1 : 0;
+    double v = bc.value[size_t(which)]({r.position.x(), r.position.y(), t}) * bc.curve(t);
+    dofs_.set_value(r.id, v);
+  }
+  dofs_.apply_constraints(u_);
+}
+
+void SolidField::initialize(double t0) {
+  t_ = t_new_ = t0;
+  const Mesh<2>& m = setup_.mesh;
+  for (int n = 0; n < m.n_nodes(); ++n) {
+    const Vec2& X = m.nodes[size_t(n)];
+    for (int i = 0; i < 2; ++i) {
+      u_[size_t(2 * n + i)] = setup_.initial_displacement[size_t(i)]({X.x(), X.y()});
+      v_[size_t(2 * n + i)] = setup_.initial_velocity[size_t(i)]({X.x(), X.y()});
+    }
+  }
+  set_dirichlet_values(t0);
+  u_old_ = u_;
+  v_old_ = v_;
+  g_old_ = net_force(t0);
+}
+
+void SolidField::update_velocity() {
+  if (!setup_.dynamic) return;
+  const double th = setup_.theta;
+  for (size_t i = 0; i < u_.size(); ++i)
+    v_[i] = (u_[i] - u_old_[i]) / (th * dt_) - (1 - th) / th * v_old_[i];
+}
+
+NewtonReport SolidField::solve_step(double t_new) {
+  t_new_ = t_new;
+  dt_ = t_new - t_;
+  u_ = u_old_;  // start from the accepted state (also after a rejected coupling iterate)
+  set_dirichlet_values(t_new);
+  update_velocity();
+  timings_ = {};
+  NewtonReport rep = solve_newton(*this, solver_, setup_.newton, log_);
+  timings_.assemble_s = rep.assemble_s;
+  timings_.solve_s = rep.solve_s;
+  return rep;
+}
+
+void SolidField::accept_step() {
+  t_ = t_new_;
+  u_old_ = u_;
+  v_old_ = v_;
+  g_old_ = net_force(t_);
+}
+
+void SolidField::restore(const Checkpoint& c) {
+  t_ = t_new_ = c.t;
+  u_old_ = u_ = c.u;
+  v_old_ = v_ = c.v;
+  g_old_ = c.g;
+}
+
+void SolidField::update(std::span<const double> delta, double alpha) {
+  dofs_.add_free(u_, delta, alpha);
+  update_velocity();
+}
+
+double SolidField::state_norm() const {
+  double s = 0;
+  for (double x : u_) s += x * x;
+  return std::sqrt(s);
+}
+
+Vec2 SolidField::body_force_at(int cell, int q, const Vec2& X, double t) const {
+  Vec2 b = Vec2::Zero();
+  if (setup_.body_force) {
+    double c = setup_.body_force_curve(t);
+    for (int i = 0; i < 2; ++i) b[i] = (*setup_.body_force)[size_t(i)]({X.x(), X.y(), t}) * c;
+  }
+  if (!manufactured_force_.empty()) b += manufactured_force_[size_t(cell * nq_ + q)];
+  return b;
+}
+
+void SolidField::add_external_loads(double t, double weight, std::vector<double>& f) const {
+  // Nominal tractions on boundary facets (2-point Gauss on each facet) and interface forces.
+  const Mesh<2>& m = setup_.mesh;
+  const double gp = 1.0 / std::sqrt(3.0);
+  for (const LoadCondition& load : setup_.loads) {
+    const auto& facets = m.boundary(load.boundary);
+    double scale = load.curve(t) * weight;
+    if (load.total_force) {
+      double length = 0;
+      for (const auto& fc : facets) {
+        auto fn = m.facet_nodes(fc);
+        length += (m.nodes[size_t(fn[1])] - m.nodes[size_t(fn[0])]).norm();
+      }
+      scale /= length;
+    }
+    for (const auto& fc : facets) {
+      auto fn = m.facet_nodes(fc);
+      const Vec2 &A = m.nodes[size_t(fn[0])], &B = m.nodes[size_t(fn[1])];
+      double half = 0.5 * (B - A).norm();
+      for (double xi : {-gp, gp}) {
+        Vec2 X = 0.5 * (1 - xi) * A + 0.5 * (1 + xi) * B;
+        Vec2 tr(load.value[0]({X.x(), X.y(), t}), load.value[1]({X.x(), X.y(), t}));
+        double Na[2] = {0.5 * (1 - xi), 0.5 * (1 + xi)};
+        for (int a = 0; a < 2; ++a)
+          for (int i = 0; i < 2; ++i) f[size_t(2 * fn[a] + i)] += scale * Na[a] * tr[i] * half;
+      }
+    }
+  }
+  for (const auto& [boundary, forces] : interface_forces_) {
+    auto nodes = m.boundary_nodes(boundary);
+    for (size_t j = 0; j < nodes.size(); ++j)
+      for (int i = 0; i < 2; ++i) f[size_t(2 * nodes[j] + i)] += weight * forces[2 * j + size_t(i)];
+  }
+}
+
+void SolidField::assemble(bool with_jacobian) {
+  const Mesh<2>& m = setup_.mesh;
+  const bool dyn = setup_.dynamic;
+  const double th = dyn ? setup_.theta : 1.0;
+  const double mass_factor = dyn ? 1.0 / (th * dt_ * dt_) : 0.0;
+  assembler_->begin(with_jacobian);
+  double psi_total = 0;
+  LocalVec Re;
+  LocalMat Ke;
+  Response2 r;
+  for (int c = 0; c < m.n_cells(); ++c) {
+    Re.setZero();
+    if (with_jacobian) Ke.setZero();
+    LocalMat* K = with_jacobian ? &Ke : nullptr;
+    const Nodal U = gather(m, c, u_);
+    Mat2 F0;
+    double J0 = 1;
+    if (setup_.fbar) {
+      F0 = kernels::deformation_gradient(U, dN0_[size_t(c)]);
+      J0 = F0.determinant();
+      if (!(J0 > 0)) throw InvertedElementError(c, -1, J0);
+    }
+    const bool loaded = setup_.body_force || !manufactured_force_.empty();
+    const auto Xc = cell_coords(m, c);
+    Nodal dV;
+    if (dyn) dV = (gather(m, c, v_) - gather(m, c, v_old_)) / dt_;
+    LocalVec Ri = LocalVec::Zero();
+    LocalMat Ki;
+    if (with_jacobian) Ki.setZero();
+    LocalMat* KiP = with_jacobian ? &Ki : nullptr;
+    for (int q = 0; q < nq_; ++q) {
+      const Grads& dN = dN_[size_t(c * nq_ + q)];
+      const double w = JxW_[size_t(c * nq_ + q)];
+      const Mat2 F = kernels::deformation_gradient(U, dN);
+      const double J = F.determinant();
+      if (!(J > 0)) throw InvertedElementError(c, q, J);
+      try {
+        if (setup_.fbar) {
+          double s = std::sqrt(J0 / J);
+          model_->evaluate(s * F, with_jacobian, r);
+          kernels::fbar_internal_force(dN, dN0_[size_t(c)], F, F0, s, r, w, Ri, KiP);
+        } else {
+          model_->evaluate(F, with_jacobian, r);
+          kernels::internal_force(dN, r, w, Ri, KiP);
+        }
+      } catch (const PlaneStressFailure& f) {
+        throw InvertedElementError(c, q, J * f.F33);
+      }
+      psi_total += r.psi * w;
+      if (loaded)
+        kernels::volume_load(N_[size_t(q)], body_force_at(c, q, Xc * N_[size_t(q)], t_new_), w, Ri);
+      if (dyn) kernels::inertia(N_[size_t(q)], setup_.density * w, dV, mass_factor, Re, K);
+    }
+    Re += th * Ri;
+    if (with_jacobian) Ke += th * Ki;
+    assembler_->add_cell(c, with_jacobian ? Ke.data() : nullptr, Re.data());
+  }
+  strain_energy_trial_ = psi_total;
+  // Boundary loads at t_new (theta-weighted) and the old net force (1 - theta weighted).
+  std::vector<double> extra(size_t(dofs_.n_dofs()), 0.0);
+  add_external_loads(t_new_, -th, extra);
+  if (dyn && th < 1)
+    for (size_t i = 0; i < extra.size(); ++i) extra[i] += (1 - th) * g_old_[i];
+  std::vector<double> extra_free(size_t(dofs_.n_free()));
+  dofs_.restrict(extra, extra_free);
+  auto R = assembler_->residual_mutable();
+  for (size_t i = 0; i < extra_free.size(); ++i) R[i] += extra_free[i];
+  assembler_->end();
+}
+
+std::vector<double> SolidField::net_force(double t) const {
+  const Mesh<2>& m = setup_.mesh;
+  std::vector<double> g(size_t(dofs_.n_dofs()), 0.0);
+  Response2 r;
+  for (int c = 0; c < m.n_cells(); ++c) {
+    const Nodal U = gather(m, c, u_);
+    LocalVec Re = LocalVec::Zero();
+    Mat2 F0;
+    double J0 = 1;
+    if (setup_.fbar) {
+      F0 = kernels::deformation_gradient(U, dN0_[size_t(c)]);
+      J0 = F0.determinant();
+    }
+    for (int q = 0; q < nq_; ++q) {
+      const Grads& dN = dN_[size_t(c * nq_ + q)];
+      const double w = JxW_[size_t(c * nq_ + q)];
+      const Mat2 F = kernels::deformation_gradient(U, dN);
+      if (setup_.fbar) {
+        double s = std::sqrt(J0 / F.determinant());
+        model_->evaluate(s * F, false, r);
+        kernels::fbar_internal_force(dN, dN0_[size_t(c)], F, F0, s, r, w, Re, nullptr);
+      } else {
+        model_->evaluate(F, false, r);
+        kernels::internal_force(dN, r, w, Re, nullptr);
+      }
+      if (setup_.body_force || !manufactured_force_.empty()) {
+        Vec2 X = cell_coords(m, c) * N_[size_t(q)];
+        kernels::volume_load(N_[size_t(q)], body_force_at(c, q, X, t), w, Re);
+      }
+    }
+    for (int a = 0; a < 4; ++a)
+      for (int i = 0; i < 2; ++i) g[size_t(2 * m.cells[size_t(c)][size_t(a)] + i)] += Re[2 * a + i];
+  }
+  add_external_loads(t, -1.0, g);
+  return g;
+}
+
+double SolidField::kinetic_energy() const {
+  if (!(setup_.density > 0)) return 0;
+  const Mesh<2>& m = setup_.mesh;
+  double e = 0;
+  for (int c = 0; c < m.n_cells(); ++c) {
+    const Nodal V = gather(m, c, v_);
+    for (int q = 0; q < nq_; ++q) {
+      Vec2 v = V * N_[size_t(q)];
+      e += 0.5 * setup_.density * v.squaredNorm() * JxW_[size_t(c * nq_ + q)];
+    }
+  }
+  return e;
+}
+
+double SolidField::strain_energy() const {
+  const Mesh<2>& m = setup_.mesh;
+  double e = 0;
+  Response2 r;
+  for (int c = 0; c < m.n_cells(); ++c) {
+    const Nodal U = gather(m, c, u_);
+    double J0 = setup_.fbar ? kernels::deformation_gradient(U, dN0_[size_t(c)]).determinant() : 1;
+    for (int q = 0; q < nq_; ++q) {
+      Mat2 F = kernels::deformation_gradient(U, dN_[size_t(c * nq_ + q)]);
+      if (setup_.fbar) F *= std::sqrt(J0 / F.determinant());
+      model_->evaluate(F, false, r);
+      e += r.psi * JxW_[size_t(c * nq_ + q)];
+    }
+  }
+  return e;
+}
+
+Vec2 SolidField::reaction(const std::string& boundary) const {
+  std::vector<double> g = net_force(t_);
+  Vec2 sum = Vec2::Zero();
+  for (int n : setup_.mesh.boundary_nodes(boundary)) sum += Vec2(g[size_t(2 * n)], g[size_t(2 * n + 1)]);
+  return sum;
+}
+
+ErrorNorms SolidField::manufactured_errors() const {
+  const Mesh<2>& m = setup_.mesh;
+  QuadratureRule<2> rule = gauss<2>(4);
+  CellValues<2> cv(rule);
+  double l2 = 0, h1 = 0;
+  for (int c = 0; c < m.n_cells(); ++c) {
+    auto X = cell_coords(m, c);
+    cv.reinit(X, c);
+    const Nodal U = gather(m, c, u_);
+    for (int q = 0; q < cv.n_points(); ++q) {
+      Vec2 x = cv.point(X, q);
+      Jet<2> vars[2] = {Jet<2>::variable(x.x(), 0), Jet<2>::variable(x.y(), 1)};
+      Vec2 uh = U * cv.N(q);
+      Mat2 Gh = U * cv.dN(q).transpose();
+      for (int i = 0; i < 2; ++i) {
+        Jet<2> ue = (*setup_.manufactured)[size_t(i)].evaluate<Jet<2>>(std::span<const Jet<2>>(vars, 2));
+        l2 += std::pow(uh[i] - ue.v, 2) * cv.JxW(q);
+        h1 += (Gh.row(i).transpose() - ue.g).squaredNorm() * cv.JxW(q);
+      }
+    }
+  }
+  return {std::sqrt(l2), std::sqrt(h1)};
+}
+
+std::vector<OutputField> SolidField::output_fields() const {
+  const Mesh<2>& m = setup_.mesh;
+  using C = OutputField::Center;
+  OutputField disp{"displacement", C::node, 3, {}}, vel{"velocity", C::node, 3, {}};
+  for (int n = 0; n < m.n_nodes(); ++n) {
+    disp.values.insert(disp.values.end(), {u_[size_t(2 * n)], u_[size_t(2 * n + 1)], 0.0});
+    vel.values.insert(vel.values.end(), {v_[size_t(2 * n)], v_[size_t(2 * n + 1)], 0.0});
+  }
+  // Cell averages of the Cauchy stress, its von Mises value, and J.
+  OutputField stress{"cauchy_stress", C::cell, 9, {}}, mises{"von_mises", C::cell, 1, {}},
+      jac{"J", C::cell, 1, {}};
+  Response2 r;
+  for (int c = 0; c < m.n_cells(); ++c) {
+    const Nodal U = gather(m, c, u_);
+    Mat3 sigma = Mat3::Zero();
+    double Jsum = 0, wsum = 0;
+    double J0 = setup_.fbar ? kernels::deformation_gradient(U, dN0_[size_t(c)]).determinant() : 1;
+    for (int q = 0; q < nq_; ++q) {
+      Mat2 F = kernels::deformation_gradient(U, dN_[size_t(c * nq_ + q)]);
+      if (setup_.fbar) F *= std::sqrt(J0 / F.determinant());
+      model_->evaluate(F, false, r);
+      double J3 = F.determinant() * r.F33, w = JxW_[size_t(c * nq_ + q)];
+      Mat3 s = Mat3::Zero();
+      s.topLeftCorner<2, 2>() = r.P * F.transpose() / J3;
+      s(2, 2) = r.P33 * r.F33 / J3;
+      sigma += w * s;
+      Jsum += w * J3;
+      wsum += w;
+    }
+    sigma /= wsum;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) stress.values.push_back(sigma(i, j));
+    Mat3 dev = sigma - sigma.trace() / 3 * Mat3::Identity();
+    mises.values.push_back(std::sqrt(1.5 * dev.squaredNorm()));
+    jac.values.push_back(Jsum / wsum);
+  }
+  return {disp, vel, stress, mises, jac};
+}
+
+InterfaceMesh SolidField::interface_mesh(const std::string& boundary) const {
+  const Mesh<2>& m = setup_.mesh;
+  InterfaceMesh im;
+  im.nodes = m.boundary_nodes(boundary);
+  for (const auto& f : m.boundary(boundary)) {
+    auto fn = m.facet_nodes(f);
+    std::array<int, 2> seg;
+    for (int k = 0; k < 2; ++k)
+      seg[size_t(k)] = int(std::lower_bound(im.nodes.begin(), im.nodes.end(), fn[size_t(k)]) - im.nodes.begin());
+    im.segments.push_back(seg);
+  }
+  return im;
+}
+
+void SolidField::set_interface_forces(const std::string& boundary, std::span<const double> forces) {
+  size_t n = setup_.mesh.boundary_nodes(boundary).size();
+  if (forces.size() != 2 * n)
+    throw UserError("interface forces on '" + boundary + "': expected " + std::to_string(2 * n) +
+                    " values (2 per node), got " + std::to_string(forces.size()));
+  interface_forces_[boundary].assign(forces.begin(), forces.end());
+}
+
+std::vector<double> SolidField::interface_positions(const std::string& boundary) const {
+  std::vector<double> out;
+  for (int n : setup_.mesh.boundary_nodes(boundary)) {
+    Vec2 x = setup_.mesh.nodes[size_t(n)] + nodal_displacement(n);
+    out.insert(out.end(), {x.x(), x.y()});
+  }
+  return out;
+}
+
+std::vector<double> SolidField::interface_velocities(const std::string& boundary) const {
+  std::vector<double> out;
+  for (int n : setup_.mesh.boundary_nodes(boundary)) {
+    Vec2 v = nodal_velocity(n);
+    out.insert(out.end(), {v.x(), v.y()});
+  }
+  return out;
+}
+
+}  // namespace asperity::solid

@@ -1,0 +1,168 @@
+#pragma once
+// The solid field: total-Lagrangian nonlinear elastodynamics (paper eq:structure_eq) on a Q1 mesh,
+// quasi-static or with one-step-theta in time. It owns its state, assembles its residual and
+// Jacobian, and offers what coupling needs (interface meshes, nodal force input, positions and
+// velocities out, checkpoints).
+//
+// Time discretisation (first-order form, theta on both equations):
+//   d1 - d0 = dt [theta v1 + (1 - theta) v0]
+//   R(d1)   = M (v1 - v0) / dt + theta g(d1, t1) + (1 - theta) g(d0, t0) = 0,
+// with g = internal - external force; static runs solve g(d1, t1) = 0.
+#include <array>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "fem/assembler.hpp"
+#include "fem/dof_map.hpp"
+#include "fem/expression.hpp"
+#include "fem/linear_solver.hpp"
+#include "fem/mesh.hpp"
+#include "fem/newton.hpp"
+#include "fem/time_curve.hpp"
+#include "fem/xdmf_writer.hpp"
+#include "solid_solver/plane_model.hpp"
+
+namespace asperity::solid {
+
+using Vec2 = Eigen::Vector2d;
+// Expressions of (x, y, t) for each component.
+using VectorExpression = std::array<Expression, 2>;
+
+struct DirichletCondition {
+  std::string boundary;
+  enum class Components { all, x, y, normal } components = Components::all;
+  VectorExpression value;  // value[0] only for x, y, normal
+  TimeCurve curve;
+};
+
+struct LoadCondition {
+  std::string boundary;
+  VectorExpression value;  // nominal traction per reference length
+  TimeCurve curve;
+  bool total_force = false;  // value is a total force spread over the reference length
+};
+
+struct SolidSetup {
+  std::string name = "solid";
+  Mesh<2> mesh;
+  std::shared_ptr<const Material> material;
+  double density = 0;
+  bool plane_stress = false;
+  bool fbar = false;
+  int quadrature = 2;
+  std::vector<DirichletCondition> dirichlet;
+  std::vector<LoadCondition> loads;
+  std::optional<VectorExpression> body_force;  // force per reference volume, (x, y, t)
+  TimeCurve body_force_curve;
+  std::optional<VectorExpression> manufactured;  // exact displacement, (x, y)
+  VectorExpression initial_displacement, initial_velocity;  // (x, y)
+  bool dynamic = false;
+  double theta = 1;
+  NewtonOptions newton;
+  LinearSolverOptions linear;
+};
+
+struct InterfaceMesh {
+  std::vector<int> nodes;                     // mesh node ids
+  std::vector<std::array<int, 2>> segments;   // indices into nodes; the body lies to the left
+};
+
+struct ErrorNorms {
+  double l2 = 0, h1 = 0;  // ||u_h - u||_L2 and |u_h - u|_H1
+};
+
+struct StepTimings {
+  double assemble_s = 0, solve_s = 0;
+};
+
+class SolidField final : public NonlinearProblem {
+ public:
+  explicit SolidField(SolidSetup setup);
+
+  // Time stepping: solve_step starts from the accepted state; accept_step makes it the new one.
+  void initialize(double t0);
+  NewtonReport solve_step(double t_new);
+  void accept_step();
+  double time() const { return t_; }
+
+  const Mesh<2>& mesh() const { return setup_.mesh; }
+  const SolidSetup& setup() const { return setup_; }
+  int n_free_dofs() const { return dofs_.n_free(); }
+  std::span<const double> displacement() const { return u_; }
+  std::span<const double> velocity() const { return v_; }
+  Vec2 nodal_displacement(int node) const { return {u_[size_t(2 * node)], u_[size_t(2 * node + 1)]}; }
+  Vec2 nodal_velocity(int node) const { return {v_[size_t(2 * node)], v_[size_t(2 * node + 1)]}; }
+
+  double kinetic_energy() const;
+  double strain_energy() const;
+  // Sum of (internal - external) nodal forces over a boundary: the reaction at supports.
+  Vec2 reaction(const std::string& boundary) const;
+  ErrorNorms manufactured_errors() const;  // requires setup.manufactured
+  std::vector<OutputField> output_fields() const;
+
+  // Coupling interface.
+  InterfaceMesh interface_mesh(const std::string& boundary) const;
+  // Nodal forces (2 per interface node, in the order of interface_mesh().nodes) acting at t_new.
+  void set_interface_forces(const std::string& boundary, std::span<const double> forces);
+  std::vector<double> interface_positions(const std::string& boundary) const;
+  std::vector<double> interface_velocities(const std::string& boundary) const;
+
+  struct Checkpoint {
+    double t;
+    std::vector<double> u, v, g;
+  };
+  Checkpoint checkpoint() const { return {t_, u_old_, v_old_, g_old_}; }
+  void restore(const Checkpoint& c);
+
+  // NonlinearProblem, at the trial state of the current step.
+  void assemble(bool with_jacobian) override;
+  std::span<const double> residual() const override { return assembler_->residual(); }
+  Mat jacobian() const override { return assembler_->matrix(); }
+  void update(std::span<const double> delta, double alpha) override;
+  double state_norm() const override;
+
+  StepTimings last_timings() const { return timings_; }
+
+ private:
+  void setup_constraints();
+  void set_dirichlet_values(double t);
+  void update_velocity();  // v1 from d1 (dynamic)
+  // g = internal - external force at the current u and time t, physical dofs.
+  std::vector<double> net_force(double t) const;
+  Vec2 body_force_at(int cell, int q, const Vec2& X, double t) const;
+  void add_external_loads(double t, double weight, std::vector<double>& f) const;
+  void precompute_geometry();
+
+  SolidSetup setup_;
+  std::unique_ptr<PlaneModel> model_;
+  DofMap dofs_;
+  std::unique_ptr<Assembler> assembler_;
+  LinearSolver solver_;
+  Logger log_;
+
+  struct ConstraintRef {
+    int condition, node, id, component;  // component -1 = normal
+    Vec2 position;
+  };
+  std::vector<ConstraintRef> constraint_refs_;
+
+  // Reference geometry per cell and quadrature point (computed once).
+  int nq_ = 0;
+  std::vector<Eigen::Matrix<double, 2, 4>> dN_;  // [cell * nq + q]
+  std::vector<double> JxW_;
+  std::vector<Eigen::Matrix<double, 4, 1>> N_;   // [q]
+  std::vector<Eigen::Matrix<double, 2, 4>> dN0_;  // [cell], centre (F-bar)
+  std::vector<Vec2> manufactured_force_;          // [cell * nq + q]
+  std::map<std::string, std::vector<double>> interface_forces_;
+
+  double t_ = 0, t_new_ = 0, dt_ = 0;
+  std::vector<double> u_, v_;                  // current state (the trial state during a step)
+  std::vector<double> u_old_, v_old_, g_old_;  // accepted state at t_ (g = net force)
+  double strain_energy_trial_ = 0;
+  StepTimings timings_;
+};
+
+}  // namespace asperity::solid
