@@ -38,16 +38,17 @@ void apply_override(YAML::Node root, const std::string& assignment) {
     bool last = i + 1 == parts.size();
     if (node.IsSequence()) {
       YAML::Node found;
+      bool have = false;
       std::vector<std::string> names;
       for (size_t k = 0; k < node.size(); ++k) {
         YAML::Node item = node[k];
         if (item.IsMap() && item["name"]) {
           names.push_back(item["name"].as<std::string>());
-          if (names.back() == p) found.reset(item);
+          if (!have && names.back() == p) found.reset(item), have = true;
         }
-        if (!found && p == std::to_string(k)) found.reset(item);
+        if (!have && p == std::to_string(k)) found.reset(item), have = true;
       }
-      if (!found)
+      if (!have)
         throw UserError("--set " + key + ": " + where + " has no item named '" + p + "'" +
                         did_you_mean(p, names) + (names.empty() ? "" : " (items: " + join(names) + ")"));
       if (last) found = value;

@@ -22,6 +22,7 @@ LinearSolver::LinearSolver(LinearSolverOptions options) : options_(std::move(opt
                                options_.max_iterations));
   }
   ASP_PETSC(KSPSetErrorIfNotConverged(ksp_, PETSC_FALSE));
+  ASP_PETSC(KSPSetFromOptions(ksp_));  // PETSC_OPTIONS may tune the solver (e.g. -mat_mumps_icntl_7 5)
 }
 
 LinearSolver::~LinearSolver() {
@@ -51,13 +52,16 @@ void LinearSolver::solve(Mat A, std::span<const double> b, std::span<double> x) 
   PC pc;
   KSPGetPC(ksp_, &pc);
   PCGetFailedReason(pc, &pc_reason);
+  if (err != 0 && pc_reason == PC_NOERROR) petsc_check(err, "KSPSolve", __FILE__, __LINE__);
   if (err != 0 || reason < 0 || pc_reason != PC_NOERROR) {
-    if (pc_reason == PC_FACTOR_STRUCT_ZEROPIVOT || pc_reason == PC_FACTOR_NUMERIC_ZEROPIVOT ||
-        reason == KSP_DIVERGED_PC_FAILED || err != 0)
+    if (pc_reason == PC_FACTOR_STRUCT_ZEROPIVOT || pc_reason == PC_FACTOR_NUMERIC_ZEROPIVOT)
       throw SolverError(
           "the linear system is singular (zero pivot in the factorisation); usually a body is not "
           "held against rigid-body motion: add displacement conditions, or a mass (density and a "
           "dynamic time integrator)");
+    if (options_.method == "direct")
+      throw SolverError("the direct linear solve failed (" + std::string(KSPConvergedReasons[reason]) +
+                        ", preconditioner status " + std::to_string(int(pc_reason)) + ")");
     throw SolverError("the iterative linear solver did not converge (" +
                       std::string(KSPConvergedReasons[reason]) +
                       "); try linear_solver: direct, or another preconditioner");

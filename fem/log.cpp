@@ -8,8 +8,8 @@ namespace {
 struct Sinks {
   std::mutex mutex;
   std::FILE* file = nullptr;
-  LogLevel level = LogLevel::info;
-  bool to_stderr = true;
+  LogLevel stderr_level = LogLevel::info;
+  LogLevel file_level = LogLevel::info;
   std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
 };
 Sinks& sinks() {
@@ -27,17 +27,20 @@ const char* tag(LogLevel l) {
 }
 }  // namespace
 
-bool Logger::enabled(LogLevel l) const { return l >= sinks().level; }
+bool Logger::enabled(LogLevel l) const {
+  const Sinks& s = sinks();
+  return l >= s.stderr_level || (s.file && l >= s.file_level);
+}
 
 void Logger::write(LogLevel level, const std::string& m) const {
   if (!enabled(level)) return;
   Sinks& s = sinks();
   std::lock_guard<std::mutex> lock(s.mutex);
   double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - s.start).count();
-  if (s.to_stderr) std::fprintf(stderr, "[%s] %s%s%s\n", name_.c_str(),
+  if (level >= s.stderr_level) std::fprintf(stderr, "[%s] %s%s%s\n", name_.c_str(),
                                 level >= LogLevel::warn ? tag(level) : "",
                                 level >= LogLevel::warn ? ": " : "", m.c_str());
-  if (s.file) {
+  if (s.file && level >= s.file_level) {
     std::fprintf(s.file, "%9.3f %-7s [%s] %s\n", t, tag(level), name_.c_str(), m.c_str());
     std::fflush(s.file);
   }
@@ -55,7 +58,7 @@ void LogSinks::close_file() {
   if (s.file) std::fclose(s.file);
   s.file = nullptr;
 }
-void LogSinks::set_level(LogLevel l) { sinks().level = l; }
-void LogSinks::set_stderr(bool on) { sinks().to_stderr = on; }
+void LogSinks::set_stderr_level(LogLevel l) { sinks().stderr_level = l; }
+void LogSinks::set_file_level(LogLevel l) { sinks().file_level = l; }
 
 }  // namespace asperity

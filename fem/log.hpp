@@ -28,8 +28,9 @@ class Logger {
 struct LogSinks {
   static void set_file(const std::string& path);  // append every message here too
   static void close_file();
-  static void set_level(LogLevel l);
-  static void set_stderr(bool on);  // off for quiet runs (tests of values)
+  // What reaches stderr (--quiet raises it to warnings); the log file always gets info and up.
+  static void set_stderr_level(LogLevel l);
+  static void set_file_level(LogLevel l);
 };
 
 }  // namespace asperity

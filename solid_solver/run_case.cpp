@@ -272,7 +272,7 @@ int solid_main(int argc, char** argv) {
     }
   }
   if (case_path.empty() || out.empty()) return usage(std::cerr), 2;
-  if (quiet) LogSinks::set_level(LogLevel::warn);
+  if (quiet) LogSinks::set_stderr_level(LogLevel::warn);
   auto t0 = Clock::now();
   std::unique_ptr<RunDirectory> dir;
   nlohmann::json summary;

@@ -1,0 +1,34 @@
+# Unit tests (GoogleTest), verification cases run through the solver executables, and tests of
+# the messages users see for bad input.
+add_executable(asperity_unit_tests
+  unit/test_dofs_assembly.cpp unit/test_expression.cpp unit/test_mesh.cpp unit/test_newton.cpp
+  unit/test_schema.cpp unit/test_solid_field.cpp unit/test_solid_tangent.cpp)
+target_link_libraries(asperity_unit_tests PRIVATE asperity_solid GTest::gtest_main)
+include(GoogleTest)
+gtest_discover_tests(asperity_unit_tests DISCOVERY_TIMEOUT 60)
+
+set(ASP_TOOLS ${CMAKE_CURRENT_SOURCE_DIR}/tools)
+set(ASP_CASES ${CMAKE_SOURCE_DIR}/cases)
+set(ASP_RUNS ${CMAKE_BINARY_DIR}/test_runs)
+
+# asperity_case_test(NAME solver case.yaml "metric expression" ...): runs the case, checks that
+# the run directory is complete (summary, log, XDMF against HDF5) and asserts each expression
+# over the metrics of summary.json.
+function(asperity_case_test name solver case)
+  add_test(NAME ${name}
+    COMMAND ${ASPERITY_PYTHON} ${ASP_TOOLS}/run_case.py --solver $<TARGET_FILE:${solver}>
+            --case ${ASP_CASES}/${case} --out ${ASP_RUNS}/${name} ${ARGN})
+endfunction()
+
+# asperity_failure_test(NAME exit_code "message regex" command args...): the command must exit
+# with this code and print a message matching the regex, and must not crash.
+function(asperity_failure_test name code regex)
+  add_test(NAME ${name}
+    COMMAND ${ASPERITY_PYTHON} ${ASP_TOOLS}/expect_failure.py --exit ${code} --regex ${regex}
+            -- ${ARGN})
+endfunction()
+
+add_subdirectory(solid)
+add_test(NAME docs_case_format_up_to_date
+  COMMAND ${ASPERITY_PYTHON} ${ASP_TOOLS}/compare_output.py ${CMAKE_SOURCE_DIR}/docs/case-format.md
+          $<TARGET_FILE:case_docs>)

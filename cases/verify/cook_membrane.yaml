@@ -33,6 +33,8 @@ study:
     - {name: ps8, set: {bodies.membrane.mesh.cells: [8, 8]}}
     - {name: ps16, set: {bodies.membrane.mesh.cells: [16, 16]}}
     - {name: ps32, set: {bodies.membrane.mesh.cells: [32, 32]}}
+    # the same 16x16 mesh read from a Gmsh file (cases/meshes/cook16.geo): must agree with ps16
+    - {name: gmsh16, set: {bodies.membrane.mesh: {file: ../meshes/cook16.msh}}}
     # plane strain, nearly incompressible: F-bar against plain Q1
     - name: fbar16
       set: {bodies.membrane.kinematics: plane_strain, bodies.membrane.material.nu: 0.4999,

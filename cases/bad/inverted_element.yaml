@@ -1,0 +1,11 @@
+# Bad input: a load far beyond what the material can carry inverts elements during the solve;
+# the step cannot be completed even after halving it.
+bodies:
+  - name: plate
+    type: solid
+    mesh: {rectangle: {origin: [0, 0], size: [1, 1]}, cells: [4, 4]}
+    material: {E: 1.0, nu: 0.3}
+    boundary_conditions:
+      - {boundary: left, type: displacement, value: [0, 0]}
+      - {boundary: right, type: displacement, value: [-3, 0]}
+time: {max_cutbacks: 2}

@@ -1,0 +1,28 @@
+# Verification of the solid solver (issue 2). Bounds are the acceptance criteria.
+asperity_case_test(solid_mms solid_solver verify/solid_mms.yaml
+  --expect "l2_rate >= 1.9" --expect "h1_rate >= 0.95" --expect "l2_rate_32 >= 1.9")
+asperity_case_test(solid_cook_membrane solid_solver verify/cook_membrane.yaml
+  --expect "tip_uy_rel_err <= 0.01"
+  --expect "abs(fbar16_tip_uy / fbar64_tip_uy - 1) <= 0.03"
+  --expect "q1locked16_tip_uy < 0.5 * fbar64_tip_uy"
+  --expect "ps8_tip_uy < ps16_tip_uy < ps32_tip_uy < tip_uy"
+  --expect "abs(gmsh16_tip_uy - ps16_tip_uy) <= 1e-9 * ps16_tip_uy")
+asperity_case_test(solid_beam_vibration solid_solver verify/beam_vibration.yaml
+  --expect "period_rel_err <= 0.02" --expect "energy_drift <= 0.01")
+
+# Bad input: each ends with a clear message and a non-zero exit, never a crash.
+set(bad ${ASP_CASES}/bad)
+asperity_failure_test(solid_bad_unknown_key 2 "unknown_key.yaml:[0-9]+:[0-9]+: error: unknown key 'densty'.*did you mean 'density'"
+  $<TARGET_FILE:solid_solver> ${bad}/unknown_key.yaml --out ${ASP_RUNS}/bad_unknown_key)
+asperity_failure_test(solid_bad_negative_E 2 "negative_E.yaml:[0-9]+:[0-9]+: error: case.bodies\\[plate\\].material.E = -1e6 is out of range \\(must be > 0\\)"
+  $<TARGET_FILE:solid_solver> ${bad}/negative_E.yaml --out ${ASP_RUNS}/bad_negative_E)
+asperity_failure_test(solid_bad_nu_half 2 "nu_half.yaml:[0-9]+:[0-9]+: error: .*material.nu = 0.5 is out of range \\(must be > -1, < 0.5\\)"
+  $<TARGET_FILE:solid_solver> ${bad}/nu_half.yaml --out ${ASP_RUNS}/bad_nu_half)
+asperity_failure_test(solid_bad_missing_mesh 2 "missing_mesh.yaml:[0-9]+:[0-9]+: error: mesh file '.*no_such_mesh.msh' not found.*relative to the folder of the case"
+  $<TARGET_FILE:solid_solver> ${bad}/missing_mesh.yaml --out ${ASP_RUNS}/bad_missing_mesh)
+asperity_failure_test(solid_bad_inverted_element 1 "Newton did not converge in step 1.*element [0-9]+ is inverted \\(J = .*hint: .*reduce time.step"
+  $<TARGET_FILE:solid_solver> ${bad}/inverted_element.yaml --out ${ASP_RUNS}/bad_inverted)
+asperity_failure_test(solid_bad_boundary_name 2 "boundary_name.yaml:[0-9]+:[0-9]+: error: the mesh has no boundary named 'rigth'. did you mean 'right'"
+  $<TARGET_FILE:solid_solver> ${bad}/boundary_name.yaml --out ${ASP_RUNS}/bad_boundary_name)
+asperity_failure_test(solid_bad_cli 2 "unknown option '--ot'. did you mean '--out'"
+  $<TARGET_FILE:solid_solver> ${bad}/negative_E.yaml --ot x)
