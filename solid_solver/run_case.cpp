@@ -365,6 +365,14 @@ int solid_main(int argc, char** argv) {
     for (const auto& [k, v] : metrics) m[k] = std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
     summary["metrics"] = m;
     dir->write_summary(summary);
+    // A short human summary: the metrics of the main run (variants and levels are in the file).
+    std::string shown;
+    for (const auto& [k, v] : base.metrics) {
+      char buf[96];
+      std::snprintf(buf, sizeof buf, "%s%s = %.6g", shown.empty() ? "" : ", ", k.c_str(), v);
+      shown += buf;
+    }
+    if (!shown.empty()) log.info("metrics: " + shown);
     log.info("results in " + out + " (summary.json, results/*.xdmf)");
     return 0;
   } catch (const InputError& e) {

@@ -31,9 +31,6 @@ Nodal gather(const Mesh<2>& m, int c, std::span<const double> v) {
   }
   return U;
 }
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 }  // namespace
 
 SolidField::SolidField(SolidSetup setup)
@@ -279,7 +276,7 @@ void SolidField::assemble(bool with_jacobian) {
     if (with_jacobian) Ke.setZero();
     LocalMat* K = with_jacobian ? &Ke : nullptr;
     const Nodal U = gather(m, c, u_);
-    Mat2 F0;
+    Mat2 F0 = Mat2::Identity();
     double J0 = 1;
     if (setup_.fbar) {
       F0 = kernels::deformation_gradient(U, dN0_[size_t(c)]);
@@ -341,7 +338,7 @@ std::vector<double> SolidField::net_force(double t) const {
   for (int c = 0; c < m.n_cells(); ++c) {
     const Nodal U = gather(m, c, u_);
     LocalVec Re = LocalVec::Zero();
-    Mat2 F0;
+    Mat2 F0 = Mat2::Identity();
     double J0 = 1;
     if (setup_.fbar) {
       F0 = kernels::deformation_gradient(U, dN0_[size_t(c)]);
