@@ -168,7 +168,14 @@ void SolidField::initialize(double t0) {
   set_dirichlet_values(t0);
   u_old_ = u_;
   v_old_ = v_;
-  g_old_ = net_force(t0);
+  try {
+    g_old_ = net_force(t0);
+  } catch (const InvertedElementError& e) {
+    throw SolverError("body '" + setup_.name + "': the initial state is inverted: " + e.what() +
+                      " at t = " + std::to_string(t0) +
+                      "\n  hint: the prescribed displacements (or the initial displacement) at the "
+                      "start already invert the mesh; ramp them in with a curve that is 0 at t = 0");
+  }
 }
 
 void SolidField::update_velocity() {
@@ -267,58 +274,24 @@ void SolidField::assemble(bool with_jacobian) {
   const double th = dyn ? setup_.theta : 1.0;
   const double mass_factor = dyn ? 1.0 / (th * dt_ * dt_) : 0.0;
   assembler_->begin(with_jacobian);
-  double psi_total = 0;
   LocalVec Re;
   LocalMat Ke;
-  Response2 r;
   for (int c = 0; c < m.n_cells(); ++c) {
     Re.setZero();
     if (with_jacobian) Ke.setZero();
     LocalMat* K = with_jacobian ? &Ke : nullptr;
-    const Nodal U = gather(m, c, u_);
-    Mat2 F0 = Mat2::Identity();
-    double J0 = 1;
-    if (setup_.fbar) {
-      F0 = kernels::deformation_gradient(U, dN0_[size_t(c)]);
-      J0 = F0.determinant();
-      if (!(J0 > 0)) throw InvertedElementError(c, -1, J0);
-    }
-    const bool loaded = setup_.body_force || !manufactured_force_.empty();
-    const auto Xc = cell_coords(m, c);
     Nodal dV;
     if (dyn) dV = (gather(m, c, v_) - gather(m, c, v_old_)) / dt_;
-    LocalVec Ri = LocalVec::Zero();
+    LocalVec Ri;
     LocalMat Ki;
-    if (with_jacobian) Ki.setZero();
-    LocalMat* KiP = with_jacobian ? &Ki : nullptr;
-    for (int q = 0; q < nq_; ++q) {
-      const Grads& dN = dN_[size_t(c * nq_ + q)];
-      const double w = JxW_[size_t(c * nq_ + q)];
-      const Mat2 F = kernels::deformation_gradient(U, dN);
-      const double J = F.determinant();
-      if (!(J > 0)) throw InvertedElementError(c, q, J);
-      try {
-        if (setup_.fbar) {
-          double s = std::sqrt(J0 / J);
-          model_->evaluate(s * F, with_jacobian, r);
-          kernels::fbar_internal_force(dN, dN0_[size_t(c)], F, F0, s, r, w, Ri, KiP);
-        } else {
-          model_->evaluate(F, with_jacobian, r);
-          kernels::internal_force(dN, r, w, Ri, KiP);
-        }
-      } catch (const PlaneStressFailure& f) {
-        throw InvertedElementError(c, q, J * f.F33);
-      }
-      psi_total += r.psi * w;
-      if (loaded)
-        kernels::volume_load(N_[size_t(q)], body_force_at(c, q, Xc * N_[size_t(q)], t_new_), w, Ri);
-      if (dyn) kernels::inertia(N_[size_t(q)], setup_.density * w, dV, mass_factor, Re, K);
-    }
+    cell_internal_force(c, t_new_, with_jacobian, Ri, Ki);
+    if (dyn)
+      for (int q = 0; q < nq_; ++q)
+        kernels::inertia(N_[size_t(q)], setup_.density * JxW_[size_t(c * nq_ + q)], dV, mass_factor, Re, K);
     Re += th * Ri;
     if (with_jacobian) Ke += th * Ki;
     assembler_->add_cell(c, with_jacobian ? Ke.data() : nullptr, Re.data());
   }
-  strain_energy_trial_ = psi_total;
   // Boundary loads at t_new (theta-weighted) and the old net force (1 - theta weighted).
   std::vector<double> extra(size_t(dofs_.n_dofs()), 0.0);
   add_external_loads(t_new_, -th, extra);
@@ -334,38 +307,57 @@ void SolidField::assemble(bool with_jacobian) {
 std::vector<double> SolidField::net_force(double t) const {
   const Mesh<2>& m = setup_.mesh;
   std::vector<double> g(size_t(dofs_.n_dofs()), 0.0);
-  Response2 r;
+  LocalVec Re;
+  LocalMat unused;
   for (int c = 0; c < m.n_cells(); ++c) {
-    const Nodal U = gather(m, c, u_);
-    LocalVec Re = LocalVec::Zero();
-    Mat2 F0 = Mat2::Identity();
-    double J0 = 1;
-    if (setup_.fbar) {
-      F0 = kernels::deformation_gradient(U, dN0_[size_t(c)]);
-      J0 = F0.determinant();
-    }
-    for (int q = 0; q < nq_; ++q) {
-      const Grads& dN = dN_[size_t(c * nq_ + q)];
-      const double w = JxW_[size_t(c * nq_ + q)];
-      const Mat2 F = kernels::deformation_gradient(U, dN);
-      if (setup_.fbar) {
-        double s = std::sqrt(J0 / F.determinant());
-        model_->evaluate(s * F, false, r);
-        kernels::fbar_internal_force(dN, dN0_[size_t(c)], F, F0, s, r, w, Re, nullptr);
-      } else {
-        model_->evaluate(F, false, r);
-        kernels::internal_force(dN, r, w, Re, nullptr);
-      }
-      if (setup_.body_force || !manufactured_force_.empty()) {
-        Vec2 X = cell_coords(m, c) * N_[size_t(q)];
-        kernels::volume_load(N_[size_t(q)], body_force_at(c, q, X, t), w, Re);
-      }
-    }
+    cell_internal_force(c, t, false, Re, unused);
     for (int a = 0; a < 4; ++a)
       for (int i = 0; i < 2; ++i) g[size_t(2 * m.cells[size_t(c)][size_t(a)] + i)] += Re[2 * a + i];
   }
   add_external_loads(t, -1.0, g);
   return g;
+}
+
+double SolidField::cell_internal_force(int c, double t, bool with_tangent, LocalVec& R,
+                                       LocalMat& K) const {
+  const Mesh<2>& m = setup_.mesh;
+  R.setZero();
+  if (with_tangent) K.setZero();
+  LocalMat* Kp = with_tangent ? &K : nullptr;
+  const Nodal U = gather(m, c, u_);
+  Mat2 F0 = Mat2::Identity();
+  double J0 = 1;
+  if (setup_.fbar) {
+    F0 = kernels::deformation_gradient(U, dN0_[size_t(c)]);
+    J0 = F0.determinant();
+    if (!(J0 > 0)) throw InvertedElementError(c, -1, J0);
+  }
+  const bool loaded = setup_.body_force || !manufactured_force_.empty();
+  const auto X = cell_coords(m, c);
+  double psi = 0;
+  Response2 r;
+  for (int q = 0; q < nq_; ++q) {
+    const Grads& dN = dN_[size_t(c * nq_ + q)];
+    const double w = JxW_[size_t(c * nq_ + q)];
+    const Mat2 F = kernels::deformation_gradient(U, dN);
+    const double J = F.determinant();
+    if (!(J > 0)) throw InvertedElementError(c, q, J);
+    try {
+      if (setup_.fbar) {
+        double s = std::sqrt(J0 / J);
+        model_->evaluate(s * F, with_tangent, r);
+        kernels::fbar_internal_force(dN, dN0_[size_t(c)], F, F0, s, r, w, R, Kp);
+      } else {
+        model_->evaluate(F, with_tangent, r);
+        kernels::internal_force(dN, r, w, R, Kp);
+      }
+    } catch (const PlaneStressFailure& f) {
+      throw InvertedElementError(c, q, J * f.F33);
+    }
+    psi += r.psi * w;
+    if (loaded) kernels::volume_load(N_[size_t(q)], body_force_at(c, q, X * N_[size_t(q)], t), w, R);
+  }
+  return psi;
 }
 
 double SolidField::kinetic_energy() const {

@@ -133,6 +133,11 @@ class SolidField final : public NonlinearProblem {
   // g = internal - external force at the current u and time t, physical dofs.
   std::vector<double> net_force(double t) const;
   Vec2 body_force_at(int cell, int q, const Vec2& X, double t) const;
+  // Internal minus volume force of one cell at the current state (and its tangent); returns the
+  // cell's strain energy. Throws InvertedElementError naming the cell.
+  double cell_internal_force(int cell, double t, bool with_tangent,
+                             Eigen::Matrix<double, 8, 1>& R,
+                             Eigen::Matrix<double, 8, 8, Eigen::RowMajor>& K) const;
   void add_external_loads(double t, double weight, std::vector<double>& f) const;
   void precompute_geometry();
 
@@ -161,7 +166,6 @@ class SolidField final : public NonlinearProblem {
   double t_ = 0, t_new_ = 0, dt_ = 0;
   std::vector<double> u_, v_;                  // current state (the trial state during a step)
   std::vector<double> u_old_, v_old_, g_old_;  // accepted state at t_ (g = net force)
-  double strain_energy_trial_ = 0;
   StepTimings timings_;
 };
 

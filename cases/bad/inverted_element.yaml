@@ -1,5 +1,7 @@
-# Bad input: a load far beyond what the material can carry inverts elements during the solve;
-# the step cannot be completed even after halving it.
+# Bad input: a prescribed compression far beyond what one step can take inverts elements during
+# the solve; the step cannot be completed even after halving it twice.
+curves:
+  ramp: {expression: t}
 bodies:
   - name: plate
     type: solid
@@ -7,5 +9,5 @@ bodies:
     material: {E: 1.0, nu: 0.3}
     boundary_conditions:
       - {boundary: left, type: displacement, value: [0, 0]}
-      - {boundary: right, type: displacement, value: [-3, 0]}
+      - {boundary: right, type: displacement, value: [-3, 0], curve: ramp}
 time: {max_cutbacks: 2}

@@ -26,3 +26,5 @@ asperity_failure_test(solid_bad_boundary_name 2 "boundary_name.yaml:[0-9]+:[0-9]
   $<TARGET_FILE:solid_solver> ${bad}/boundary_name.yaml --out ${ASP_RUNS}/bad_boundary_name)
 asperity_failure_test(solid_bad_cli 2 "unknown option '--ot'. did you mean '--out'"
   $<TARGET_FILE:solid_solver> ${bad}/negative_E.yaml --ot x)
+asperity_failure_test(solid_bad_inverted_initial_state 1 "the initial state is inverted: element [0-9]+ is inverted.*ramp them in with a curve"
+  $<TARGET_FILE:solid_solver> ${bad}/inverted_initial_state.yaml --out ${ASP_RUNS}/bad_inverted_initial)
