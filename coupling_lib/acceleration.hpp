@@ -1,0 +1,93 @@
+#pragma once
+// Acceleration of the coupled fixed point x = H(x): given the input x_k of an iteration and the
+// output h_k = H(x_k), propose x_{k+1}. Vectors are the concatenated accelerated data sets,
+// already scaled by the caller's per-data-set weights.
+#include <Eigen/Dense>
+
+#include <deque>
+#include <memory>
+
+#include "coupling_lib/config.hpp"
+#include "coupling_lib/qr.hpp"
+
+namespace asperity::coupling {
+
+class Accelerator {
+ public:
+  virtual ~Accelerator() = default;
+  // Called before the first iteration of each window (after a converged window or a cut-back).
+  virtual void start_window(int window) = 0;
+  virtual Eigen::VectorXd next(const Eigen::VectorXd& x, const Eigen::VectorXd& h) = 0;
+  virtual void end_window() {}
+  // The operator changed under us (active set, topology): forget every secant it built.
+  virtual void forget_history() {}
+  // The caller's scaling changed by these per-entry factors: rescale what is stored.
+  virtual void rescale(const Eigen::VectorXd& factor) {}
+  // Columns currently used (IQN-ILS), for reports.
+  virtual int columns() const { return 0; }
+};
+
+class ConstantRelaxation final : public Accelerator {
+ public:
+  explicit ConstantRelaxation(double omega) : omega_(omega) {}
+  void start_window(int) override {}
+  Eigen::VectorXd next(const Eigen::VectorXd& x, const Eigen::VectorXd& h) override {
+    return x + omega_ * (h - x);
+  }
+
+ private:
+  double omega_;
+};
+
+// Aitken's dynamic relaxation: omega_k = -omega_{k-1} r_{k-1}.(r_k - r_{k-1}) / |r_k - r_{k-1}|^2,
+// restarting from the initial relaxation in every window.
+class Aitken final : public Accelerator {
+ public:
+  explicit Aitken(double omega0) : omega0_(omega0) {}
+  void start_window(int) override { have_prev_ = false; }
+  Eigen::VectorXd next(const Eigen::VectorXd& x, const Eigen::VectorXd& h) override;
+  void forget_history() override { have_prev_ = false; }
+  void rescale(const Eigen::VectorXd& f) override {
+    if (have_prev_) prev_r_ = prev_r_.cwiseProduct(f);
+  }
+
+ private:
+  double omega0_, omega_ = 0;
+  bool have_prev_ = false;
+  Eigen::VectorXd prev_r_;
+};
+
+// Interface quasi-Newton with an inverse Jacobian from a least-squares model (IQN-ILS, Degroote
+// et al. 2009): x_{k+1} = h_k + W a, a = argmin |V a + r_k|, with V the residual differences and
+// W the output differences, newest first, kept from the last `reuse` windows. Nearly dependent
+// columns are dropped by the QR2 filter (|R_jj| < filter |v_j|, oldest first).
+class IqnIls final : public Accelerator {
+ public:
+  IqnIls(double omega0, int reuse, double filter, int max_columns)
+      : omega0_(omega0), reuse_(reuse), filter_(filter), max_columns_(max_columns) {}
+  void start_window(int window) override;
+  Eigen::VectorXd next(const Eigen::VectorXd& x, const Eigen::VectorXd& h) override;
+  void forget_history() override;
+  void rescale(const Eigen::VectorXd& factor) override;
+  int columns() const override { return int(cols_.size()); }
+
+ private:
+  struct Column {
+    Eigen::VectorXd v, w;
+    int window;
+  };
+  void apply_filter();
+  double omega0_;
+  int reuse_;
+  double filter_;
+  int max_columns_;
+  int window_ = 0;
+  std::deque<Column> cols_;  // newest first, matching the QR's column order
+  QrFactorization qr_;
+  bool have_prev_ = false;
+  Eigen::VectorXd prev_r_, prev_h_;
+};
+
+std::unique_ptr<Accelerator> make_accelerator(const AccelerationConfig& c);
+
+}  // namespace asperity::coupling

@@ -1,0 +1,128 @@
+#include "coupling_lib/channel.hpp"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <thread>
+
+#include "coupling_lib/codec.hpp"
+#include "coupling_lib/errors.hpp"
+#include "fem/text.hpp"
+
+namespace asperity::coupling {
+
+using Clock = std::chrono::steady_clock;
+
+Channel::Channel(std::string self, ChannelOptions options, std::unique_ptr<Transport> transport,
+                 std::unique_ptr<Discovery> discovery)
+    : self_(std::move(self)),
+      options_(std::move(options)),
+      transport_(std::move(transport)),
+      discovery_(std::move(discovery)),
+      log_("coupling:" + self_) {}
+
+Channel::~Channel() {
+  if (!closed_) close(true, "participant '" + self_ + "' stopped without finalize()");
+}
+
+void Channel::announce() {
+  discovery_->announce({self_, transport_->endpoint(), this_host(), (long long)getpid()});
+}
+
+void Channel::connect(const std::vector<std::string>& peers) {
+  auto t0 = Clock::now();
+  peers_.insert(peers.begin(), peers.end());  // accept their messages from now on
+  for (const auto& p : peers) {
+    for (;;) {
+      if (auto info = discovery_->find(p)) {
+        transport_->connect(p, info->endpoint);
+        info_[p] = *info;
+        peers_.insert(p);
+        log_.debug("connected to " + p + " at " + info->endpoint);
+        break;
+      }
+      double waited = std::chrono::duration<double>(Clock::now() - t0).count();
+      if (waited > options_.discovery_timeout_s)
+        throw PeerLostError(p, "participant '" + p + "' did not appear within " +
+                                   std::to_string(int(options_.discovery_timeout_s)) +
+                                   " s (run '" + options_.run_id +
+                                   "'): is it running, with the same run id and DDS configuration?");
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+  }
+}
+
+void Channel::send(const std::string& peer, wire::Envelope& m) {
+  m.set_sender(self_);
+  m.set_run_id(options_.run_id);
+  std::string bytes = encode(m);
+  bytes_sent_ += bytes.size();
+  transport_->send(peer, bytes);
+}
+
+bool Channel::poll_once(int timeout_ms) {
+  std::string sender, bytes;
+  if (!transport_->receive(sender, bytes, timeout_ms)) return false;
+  if (!peers_.count(sender)) {
+    log_.warn("ignored a message from '" + sender + "', which is not a peer of this run");
+    return true;
+  }
+  queues_[sender].push_back(decode(bytes, sender, options_.run_id, options_.max_message_bytes));
+  return true;
+}
+
+wire::Envelope Channel::receive(const std::string& peer, const std::string& waiting_for) {
+  auto last_heard = Clock::now();
+  for (;;) {
+    auto& q = queues_[peer];
+    if (!q.empty()) {
+      wire::Envelope m = std::move(q.front());
+      q.pop_front();
+      if (m.has_goodbye())
+        throw PeerLostError(peer, m.goodbye().error()
+                                      ? "participant '" + peer + "' stopped with an error: " +
+                                            m.goodbye().reason()
+                                      : "participant '" + peer + "' finished while '" + self_ +
+                                            "' waited for " + waiting_for);
+      return m;
+    }
+    if (poll_once(100)) {
+      last_heard = Clock::now();
+      continue;
+    }
+    if (discovery_->state(peer) == PeerState::gone) {
+      // Let a goodbye that is already on its way arrive first.
+      while (poll_once(50)) {
+      }
+      if (!queues_[peer].empty()) continue;
+      const PeerInfo& i = info_[peer];
+      throw PeerLostError(peer, "lost participant '" + peer + "' (pid " + std::to_string(i.pid) +
+                                    " on " + i.host + "): its process exited or crashed while '" +
+                                    self_ + "' waited for " + waiting_for);
+    }
+    double silent = std::chrono::duration<double>(Clock::now() - last_heard).count();
+    if (silent > options_.peer_timeout_s)
+      throw PeerLostError(peer, "participant '" + peer + "' stopped answering: nothing for " +
+                                    std::to_string(int(silent)) + " s while '" + self_ +
+                                    "' waited for " + waiting_for +
+                                    " (coupling.peer_timeout)");
+  }
+}
+
+void Channel::close(bool error, const std::string& reason) {
+  if (closed_) return;
+  closed_ = true;
+  for (const auto& p : peers_) {
+    wire::Envelope m;
+    m.mutable_goodbye()->set_error(error);
+    m.mutable_goodbye()->set_reason(reason);
+    try {
+      send(p, m);
+    } catch (const std::exception&) {
+      // The peer may be gone already; nothing else to tell it.
+    }
+  }
+  discovery_->withdraw();
+}
+
+}  // namespace asperity::coupling

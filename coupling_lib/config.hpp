@@ -1,0 +1,82 @@
+#pragma once
+// The coupling configuration every participant of a run shares (from the case's `coupling:`
+// section, or built in code). A digest of it is compared at the handshake.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace asperity::coupling {
+
+enum class SchemeKind { serial_explicit, parallel_explicit, serial_implicit, parallel_implicit };
+
+struct MeshConfig {
+  std::string name;
+  std::string owner;  // the participant that defines its nodes
+  int dim = 2;
+};
+
+struct DataConfig {
+  std::string name;
+  std::string mesh;
+  int components = 1;  // 1 = scalar, dim = vector per node
+  std::string writer;
+  std::vector<std::string> readers;
+};
+
+struct MeasureConfig {
+  std::string data;
+  std::optional<double> relative;  // ||x_out - x_in|| <= relative * ||x_out||
+  std::optional<double> absolute;  // ||x_out - x_in|| <= absolute
+};
+
+struct AccelerationConfig {
+  enum class Kind { none, constant, aitken, iqn_ils } kind = Kind::iqn_ils;
+  double initial_relaxation = 0.1;  // constant omega, Aitken's first omega, IQN's first step
+  int reuse = 8;                    // IQN-ILS: past windows whose columns are kept
+  double filter = 1e-4;             // IQN-ILS QR2 filter: drop columns with |R_jj| < eps ||v_j||
+  int max_columns = 100;
+  // Accelerated data; empty = serial: the data the first participant reads; parallel: all.
+  std::vector<std::string> data;
+  enum class Scaling { none, value } scaling = Scaling::value;  // per-data-set preconditioning
+};
+
+struct CouplingConfig {
+  std::vector<std::string> participants;
+  SchemeKind scheme = SchemeKind::serial_implicit;
+  std::string first;       // serial schemes: who solves first (the other one is the controller)
+  std::string controller;  // parallel schemes: who accelerates (default: the last participant)
+  double window_size = 0.1;
+  double end_time = 1.0;
+  int min_iterations = 1;
+  int max_iterations = 50;
+  bool allow_unconverged = false;  // reaching max_iterations otherwise stops the run
+  // A window whose residual grows by this factor over its first iteration diverged.
+  double divergence_factor = 1e8;
+  bool cutback_on_divergence = false;  // ... then restart it at half size instead of stopping
+  int max_cutbacks = 4;
+  double peer_timeout_s = 600;  // a peer silent this long while awaited has stopped answering
+  std::vector<MeshConfig> meshes;
+  std::vector<DataConfig> data;
+  std::vector<MeasureConfig> convergence;
+  AccelerationConfig acceleration;
+
+  bool implicit() const {
+    return scheme == SchemeKind::serial_implicit || scheme == SchemeKind::parallel_implicit;
+  }
+  bool serial() const {
+    return scheme == SchemeKind::serial_explicit || scheme == SchemeKind::serial_implicit;
+  }
+  // The participant that collects all data, decides and accelerates.
+  const std::string& controller_name() const;
+  const DataConfig& data_config(const std::string& name) const;
+  const MeshConfig& mesh_config(const std::string& name) const;
+  // Checks names and roles; throws CouplingError saying what to fix.
+  void validate() const;
+  std::uint64_t digest() const;
+};
+
+const char* to_string(SchemeKind k);
+SchemeKind scheme_from_string(const std::string& s);
+
+}  // namespace asperity::coupling

@@ -1,0 +1,207 @@
+#include "coupling_lib/controller.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "coupling_lib/errors.hpp"
+
+namespace asperity::coupling {
+
+Controller::Controller(const CouplingConfig& c, const std::map<std::string, int>& sizes,
+                       const std::map<std::string, Eigen::VectorXd>& initial)
+    : c_(c), sizes_(sizes) {
+  for (const auto& d : c_.data) {
+    auto it = initial.find(d.name);
+    inputs_[d.name] = it != initial.end() ? it->second : Eigen::VectorXd::Zero(sizes_.at(d.name));
+  }
+  if (c_.implicit() && c_.acceleration.kind != AccelerationConfig::Kind::none) {
+    accelerated_ = c_.acceleration.data;
+    if (accelerated_.empty())
+      for (const auto& d : c_.data)
+        if (!c_.serial() || d.writer != c_.first) accelerated_.push_back(d.name);
+    accel_ = make_accelerator(c_.acceleration);
+  }
+  size_ = std::min(c_.window_size, c_.end_time);
+  begin_window();
+}
+
+void Controller::begin_window() {
+  iteration_ = 0;
+  window_start_inputs_ = inputs_;
+  if (accel_) accel_->start_window(window_);
+  WindowRecord r;
+  r.window = window_;
+  r.t_start = t_;
+  r.size = size_;
+  r.cutbacks = cutbacks_in_window_;
+  records_.push_back(r);
+}
+
+Eigen::VectorXd Controller::gather(const std::map<std::string, Eigen::VectorXd>& v) const {
+  int n = 0;
+  for (const auto& d : accelerated_) n += sizes_.at(d);
+  Eigen::VectorXd x(n);
+  int k = 0;
+  for (const auto& d : accelerated_) {
+    x.segment(k, sizes_.at(d)) = v.at(d);
+    k += sizes_.at(d);
+  }
+  return x;
+}
+
+void Controller::scatter(const Eigen::VectorXd& x) {
+  int k = 0;
+  for (const auto& d : accelerated_) {
+    inputs_[d] = x.segment(k, sizes_.at(d));
+    k += sizes_.at(d);
+  }
+}
+
+void Controller::update_weights(const std::map<std::string, Eigen::VectorXd>& outputs) {
+  // Value scaling: each accelerated data set divided by its RMS, so that data of very different
+  // magnitude (forces, displacements) weigh alike. Updated when a set's magnitude changed by more
+  // than a factor 2 (rebuilding the stored secant columns costs O(n m^2)).
+  int n = 0;
+  for (const auto& d : accelerated_) n += sizes_.at(d);
+  Eigen::VectorXd w = Eigen::VectorXd::Ones(n);
+  if (c_.acceleration.scaling == AccelerationConfig::Scaling::value) {
+    int k = 0;
+    for (const auto& d : accelerated_) {
+      const Eigen::VectorXd& h = outputs.at(d);
+      double rms = h.size() ? h.norm() / std::sqrt(double(h.size())) : 0;
+      double old = weights_set_ ? weights_[k] : 0;
+      double wd = rms > 0 ? 1.0 / rms : (old > 0 ? old : 1.0);
+      w.segment(k, sizes_.at(d)).setConstant(wd);
+      k += sizes_.at(d);
+    }
+  }
+  if (!weights_set_) {
+    weights_ = w;
+    weights_set_ = true;
+    return;
+  }
+  Eigen::VectorXd ratio = w.cwiseQuotient(weights_);
+  if (ratio.maxCoeff() > 2 || ratio.minCoeff() < 0.5) {
+    accel_->rescale(ratio);
+    weights_ = w;
+  }
+}
+
+std::string Controller::residual_text(const std::vector<MeasureResult>& m) const {
+  std::string s;
+  for (const auto& r : m) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "%s%s: |change| = %.3e, |value| = %.3e", s.empty() ? "" : "; ",
+                  r.data.c_str(), r.change, r.norm);
+    s += buf;
+  }
+  return s;
+}
+
+Controller::Decision Controller::iterate(const std::map<std::string, Eigen::VectorXd>& outputs,
+                                         bool topology_changed, double cutback_factor,
+                                         const std::string& cutback_reason) {
+  using A = wire::Status;
+  const int it = iteration_;
+  WindowRecord& rec = records_.back();
+  rec.iterations = it + 1;
+  char where[96];
+  std::snprintf(where, sizeof where, "window %d (t = %.6g), iteration %d", window_ + 1, t_, it + 1);
+
+  auto cut_back = [&](const std::string& why) -> Decision {
+    if (cutbacks_in_window_ >= c_.max_cutbacks)
+      return {A::ABORT, why + "; no cut-back left (max_cutbacks = " + std::to_string(c_.max_cutbacks) + ")"};
+    ++cutbacks_in_window_;
+    double factor = cutback_factor > 0 ? cutback_factor : 0.5;
+    size_ *= factor;
+    inputs_ = window_start_inputs_;
+    if (accel_) accel_->forget_history();
+    records_.pop_back();
+    begin_window();
+    return {A::CUTBACK, why};
+  };
+
+  for (const auto& d : c_.data) {
+    auto o = outputs.find(d.name);
+    if (o == outputs.end()) throw CouplingError("no output of data '" + d.name + "' in " + where);
+    if (!o->second.allFinite())
+      return c_.cutback_on_divergence
+                 ? cut_back("data '" + d.name + "' written by '" + d.writer + "' is not finite in " + where)
+                 : Decision{A::ABORT, "data '" + d.name + "' written by '" + d.writer +
+                                          "' contains NaN or Inf in " + where};
+  }
+  if (cutback_factor > 0) return cut_back("cut-back requested: " + cutback_reason);
+
+  auto finish_window = [&](bool converged) {
+    rec.converged = converged;
+    rec.columns = acceleration_columns();
+    for (const auto& d : c_.data) inputs_[d.name] = outputs.at(d.name);
+    if (accel_) accel_->end_window();
+    t_ += size_;
+    ++window_;
+    cutbacks_in_window_ = 0;
+    const double remaining = c_.end_time - t_;
+    if (remaining <= 1e-9 * c_.end_time) {
+      done_ = true;
+      return;
+    }
+    size_ = std::min(c_.window_size, remaining);
+    begin_window();
+  };
+
+  if (!c_.implicit()) {
+    finish_window(true);
+    return {A::WINDOW_DONE, ""};
+  }
+
+  // Convergence: the change between the value readers used and the new value of every measured
+  // data set (for data that is not accelerated, that is the previous iterate).
+  std::vector<MeasureResult> measures;
+  bool all = true;
+  for (const auto& m : c_.convergence) {
+    const Eigen::VectorXd& h = outputs.at(m.data);
+    MeasureResult r{m.data, (h - inputs_.at(m.data)).norm(), h.norm(), true};
+    if (m.relative && !(r.change <= *m.relative * r.norm)) r.satisfied = false;
+    if (m.absolute && !(r.change <= *m.absolute)) r.satisfied = false;
+    all = all && r.satisfied;
+    measures.push_back(r);
+  }
+  rec.measures = measures;
+  if (all && it + 1 >= c_.min_iterations) {
+    finish_window(true);
+    return {A::WINDOW_DONE, ""};
+  }
+  if (it + 1 >= c_.max_iterations) {
+    std::string why = std::string(where) + ": not converged after max_iterations = " +
+                      std::to_string(c_.max_iterations) + " (" + residual_text(measures) + ")";
+    if (!c_.allow_unconverged) return {A::ABORT, why};
+    finish_window(false);
+    return {A::WINDOW_DONE, why};
+  }
+
+  // Iterate: accelerate the accelerated data, pass the others on as they are.
+  auto t0 = std::chrono::steady_clock::now();
+  const std::map<std::string, Eigen::VectorXd> used = inputs_;  // x_k: what readers used
+  for (const auto& d : c_.data) inputs_[d.name] = outputs.at(d.name);
+  if (accel_) {
+    if (topology_changed) accel_->forget_history();
+    if (it == 0) update_weights(outputs);
+    const Eigen::VectorXd xs = gather(used).cwiseProduct(weights_);
+    const Eigen::VectorXd hs = gather(outputs).cwiseProduct(weights_);
+    const double res = (hs - xs).norm();
+    if (it == 0) first_residual_ = res;
+    if (it > 1 && res > c_.divergence_factor * first_residual_) {
+      std::string why = std::string(where) + ": the coupling residual grew from " +
+                        std::to_string(first_residual_) + " to " + std::to_string(res) +
+                        " (scaled; " + residual_text(measures) + ")";
+      return c_.cutback_on_divergence ? cut_back(why) : Decision{A::ABORT, why};
+    }
+    scatter(accel_->next(xs, hs).cwiseQuotient(weights_));
+  }
+  rec.acceleration_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  ++iteration_;
+  return {A::ITERATE, ""};
+}
+
+}  // namespace asperity::coupling

@@ -1,0 +1,82 @@
+#pragma once
+// The coupling decisions, free of any transport: given every data set's output of an iteration,
+// measure convergence, detect divergence, accelerate, and say what happens next. The controller
+// participant owns one; unit tests drive it directly.
+#include <Eigen/Dense>
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "coupling.pb.h"
+#include "coupling_lib/acceleration.hpp"
+#include "coupling_lib/config.hpp"
+
+namespace asperity::coupling {
+
+struct MeasureResult {
+  std::string data;
+  double change = 0, norm = 0;  // ||h - x|| and ||h||
+  bool satisfied = false;
+};
+
+struct WindowRecord {
+  int window = 0;
+  double t_start = 0, size = 0;
+  int iterations = 0;
+  bool converged = false;
+  int cutbacks = 0;
+  int columns = 0;  // IQN-ILS columns at the end of the window
+  std::vector<MeasureResult> measures;  // of the last iteration
+  double acceleration_s = 0;
+};
+
+class Controller {
+ public:
+  using Action = wire::Status::Action;
+  struct Decision {
+    Action action;
+    std::string reason;
+  };
+
+  // `sizes`: number of values of every data set; `initial`: their values before the first
+  // window (missing = zero).
+  Controller(const CouplingConfig& c, const std::map<std::string, int>& sizes,
+             const std::map<std::string, Eigen::VectorXd>& initial);
+
+  // One iteration: `outputs` holds every data set as written in this iteration.
+  Decision iterate(const std::map<std::string, Eigen::VectorXd>& outputs, bool topology_changed,
+                   double cutback_factor, const std::string& cutback_reason);
+
+  // The value readers use next (after iterate: for the next iteration or window).
+  const Eigen::VectorXd& input(const std::string& data) const { return inputs_.at(data); }
+  int window() const { return window_; }
+  int iteration() const { return iteration_; }
+  double window_start() const { return t_; }
+  double window_size() const { return size_; }
+  bool done() const { return done_; }
+  const std::vector<WindowRecord>& records() const { return records_; }
+  int acceleration_columns() const { return accel_ ? accel_->columns() : 0; }
+
+ private:
+  void begin_window();
+  Eigen::VectorXd gather(const std::map<std::string, Eigen::VectorXd>& v) const;
+  void scatter(const Eigen::VectorXd& x);
+  void update_weights(const std::map<std::string, Eigen::VectorXd>& outputs);
+  std::string residual_text(const std::vector<MeasureResult>& m) const;
+
+  CouplingConfig c_;
+  std::map<std::string, int> sizes_;
+  std::vector<std::string> accelerated_;
+  std::map<std::string, Eigen::VectorXd> inputs_, window_start_inputs_;
+  std::unique_ptr<Accelerator> accel_;
+  Eigen::VectorXd weights_;  // per entry of the accelerated vector
+  bool weights_set_ = false;
+  int window_ = 0, iteration_ = 0, cutbacks_in_window_ = 0;
+  double t_ = 0, size_ = 0, first_residual_ = 0;
+  bool done_ = false;
+  std::vector<WindowRecord> records_;
+};
+
+}  // namespace asperity::coupling

@@ -1,0 +1,457 @@
+#include "coupling_lib/participant.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+
+#include "coupling_lib/codec.hpp"
+#include "coupling_lib/errors.hpp"
+#include "fem/text.hpp"
+
+namespace asperity::coupling {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double now_s() { return std::chrono::duration<double>(Clock::now().time_since_epoch()).count(); }
+
+void to_wire(const std::string& name, const MeshView& m, wire::Mesh& w) {
+  w.set_name(name);
+  w.set_dim(unsigned(m.dim));
+  for (double x : m.coords) w.add_coords(x);
+  for (const auto& s : m.segments) w.add_segments(unsigned(s[0])), w.add_segments(unsigned(s[1]));
+}
+MeshView from_wire(const wire::Mesh& w) {
+  MeshView m;
+  m.dim = int(w.dim());
+  m.coords.assign(w.coords().begin(), w.coords().end());
+  for (int i = 0; i + 1 < w.segments_size(); i += 2)
+    m.segments.push_back({int(w.segments(i)), int(w.segments(i + 1))});
+  return m;
+}
+void add_field(google::protobuf::RepeatedPtrField<wire::DataField>* fields, const std::string& name,
+               const Eigen::VectorXd& v) {
+  wire::DataField* f = fields->Add();
+  f->set_name(name);
+  f->mutable_values()->Add(v.data(), v.data() + v.size());
+}
+Eigen::VectorXd values_of(const wire::DataField& f) {
+  return Eigen::Map<const Eigen::VectorXd>(f.values().data(), f.values_size());
+}
+}  // namespace
+
+std::string run_id_from_environment() {
+  const char* id = std::getenv("ASPERITY_RUN_ID");
+  if (!id || !*id)
+    throw CouplingError("no run id: set ASPERITY_RUN_ID to the same value for every participant "
+                        "of a run (the orchestrator does this)");
+  return id;
+}
+
+Participant::Participant(std::string name, CouplingConfig config, ParticipantOptions options)
+    : name_(std::move(name)),
+      config_(std::move(config)),
+      options_(std::move(options)),
+      log_("coupling:" + name_) {
+  config_.validate();
+  if (std::find(config_.participants.begin(), config_.participants.end(), name_) ==
+      config_.participants.end())
+    throw CouplingError("'" + name_ + "' is not a participant of this coupling" +
+                        did_you_mean(name_, config_.participants) +
+                        " (participants: " + join(config_.participants) + ")");
+  if (options_.run_id.empty()) options_.run_id = run_id_from_environment();
+}
+
+Participant::~Participant() {
+  if (channel_ && !finalized_)
+    channel_->close(true, "participant '" + name_ + "' stopped before finalize() (it failed)");
+}
+
+void Participant::set_mesh(const std::string& mesh, std::span<const double> coords,
+                           std::span<const std::array<int, 2>> segments) {
+  const MeshConfig& mc = config_.mesh_config(mesh);
+  if (mc.owner != name_)
+    throw CouplingError("mesh '" + mesh + "' is owned by '" + mc.owner + "'; '" + name_ +
+                        "' receives it at initialize() and cannot define it");
+  if (initialized_) throw CouplingError("set_mesh('" + mesh + "') after initialize()");
+  if (coords.size() % size_t(mc.dim) != 0)
+    throw CouplingError("mesh '" + mesh + "': " + std::to_string(coords.size()) +
+                        " coordinates are not a multiple of its dimension " + std::to_string(mc.dim));
+  MeshView m;
+  m.dim = mc.dim;
+  m.coords.assign(coords.begin(), coords.end());
+  for (const auto& s : segments) {
+    for (int k : s)
+      if (k < 0 || k >= m.n_nodes())
+        throw CouplingError("mesh '" + mesh + "': segment refers to node " + std::to_string(k) +
+                            " of " + std::to_string(m.n_nodes()));
+    m.segments.push_back(s);
+  }
+  meshes_[mesh] = std::move(m);
+}
+
+const MeshView& Participant::mesh(const std::string& name) const {
+  auto it = meshes_.find(name);
+  if (it == meshes_.end())
+    throw CouplingError("mesh '" + name + "' is not known to '" + name_ +
+                        "' (meshes arrive at initialize())");
+  return it->second;
+}
+
+std::vector<std::string> Participant::peers() const {
+  if (!is_controller()) return {config_.controller_name()};
+  std::vector<std::string> out;
+  for (const auto& p : config_.participants)
+    if (p != name_) out.push_back(p);
+  return out;
+}
+
+const DataConfig& Participant::checked_data(const std::string& mesh, const std::string& data) const {
+  const DataConfig& d = config_.data_config(data);
+  if (d.mesh != mesh)
+    throw CouplingError("data '" + data + "' lives on mesh '" + d.mesh + "', not on '" + mesh + "'");
+  return d;
+}
+
+void Participant::write_data(const std::string& mesh, const std::string& data,
+                             std::span<const double> values) {
+  const DataConfig& d = checked_data(mesh, data);
+  if (d.writer != name_)
+    throw CouplingError("'" + name_ + "' cannot write data '" + data + "': its writer is '" + d.writer + "'");
+  auto m = meshes_.find(mesh);
+  if (m == meshes_.end())
+    throw CouplingError("write_data('" + data + "') before mesh '" + mesh +
+                        "' is known (initial data only on meshes this participant owns)");
+  const size_t n = size_t(m->second.n_nodes()) * size_t(d.components);
+  if (values.size() != n)
+    throw CouplingError("write_data('" + data + "'): " + std::to_string(values.size()) +
+                        " values given, mesh '" + mesh + "' needs " + std::to_string(n) + " (" +
+                        std::to_string(m->second.n_nodes()) + " nodes x " +
+                        std::to_string(d.components) + ")");
+  written_[data] = Eigen::Map<const Eigen::VectorXd>(values.data(), Eigen::Index(n));
+}
+
+void Participant::read_data(const std::string& mesh, const std::string& data,
+                            std::span<double> values) const {
+  const DataConfig& d = checked_data(mesh, data);
+  if (std::find(d.readers.begin(), d.readers.end(), name_) == d.readers.end())
+    throw CouplingError("'" + name_ + "' does not read data '" + data + "' (readers: " + join(d.readers) + ")");
+  auto it = read_.find(data);
+  if (it == read_.end()) throw CouplingError("read_data('" + data + "') before initialize()");
+  if (values.size() != size_t(it->second.size()))
+    throw CouplingError("read_data('" + data + "'): buffer of " + std::to_string(values.size()) +
+                        " values, the data has " + std::to_string(it->second.size()));
+  std::copy(it->second.data(), it->second.data() + it->second.size(), values.begin());
+}
+
+double Participant::max_time_step_size() const { return window_start_ + window_size_ - t_; }
+
+void Participant::request_window_cutback(double factor, const std::string& reason) {
+  if (!(factor > 0 && factor < 1)) throw CouplingError("cut-back factor must be in (0, 1)");
+  cutback_factor_ = cutback_factor_ > 0 ? std::min(cutback_factor_, factor) : factor;
+  cutback_reason_ = name_ + ": " + reason;
+}
+
+void Participant::initialize() {
+  if (initialized_) throw CouplingError("initialize() called twice");
+  for (const auto& m : config_.meshes)
+    if (m.owner == name_ && !meshes_.count(m.name))
+      throw CouplingError("'" + name_ + "' owns mesh '" + m.name + "': call set_mesh() before initialize()");
+  ChannelOptions co;
+  co.run_id = options_.run_id;
+  co.peer_timeout_s = config_.peer_timeout_s;
+  co.discovery_timeout_s = options_.discovery_timeout_s;
+  auto transport = options_.in_process ? make_inproc_transport(name_, options_.run_id)
+                                       : make_zmq_transport(name_, options_.host);
+  auto discovery = options_.in_process ? make_inproc_discovery(options_.run_id)
+                                       : make_dds_discovery(options_.run_id);
+  channel_ = std::make_unique<Channel>(name_, co, std::move(transport), std::move(discovery));
+  try {
+    channel_->announce();
+    channel_->connect(peers());
+    window_size_ = std::min(config_.window_size, config_.end_time);
+    if (is_controller()) controller_initialize();
+    else member_initialize();
+  } catch (const CouplingError& e) {
+    channel_->close(true, name_ + ": " + e.what());
+    finalized_ = true;
+    throw;
+  }
+  write_checkpoint_ = config_.implicit();
+  initialized_ = true;
+  last_advance_end_ = now_s();
+  log_.debug("initialized (run " + options_.run_id + ")");
+}
+
+void Participant::member_initialize() {
+  wire::Envelope hello;
+  wire::Hello* h = hello.mutable_hello();
+  h->set_pid(getpid());
+  h->set_host(this_host());
+  h->set_config_digest(config_.digest());
+  for (const auto& [name, m] : meshes_) to_wire(name, m, *h->add_meshes());
+  for (const auto& [name, v] : written_) add_field(h->mutable_initial_data(), name, v);
+  const std::string& c = config_.controller_name();
+  channel_->send(c, hello);
+  wire::Envelope w = channel_->receive(c, "the welcome (meshes and initial data)");
+  if (!w.has_welcome()) throw ProtocolError("expected a welcome from '" + c + "'");
+  for (const auto& m : w.welcome().meshes())
+    if (!meshes_.count(m.name())) meshes_[m.name()] = from_wire(m);
+  for (const auto& f : w.welcome().read_data()) read_[f.name()] = values_of(f);
+}
+
+void Participant::controller_initialize() {
+  std::map<std::string, Eigen::VectorXd> initial = written_;
+  for (const auto& p : peers()) {
+    wire::Envelope m = channel_->receive(p, "its hello");
+    if (!m.has_hello()) throw ProtocolError("expected a hello from '" + p + "'");
+    if (m.hello().config_digest() != config_.digest())
+      throw CouplingError("participant '" + p + "' uses a different coupling configuration than '" +
+                          name_ + "': give every participant the same coupling section");
+    for (const auto& mesh : m.hello().meshes()) {
+      if (config_.mesh_config(mesh.name()).owner != p)
+        throw ProtocolError("'" + p + "' sent mesh '" + mesh.name() + "', which it does not own");
+      meshes_[mesh.name()] = from_wire(mesh);
+    }
+    for (const auto& f : m.hello().initial_data()) {
+      if (config_.data_config(f.name()).writer != p)
+        throw ProtocolError("'" + p + "' sent initial data '" + f.name() + "', which it does not write");
+      initial[f.name()] = values_of(f);
+    }
+  }
+  std::map<std::string, int> sizes;
+  for (const auto& d : config_.data) {
+    auto m = meshes_.find(d.mesh);
+    if (m == meshes_.end()) throw CouplingError("mesh '" + d.mesh + "' was not defined by its owner");
+    sizes[d.name] = m->second.n_nodes() * d.components;
+    auto i = initial.find(d.name);
+    if (i != initial.end() && i->second.size() != sizes[d.name])
+      throw ProtocolError("initial data '" + d.name + "' has " + std::to_string(i->second.size()) +
+                          " values, expected " + std::to_string(sizes[d.name]));
+  }
+  controller_ = std::make_unique<Controller>(config_, sizes, initial);
+  for (const auto& p : peers()) {
+    wire::Envelope w;
+    for (const auto& [name, m] : meshes_) to_wire(name, m, *w.mutable_welcome()->add_meshes());
+    for (const auto& d : config_.data)
+      if (std::count(d.readers.begin(), d.readers.end(), p))
+        add_field(w.mutable_welcome()->mutable_read_data(), d.name, controller_->input(d.name));
+    channel_->send(p, w);
+  }
+  for (const auto& d : config_.data)
+    if (std::count(d.readers.begin(), d.readers.end(), name_)) read_[d.name] = controller_->input(d.name);
+  if (config_.serial()) receive_first_data();
+}
+
+wire::DataExchange Participant::my_exchange() {
+  wire::DataExchange ex;
+  ex.set_window(uint64_t(window_));
+  ex.set_iteration(uint32_t(iteration_));
+  for (const auto& d : config_.data) {
+    if (d.writer != name_) continue;
+    auto it = written_.find(d.name);
+    if (it == written_.end())
+      throw CouplingError("'" + name_ + "' did not write data '" + d.name + "' before advance()");
+    add_field(ex.mutable_fields(), d.name, it->second);
+  }
+  ex.set_topology_changed(topology_changed_);
+  ex.set_cutback_factor(cutback_factor_);
+  ex.set_cutback_reason(cutback_reason_);
+  return ex;
+}
+
+void Participant::receive_first_data() {
+  const std::string& f = config_.first;
+  char what[96];
+  std::snprintf(what, sizeof what, "its data of window %d, iteration %d", window_ + 1, iteration_ + 1);
+  wire::Envelope m = channel_->receive(f, what);
+  if (!m.has_data()) throw ProtocolError("expected data from '" + f + "'");
+  const wire::DataExchange& ex = m.data();
+  if (int(ex.window()) != window_ || int(ex.iteration()) != iteration_)
+    throw ProtocolError("'" + f + "' sent data of window " + std::to_string(ex.window() + 1) +
+                        " iteration " + std::to_string(ex.iteration() + 1) + ", expected window " +
+                        std::to_string(window_ + 1) + " iteration " + std::to_string(iteration_ + 1));
+  member_outputs_.clear();
+  for (const auto& fld : ex.fields()) {
+    const DataConfig& d = config_.data_config(fld.name());
+    if (d.writer != f) throw ProtocolError("'" + f + "' sent data '" + fld.name() + "' it does not write");
+    check_field_size(fld, size_t(controller_->input(fld.name()).size()), f);
+    member_outputs_[fld.name()] = values_of(fld);
+    if (std::count(d.readers.begin(), d.readers.end(), name_)) read_[fld.name()] = member_outputs_[fld.name()];
+  }
+  topology_changed_ = topology_changed_ || ex.topology_changed();
+  if (ex.cutback_factor() > 0) cutback_factor_ = ex.cutback_factor(), cutback_reason_ = ex.cutback_reason();
+}
+
+void Participant::advance(double dt) {
+  if (!initialized_) throw CouplingError("advance() before initialize()");
+  if (!ongoing_) throw CouplingError("advance() after the coupling ended");
+  if (!(dt > 0)) throw CouplingError("advance(dt): dt must be positive, got " + std::to_string(dt));
+  const double remaining = max_time_step_size();
+  if (dt > remaining * (1 + 1e-10) + 1e-14)
+    throw CouplingError("advance(" + std::to_string(dt) + ") steps past the end of the time window (" +
+                        std::to_string(remaining) + " left): use max_time_step_size()");
+  const double t0 = now_s();
+  report_.solver_s += t0 - last_advance_end_;
+  t_ += dt;
+  read_checkpoint_ = false;
+  write_checkpoint_ = false;
+  if (window_start_ + window_size_ - t_ > 1e-10 * window_size_) {
+    window_complete_ = false;  // a step inside the window: nothing to exchange yet
+    last_advance_end_ = now_s();
+    return;
+  }
+  t_ = window_start_ + window_size_;
+  window_complete_ = true;
+  try {
+    if (is_controller()) complete_window_controller();
+    else complete_window_member();
+  } catch (const CouplingError& e) {
+    channel_->close(true, name_ + ": " + e.what());
+    finalized_ = true;
+    ongoing_ = false;
+    throw;
+  }
+  last_advance_end_ = now_s();
+  report_.coupling_s += last_advance_end_ - t0;
+  report_.bytes_sent = channel_->bytes_sent();
+}
+
+void Participant::complete_window_member() {
+  wire::Envelope m;
+  *m.mutable_data() = my_exchange();
+  const std::string& c = config_.controller_name();
+  channel_->send(c, m);
+  char what[96];
+  std::snprintf(what, sizeof what, "the status of window %d, iteration %d", window_ + 1, iteration_ + 1);
+  wire::Envelope s = channel_->receive(c, what);
+  if (!s.has_status()) throw ProtocolError("expected a status from '" + c + "'");
+  for (const auto& f : s.status().fields()) {
+    const DataConfig& d = config_.data_config(f.name());
+    if (!std::count(d.readers.begin(), d.readers.end(), name_))
+      throw ProtocolError("'" + c + "' sent data '" + f.name() + "', which '" + name_ + "' does not read");
+    check_field_size(f, size_t(read_[f.name()].size()), c);
+    read_[f.name()] = values_of(f);
+  }
+  apply(s.status());
+}
+
+void Participant::complete_window_controller() {
+  std::map<std::string, Eigen::VectorXd> outputs;
+  for (const auto& d : config_.data)
+    if (d.writer == name_) {
+      auto it = written_.find(d.name);
+      if (it == written_.end())
+        throw CouplingError("'" + name_ + "' did not write data '" + d.name + "' before advance()");
+      outputs[d.name] = it->second;
+    }
+  bool topology = topology_changed_;
+  double cutback = cutback_factor_;
+  std::string cutback_reason = cutback_reason_;
+  if (config_.serial()) {
+    for (const auto& [k, v] : member_outputs_) outputs[k] = v;
+  } else {
+    for (const auto& p : peers()) {
+      char what[96];
+      std::snprintf(what, sizeof what, "its data of window %d, iteration %d", window_ + 1, iteration_ + 1);
+      wire::Envelope m = channel_->receive(p, what);
+      if (!m.has_data()) throw ProtocolError("expected data from '" + p + "'");
+      const wire::DataExchange& ex = m.data();
+      if (int(ex.window()) != window_ || int(ex.iteration()) != iteration_)
+        throw ProtocolError("'" + p + "' is at window " + std::to_string(ex.window() + 1) + " iteration " +
+                            std::to_string(ex.iteration() + 1) + ", the controller at window " +
+                            std::to_string(window_ + 1) + " iteration " + std::to_string(iteration_ + 1));
+      for (const auto& f : ex.fields()) {
+        if (config_.data_config(f.name()).writer != p)
+          throw ProtocolError("'" + p + "' sent data '" + f.name() + "' it does not write");
+        check_field_size(f, size_t(controller_->input(f.name()).size()), p);
+        outputs[f.name()] = values_of(f);
+      }
+      topology = topology || ex.topology_changed();
+      if (ex.cutback_factor() > 0 && (cutback == 0 || ex.cutback_factor() < cutback))
+        cutback = ex.cutback_factor(), cutback_reason = ex.cutback_reason();
+    }
+  }
+  Controller::Decision dec = controller_->iterate(outputs, topology, cutback, cutback_reason);
+  wire::Status s;
+  s.set_window(uint64_t(window_));
+  s.set_iteration(uint32_t(iteration_));
+  s.set_action(dec.action);
+  s.set_reason(dec.reason);
+  s.set_coupling_done(controller_->done());
+  s.set_next_window_size(controller_->window_size());
+  for (const auto& p : peers()) {
+    wire::Envelope m;
+    *m.mutable_status() = s;
+    for (const auto& d : config_.data)
+      if (std::count(d.readers.begin(), d.readers.end(), p))
+        add_field(m.mutable_status()->mutable_fields(), d.name, controller_->input(d.name));
+    channel_->send(p, m);
+  }
+  if (!config_.serial())
+    for (const auto& d : config_.data)
+      if (std::count(d.readers.begin(), d.readers.end(), name_)) read_[d.name] = controller_->input(d.name);
+  report_.records = controller_->records();
+  apply(s);
+  if (config_.serial() && ongoing_) receive_first_data();
+}
+
+void Participant::apply(const wire::Status& s) {
+  topology_changed_ = false;
+  cutback_factor_ = 0;
+  cutback_reason_.clear();
+  switch (s.action()) {
+    case wire::Status::ITERATE:
+      read_checkpoint_ = true;
+      t_ = window_start_;
+      ++iteration_;
+      break;
+    case wire::Status::CUTBACK:
+      log_.warn("window " + std::to_string(window_ + 1) + " restarts with size " +
+                std::to_string(s.next_window_size()) + ": " + s.reason());
+      read_checkpoint_ = true;
+      t_ = window_start_;
+      window_size_ = s.next_window_size();
+      iteration_ = 0;
+      break;
+    case wire::Status::WINDOW_DONE: {
+      if (!s.reason().empty()) log_.warn(s.reason() + " (continuing: allow_unconverged)");
+      int its = int(s.iteration()) + 1;
+      report_.iterations.push_back(its);
+      report_.windows += 1;
+      report_.iterations_total += its;
+      report_.iterations_max = std::max(report_.iterations_max, its);
+      window_start_ = t_;
+      ++window_;
+      iteration_ = 0;
+      if (s.coupling_done()) {
+        ongoing_ = false;
+      } else {
+        window_size_ = s.next_window_size();
+        write_checkpoint_ = config_.implicit();
+      }
+      break;
+    }
+    case wire::Status::ABORT:
+      ongoing_ = false;
+      throw ConvergenceError("coupling stopped: " + s.reason());
+    default:
+      throw ProtocolError("unknown coupling action " + std::to_string(int(s.action())));
+  }
+}
+
+void Participant::finalize() {
+  if (finalized_) return;
+  finalized_ = true;
+  if (channel_) channel_->close(false, "finished");
+}
+
+void Participant::abort(const std::string& reason) {
+  if (finalized_) return;
+  finalized_ = true;
+  if (channel_) channel_->close(true, name_ + ": " + reason);
+}
+
+}  // namespace asperity::coupling

@@ -1,0 +1,227 @@
+// The numerics of coupling: QR updates, accelerators on linear fixed points, and the codec
+// (including a randomized decoder test over 100k mutated messages).
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "coupling_lib/acceleration.hpp"
+#include "coupling_lib/codec.hpp"
+#include "coupling_lib/errors.hpp"
+#include "coupling_lib/qr.hpp"
+
+using namespace asperity::coupling;
+namespace wire = asperity::wire;
+
+TEST(Qr, InsertFrontAndRemoveKeepAnOrthonormalFactorisation) {
+  std::mt19937 rng(7);
+  std::normal_distribution<double> g;
+  const int n = 30;
+  QrFactorization qr(n);
+  std::vector<Eigen::VectorXd> cols;  // newest first
+  auto check = [&] {
+    ASSERT_EQ(qr.cols(), int(cols.size()));
+    if (cols.empty()) return;
+    Eigen::MatrixXd V(n, cols.size());
+    for (size_t j = 0; j < cols.size(); ++j) V.col(Eigen::Index(j)) = cols[j];
+    EXPECT_LT((qr.Q() * qr.R() - V).norm(), 1e-12 * V.norm());
+    EXPECT_LT((qr.Q().transpose() * qr.Q() - Eigen::MatrixXd::Identity(qr.cols(), qr.cols())).norm(), 1e-12);
+    EXPECT_LT(qr.R().triangularView<Eigen::StrictlyLower>().toDenseMatrix().norm(), 1e-14);
+  };
+  for (int step = 0; step < 60; ++step) {
+    if (step % 4 == 3 && !cols.empty()) {
+      int j = int(rng() % cols.size());
+      qr.remove(j);
+      cols.erase(cols.begin() + j);
+    } else {
+      Eigen::VectorXd v(n);
+      for (int i = 0; i < n; ++i) v[i] = g(rng);
+      if (int(cols.size()) < n && qr.insert_front(v)) cols.insert(cols.begin(), v);
+    }
+    check();
+  }
+  // A column in the span of the others is refused.
+  Eigen::VectorXd dependent = cols[0] + 2 * cols[1];
+  EXPECT_FALSE(qr.insert_front(dependent));
+  // Least squares against the normal equations.
+  Eigen::VectorXd b(n);
+  for (int i = 0; i < n; ++i) b[i] = g(rng);
+  Eigen::MatrixXd V(n, cols.size());
+  for (size_t j = 0; j < cols.size(); ++j) V.col(Eigen::Index(j)) = cols[j];
+  Eigen::VectorXd a = qr.solve(b), ref = (V.transpose() * V).ldlt().solve(V.transpose() * b);
+  EXPECT_LT((a - ref).norm(), 1e-9 * ref.norm());
+}
+
+namespace {
+// H(x) = A x + b with spectral radius > 1: plain fixed-point iteration diverges.
+struct LinearMap {
+  Eigen::MatrixXd A;
+  Eigen::VectorXd b;
+  explicit LinearMap(int n) {
+    std::mt19937 rng(3);
+    std::normal_distribution<double> g;
+    A = Eigen::MatrixXd(n, n);
+    b = Eigen::VectorXd(n);
+    for (int i = 0; i < n; ++i) {
+      b[i] = g(rng);
+      for (int j = 0; j < n; ++j) A(i, j) = 0.6 * g(rng);
+    }
+  }
+  Eigen::VectorXd operator()(const Eigen::VectorXd& x) const { return A * x + b; }
+  Eigen::VectorXd fixed_point() const {
+    return (Eigen::MatrixXd::Identity(A.rows(), A.cols()) - A).lu().solve(b);
+  }
+};
+}  // namespace
+
+TEST(IqnIls, SolvesALinearFixedPointInAtMostNPlusOneIterations) {
+  const int n = 8;
+  LinearMap H(n);
+  ASSERT_GT(H.A.eigenvalues().cwiseAbs().maxCoeff(), 1.0);
+  IqnIls q(0.1, 0, 1e-12, 100);
+  q.start_window(0);
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(n), star = H.fixed_point();
+  int its = 0;
+  for (; its < 3 * n; ++its) {
+    Eigen::VectorXd h = H(x);
+    if ((h - x).norm() <= 1e-10 * h.norm()) break;
+    x = q.next(x, h);
+  }
+  EXPECT_LE(its, n + 2);
+  EXPECT_LT((x - star).norm(), 1e-8 * star.norm());
+}
+
+TEST(IqnIls, ReusedColumnsSpeedUpTheNextWindow) {
+  const int n = 6;
+  LinearMap H(n);
+  auto solve_window = [&](IqnIls& q, int w, Eigen::VectorXd x) {
+    q.start_window(w);
+    for (int its = 1; its < 50; ++its) {
+      Eigen::VectorXd h = H(x);
+      if ((h - x).norm() <= 1e-10 * h.norm()) return its;
+      x = q.next(x, h);
+    }
+    return 50;
+  };
+  IqnIls reuse(0.1, 4, 1e-12, 100), none(0.1, 0, 1e-12, 100);
+  Eigen::VectorXd x0 = Eigen::VectorXd::Ones(n);
+  solve_window(reuse, 0, x0);
+  solve_window(none, 0, x0);
+  // The operator is the same in the second window: reused secants make it converge at once.
+  EXPECT_LE(solve_window(reuse, 1, 2 * x0), 2);
+  EXPECT_GT(solve_window(none, 1, 2 * x0), 3);
+}
+
+TEST(Aitken, ConvergesOnAContraction) {
+  const int n = 4;
+  LinearMap H(n);
+  H.A *= 0.9 / H.A.eigenvalues().cwiseAbs().maxCoeff();
+  Aitken a(0.5);
+  a.start_window(0);
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(n);
+  for (int k = 0; k < 200; ++k) x = a.next(x, H(x));
+  EXPECT_LT((x - H.fixed_point()).norm(), 1e-8);
+}
+
+namespace {
+wire::Envelope sample_message() {
+  wire::Envelope m;
+  m.set_sender("fluid");
+  m.set_run_id("run-1");
+  wire::DataExchange* d = m.mutable_data();
+  d->set_window(3);
+  d->set_iteration(2);
+  wire::DataField* f = d->add_fields();
+  f->set_name("force");
+  for (int i = 0; i < 64; ++i) f->add_values(0.5 * i);
+  return m;
+}
+std::string error_of(const std::string& bytes, const std::string& sender = "fluid",
+                     std::size_t max_bytes = kDefaultMaxMessageBytes) {
+  try {
+    decode(bytes, sender, "run-1", max_bytes);
+  } catch (const ProtocolError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+}  // namespace
+
+TEST(Codec, RoundTripAndCheckedRejections) {
+  wire::Envelope m = sample_message();
+  std::string bytes = encode(m);
+  wire::Envelope back = decode(bytes, "fluid", "run-1");
+  ASSERT_TRUE(back.has_data());
+  EXPECT_EQ(back.data().fields(0).values(63), 31.5);
+  EXPECT_NE(error_of(bytes.substr(0, bytes.size() / 2)).find("malformed or truncated"), std::string::npos);
+  EXPECT_NE(error_of(bytes, "fluid", 100).find("exceeds the limit"), std::string::npos);
+  EXPECT_NE(error_of(bytes, "solid").find("claims to be from 'fluid'"), std::string::npos);
+  m.set_protocol_version(99);
+  std::string wrong;
+  m.SerializeToString(&wrong);
+  EXPECT_NE(error_of(wrong).find("protocol version 99"), std::string::npos);
+  wire::Envelope other = sample_message();
+  other.set_run_id("run-2");
+  EXPECT_NE(error_of(encode(other)).find("belongs to run 'run-2'"), std::string::npos);
+  wire::Envelope mesh;
+  mesh.set_sender("fluid");
+  mesh.set_run_id("run-1");
+  wire::Mesh* g = mesh.mutable_hello()->add_meshes();
+  g->set_name("gamma");
+  g->set_dim(2);
+  for (double x : {0.0, 0.0, 1.0, 0.0}) g->add_coords(x);
+  g->add_segments(0);
+  g->add_segments(5);
+  EXPECT_NE(error_of(encode(mesh)).find("segment refers to node 5 of 2"), std::string::npos);
+  wire::Envelope empty;
+  empty.set_sender("fluid");
+  empty.set_run_id("run-1");
+  EXPECT_NE(error_of(encode(empty)).find("has no body"), std::string::npos);
+}
+
+// Random byte flips, truncations, insertions and garbage: decode either returns a message or
+// throws ProtocolError; it never crashes or throws anything else.
+TEST(Codec, SurvivesOneHundredThousandMutatedMessages) {
+  std::mt19937 rng(2026);
+  std::vector<std::string> seeds;
+  wire::Envelope m = sample_message();
+  seeds.push_back(encode(m));
+  wire::Envelope s;
+  s.set_sender("fluid");
+  s.set_run_id("run-1");
+  s.mutable_status()->set_action(wire::Status::ITERATE);
+  s.mutable_status()->add_fields()->set_name("d");
+  seeds.push_back(encode(s));
+  wire::Envelope h;
+  h.set_sender("fluid");
+  h.set_run_id("run-1");
+  wire::Mesh* g = h.mutable_hello()->add_meshes();
+  g->set_name("g");
+  g->set_dim(2);
+  for (int i = 0; i < 8; ++i) g->add_coords(i);
+  g->add_segments(0);
+  g->add_segments(1);
+  seeds.push_back(encode(h));
+  int accepted = 0, rejected = 0;
+  for (int k = 0; k < 100000; ++k) {
+    std::string b = seeds[size_t(k) % seeds.size()];
+    int edits = 1 + int(rng() % 4);
+    for (int e = 0; e < edits && !b.empty(); ++e) {
+      size_t at = rng() % b.size();
+      switch (rng() % 4) {
+        case 0: b[at] = char(rng()); break;
+        case 1: b.resize(at); break;
+        case 2: b.insert(at, 1, char(rng())); break;
+        case 3: b[at] ^= char(1u << (rng() % 8)); break;
+      }
+    }
+    try {
+      decode(b, "fluid", "run-1", 4096);
+      ++accepted;
+    } catch (const ProtocolError&) {
+      ++rejected;
+    }
+  }
+  EXPECT_EQ(accepted + rejected, 100000);
+  EXPECT_GT(rejected, 50000);  // most mutations are detected
+  std::cout << "mutated messages: " << accepted << " decoded, " << rejected << " rejected\n";
+}
