@@ -1,3 +1,5 @@
 # Benchmarks: built with the project, run by hand (they are not tests). See bench/README.md.
 add_executable(bench_solid_assembly solid_assembly/main.cpp)
 target_link_libraries(bench_solid_assembly PRIVATE asperity_solid)
+add_executable(bench_coupling coupling/main.cpp)
+target_link_libraries(bench_coupling PRIVATE asperity_coupling)

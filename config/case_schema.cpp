@@ -191,6 +191,59 @@ SchemaPtr output_schema() {
                 "Field output (HDF5 + XDMF).");
 }
 
+SchemaPtr coupling_schema() {
+  auto mesh = object({required("name", string(), "interface mesh name"),
+                      required("owner", string(), "participant that defines its nodes"),
+                      with_default("dim", range(integer(), 1, 3), "2", "spatial dimension")});
+  auto data = object({required("name", string(), "data set name"),
+                      required("mesh", string(), "mesh it lives on"),
+                      with_default("components", range(integer(), 1, 9), "1", "values per node"),
+                      required("from", string(), "the participant that writes it"),
+                      required("to", list(string(), 1), "the participants that read it")});
+  auto measure = object({required("data", string(), "measured data set"),
+                         optional("relative", positive(""), "converged when |change| <= relative |value|"),
+                         optional("absolute", positive(""), "converged when |change| <= absolute")},
+                        "A convergence measure: the change of a data set between the input readers "
+                        "used and the new output. All measures must hold.");
+  auto accel = object(
+      {with_default("type", choice({"none", "constant", "aitken", "iqn-ils"}), "iqn-ils",
+                    "acceleration of implicit schemes"),
+       with_default("initial_relaxation", range(number(), 0.0, 1.0, true), "0.1",
+                    "constant factor; first factor of Aitken; IQN-ILS's first step"),
+       with_default("reuse", range(integer(), 0, 1000), "8", "IQN-ILS: past windows whose secants are kept"),
+       with_default("filter", nonnegative(""), "1e-4", "IQN-ILS QR2 filter threshold"),
+       with_default("max_columns", range(integer(), 1, 100000), "100", "IQN-ILS: most secant columns kept"),
+       with_default("data", list(string()), "[]",
+                    "accelerated data; empty: serial = what the first participant reads, parallel = all"),
+       with_default("scaling", choice({"none", "value"}), "value",
+                    "per-data-set scaling by the RMS of its values")});
+  return object(
+      {required("participants", list(string(), 2), "participant names"),
+       with_default("scheme",
+                    choice({"serial-explicit", "parallel-explicit", "serial-implicit",
+                            "parallel-implicit", "multi"}),
+                    "serial-implicit", "coupling scheme (multi = parallel-implicit, 3+ participants)"),
+       optional("first", string(), "serial schemes: who solves first"),
+       optional("controller", string(), "parallel schemes: who accelerates (default: the last participant)"),
+       required("window", positive("s"), "time window size"),
+       optional("end", positive("s"), "end time (default: time.end)"),
+       with_default("min_iterations", range(integer(), 1, 100000), "1", "iterations at least per window"),
+       with_default("max_iterations", range(integer(), 1, 100000), "50", "iterations at most per window"),
+       with_default("allow_unconverged", boolean(), "false",
+                    "go on after max_iterations instead of stopping the run"),
+       with_default("divergence_factor", positive(""), "1e8",
+                    "a window whose residual grows by this factor diverged"),
+       with_default("cutback_on_divergence", boolean(), "false",
+                    "restart a diverged window at half size instead of stopping"),
+       with_default("max_cutbacks", range(integer(), 0, 50), "4", "cut-backs at most per window"),
+       with_default("peer_timeout", positive("s"), "600", "silence of an awaited peer that ends the run"),
+       required("meshes", list(mesh, 1), "interface meshes"),
+       required("data", list(data, 1), "exchanged data"),
+       with_default("convergence", list(measure), "[]", "convergence measures (implicit schemes)"),
+       with_default("acceleration", accel, "{}", "acceleration")},
+      "Coupling of the participants (coupling_lib). All participants read this same section.");
+}
+
 Schema build() {
   auto s = object(
       {optional("name", string(), "case name (default: the file name)"),
@@ -200,7 +253,8 @@ Schema build() {
                     "or expression of the case"),
        with_default("curves", map_of(curve_schema()), "{}", "named time curves"),
        with_default("time", time_schema(), "{}", "time stepping"),
-       required("bodies", list(body_schema(), 1), "the bodies of the scene"),
+       with_default("bodies", list(body_schema()), "[]", "the bodies of the scene"),
+       optional("coupling", coupling_schema(), "coupling of participants"),
        with_default("monitors", list(monitor_schema()), "[]", "monitored time series"),
        with_default("metrics", list(metric_schema()), "[]", "derived metrics"),
        with_default("study", study_schema(), "{}", "refinement and variant studies"),

@@ -30,3 +30,16 @@ target_link_libraries(asperity_coupling PUBLIC asperity_wire asperity::eigen
 # Toy participants with known monolithic solutions (tests, examples).
 add_library(asperity_coupling_toys examples/membranes.cpp)
 target_link_libraries(asperity_coupling_toys PUBLIC asperity_coupling)
+
+# The coupling section of case files (depends on the case schema).
+add_library(asperity_coupling_case case_config.cpp)
+target_link_libraries(asperity_coupling_case PUBLIC asperity_coupling asperity_config)
+
+# Example participants: the membrane chain (linear, monolithic solution known) and the 1D
+# elastic tube of Degroote et al. (2009).
+add_library(asperity_coupling_examples examples/example_main.cpp)
+target_link_libraries(asperity_coupling_examples PUBLIC asperity_coupling_case asperity::json)
+add_executable(membrane_participant examples/membrane_participant.cpp)
+target_link_libraries(membrane_participant PRIVATE asperity_coupling_examples asperity_coupling_toys)
+add_executable(tube_participant examples/elastic_tube/tube_participant.cpp examples/elastic_tube/tube.cpp)
+target_link_libraries(tube_participant PRIVATE asperity_coupling_examples)

@@ -113,6 +113,7 @@ void Channel::close(bool error, const std::string& reason) {
   if (closed_) return;
   closed_ = true;
   for (const auto& p : peers_) {
+    if (discovery_->state(p) == PeerState::gone) continue;  // a goodbye would only linger
     wire::Envelope m;
     m.mutable_goodbye()->set_error(error);
     m.mutable_goodbye()->set_reason(reason);

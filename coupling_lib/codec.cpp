@@ -26,8 +26,12 @@ void check_mesh(const wire::Mesh& mesh, const std::string& from) {
 }
 void check_fields(const google::protobuf::RepeatedPtrField<wire::DataField>& fields,
                   const std::string& from) {
-  for (const auto& f : fields)
+  for (const auto& f : fields) {
     if (f.name().empty()) throw ProtocolError("a data field from '" + from + "' has no name");
+    if (f.values().size() % sizeof(double) != 0)
+      throw ProtocolError("data '" + f.name() + "' from '" + from + "' has " +
+                          std::to_string(f.values().size()) + " bytes, not a whole number of doubles");
+  }
 }
 }  // namespace
 
@@ -78,10 +82,23 @@ wire::Envelope decode(const std::string& bytes, const std::string& transport_sen
   return m;
 }
 
+static_assert(sizeof(double) == 8, "the wire format carries IEEE-754 binary64");
+
+void set_values(wire::DataField& f, const double* values, std::size_t n) {
+  // x86-64 and aarch64 Linux are little-endian, which is the wire order.
+  f.set_values(reinterpret_cast<const char*>(values), n * sizeof(double));
+}
+
+std::size_t value_count(const wire::DataField& f) { return f.values().size() / sizeof(double); }
+
+void copy_values(const wire::DataField& f, double* out) {
+  std::memcpy(out, f.values().data(), value_count(f) * sizeof(double));
+}
+
 void check_field_size(const wire::DataField& f, std::size_t expected, const std::string& from) {
-  if (std::size_t(f.values_size()) != expected)
+  if (value_count(f) != expected)
     throw ProtocolError("data '" + f.name() + "' from '" + from + "' has " +
-                        std::to_string(f.values_size()) + " values, expected " +
+                        std::to_string(value_count(f)) + " values, expected " +
                         std::to_string(expected));
 }
 

@@ -35,10 +35,12 @@ void add_field(google::protobuf::RepeatedPtrField<wire::DataField>* fields, cons
                const Eigen::VectorXd& v) {
   wire::DataField* f = fields->Add();
   f->set_name(name);
-  f->mutable_values()->Add(v.data(), v.data() + v.size());
+  set_values(*f, v.data(), size_t(v.size()));
 }
 Eigen::VectorXd values_of(const wire::DataField& f) {
-  return Eigen::Map<const Eigen::VectorXd>(f.values().data(), f.values_size());
+  Eigen::VectorXd v(Eigen::Index(value_count(f)));
+  copy_values(f, v.data());
+  return v;
 }
 }  // namespace
 

@@ -90,6 +90,7 @@ class Participant {
   int iteration() const { return iteration_; }
   const ParticipantReport& report() const { return report_; }
   bool is_controller() const { return name_ == config_.controller_name(); }
+  const std::string& name() const { return name_; }
 
  private:
   const DataConfig& checked_data(const std::string& mesh, const std::string& data) const;

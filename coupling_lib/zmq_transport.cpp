@@ -1,3 +1,6 @@
+#include <malloc.h>
+
+#include <csignal>
 #include <map>
 #include <zmq.hpp>
 
@@ -13,9 +16,19 @@ class ZmqTransport final : public Transport {
  public:
   ZmqTransport(const std::string& name, const std::string& host, std::size_t max_bytes)
       : name_(name), ctx_(1), router_(ctx_, zmq::socket_type::router) {
+    // A peer that vanishes mid-write must not kill this process: errors are handled in-band.
+    std::signal(SIGPIPE, SIG_IGN);
+    // Every exchange allocates and frees message-sized buffers. With glibc's defaults, buffers
+    // above 128 KiB are mmapped and freed memory is trimmed back to the system, so each message
+    // pays fresh page faults: measured 1.0 ms instead of 0.18 ms for the round trip of 1e4 doubles
+    // on the CI machine, 162 ms instead of 9.7 ms for 1e6 (bench/README.md). Keep them instead.
+    mallopt(M_MMAP_THRESHOLD, 32 << 20);
+    mallopt(M_TRIM_THRESHOLD, 256 << 20);
+    mallopt(M_TOP_PAD, 16 << 20);
     router_.set(zmq::sockopt::linger, 0);
     router_.set(zmq::sockopt::maxmsgsize, int64_t(max_bytes));
     router_.set(zmq::sockopt::rcvhwm, 0);
+    router_.set(zmq::sockopt::rcvbuf, 4 << 20);  // large messages in few segments
     try {
       router_.bind("tcp://" + host + ":*");
     } catch (const zmq::error_t& e) {
@@ -32,8 +45,9 @@ class ZmqTransport final : public Transport {
     if (dealers_.count(peer)) return;
     zmq::socket_t s(ctx_, zmq::socket_type::dealer);
     s.set(zmq::sockopt::routing_id, name_);
-    s.set(zmq::sockopt::linger, 2000);  // let the last messages (Goodbye) leave at exit
+    s.set(zmq::sockopt::linger, 500);  // let the last messages (goodbye) leave at exit
     s.set(zmq::sockopt::sndhwm, 0);
+    s.set(zmq::sockopt::sndbuf, 4 << 20);
     s.connect(endpoint);
     dealers_.emplace(peer, std::move(s));
   }

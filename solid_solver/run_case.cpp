@@ -126,6 +126,8 @@ RunResult simulate_case(const cfg::CaseFile& c, const RunDirectory& dir, const s
   Logger log("solid");
   auto t_start = Clock::now();
   std::vector<std::unique_ptr<SolidField>> fields;
+  if (c.root()["bodies"].size() == 0)
+    c.fail(c.root(), "the case has no bodies for solid_solver", "add a body of type solid under 'bodies:'");
   for (const YAML::Node& body : c.root()["bodies"]) {
     std::string type = body["type"].as<std::string>();
     if (type != "solid") c.fail(body["type"], "solid_solver runs solid bodies only; this one is '" + type + "'");

@@ -132,7 +132,9 @@ wire::Envelope sample_message() {
   d->set_iteration(2);
   wire::DataField* f = d->add_fields();
   f->set_name("force");
-  for (int i = 0; i < 64; ++i) f->add_values(0.5 * i);
+  std::vector<double> v(64);
+  for (int i = 0; i < 64; ++i) v[size_t(i)] = 0.5 * i;
+  set_values(*f, v.data(), v.size());
   return m;
 }
 std::string error_of(const std::string& bytes, const std::string& sender = "fluid",
@@ -151,7 +153,13 @@ TEST(Codec, RoundTripAndCheckedRejections) {
   std::string bytes = encode(m);
   wire::Envelope back = decode(bytes, "fluid", "run-1");
   ASSERT_TRUE(back.has_data());
-  EXPECT_EQ(back.data().fields(0).values(63), 31.5);
+  std::vector<double> got(value_count(back.data().fields(0)));
+  copy_values(back.data().fields(0), got.data());
+  EXPECT_EQ(got.size(), 64u);
+  EXPECT_EQ(got[63], 31.5);
+  wire::Envelope odd = sample_message();
+  odd.mutable_data()->mutable_fields(0)->mutable_values()->push_back('x');
+  EXPECT_NE(error_of(encode(odd)).find("not a whole number of doubles"), std::string::npos);
   EXPECT_NE(error_of(bytes.substr(0, bytes.size() / 2)).find("malformed or truncated"), std::string::npos);
   EXPECT_NE(error_of(bytes, "fluid", 100).find("exceeds the limit"), std::string::npos);
   EXPECT_NE(error_of(bytes, "solid").find("claims to be from 'fluid'"), std::string::npos);

@@ -1,0 +1,58 @@
+#include "coupling_lib/case_config.hpp"
+
+#include "coupling_lib/errors.hpp"
+
+namespace asperity::coupling {
+
+CouplingConfig coupling_config_from_case(const cfg::CaseFile& c) {
+  const YAML::Node n = c.root()["coupling"];
+  if (!n) c.fail(c.root(), "the case has no 'coupling:' section", "coupled participants need one");
+  CouplingConfig k;
+  for (const auto& p : n["participants"]) k.participants.push_back(p.as<std::string>());
+  k.scheme = scheme_from_string(n["scheme"].as<std::string>());
+  if (n["first"]) k.first = n["first"].as<std::string>();
+  if (n["controller"]) k.controller = n["controller"].as<std::string>();
+  k.window_size = n["window"].as<double>();
+  k.end_time = n["end"] ? n["end"].as<double>() : c.root()["time"]["end"].as<double>();
+  k.min_iterations = n["min_iterations"].as<int>();
+  k.max_iterations = n["max_iterations"].as<int>();
+  k.allow_unconverged = n["allow_unconverged"].as<bool>();
+  k.divergence_factor = n["divergence_factor"].as<double>();
+  k.cutback_on_divergence = n["cutback_on_divergence"].as<bool>();
+  k.max_cutbacks = n["max_cutbacks"].as<int>();
+  k.peer_timeout_s = n["peer_timeout"].as<double>();
+  for (const auto& m : n["meshes"])
+    k.meshes.push_back({m["name"].as<std::string>(), m["owner"].as<std::string>(), m["dim"].as<int>()});
+  for (const auto& d : n["data"]) {
+    DataConfig dc{d["name"].as<std::string>(), d["mesh"].as<std::string>(), d["components"].as<int>(),
+                  d["from"].as<std::string>(), {}};
+    for (const auto& r : d["to"]) dc.readers.push_back(r.as<std::string>());
+    k.data.push_back(dc);
+  }
+  for (const auto& m : n["convergence"]) {
+    MeasureConfig mc{m["data"].as<std::string>(), std::nullopt, std::nullopt};
+    if (m["relative"]) mc.relative = m["relative"].as<double>();
+    if (m["absolute"]) mc.absolute = m["absolute"].as<double>();
+    k.convergence.push_back(mc);
+  }
+  const YAML::Node a = n["acceleration"];
+  std::string type = a["type"].as<std::string>();
+  using K = AccelerationConfig::Kind;
+  k.acceleration.kind = type == "none" ? K::none : type == "constant" ? K::constant
+                        : type == "aitken" ? K::aitken : K::iqn_ils;
+  k.acceleration.initial_relaxation = a["initial_relaxation"].as<double>();
+  k.acceleration.reuse = a["reuse"].as<int>();
+  k.acceleration.filter = a["filter"].as<double>();
+  k.acceleration.max_columns = a["max_columns"].as<int>();
+  for (const auto& d : a["data"]) k.acceleration.data.push_back(d.as<std::string>());
+  k.acceleration.scaling = a["scaling"].as<std::string>() == "none" ? AccelerationConfig::Scaling::none
+                                                                     : AccelerationConfig::Scaling::value;
+  try {
+    k.validate();
+  } catch (const CouplingError& e) {
+    c.fail(n, e.what());
+  }
+  return k;
+}
+
+}  // namespace asperity::coupling

@@ -1,0 +1,57 @@
+# Coupled runs of several participant processes over ZeroMQ + Cyclone DDS (issue 3).
+set(run ${ASPERITY_PYTHON} ${ASP_TOOLS}/run_coupled.py)
+set(mem $<TARGET_FILE:membrane_participant>)
+set(tube $<TARGET_FILE:tube_participant>)
+set(cc ${ASP_CASES}/coupling)
+
+# Linear toy: partitioned = monolithic; IQN-ILS within (interface unknowns + 2) = 8 iterations.
+add_test(NAME coupling_membranes_serial_processes COMMAND ${run} --out ${ASP_RUNS}/membranes --timeout 120
+  --participant patch0 "${mem} ${cc}/membranes.yaml --participant patch0 --report {report}"
+  --participant patch1 "${mem} ${cc}/membranes.yaml --participant patch1 --report {report}"
+  --expect "reports['patch0']['extra']['rel_error_0'] < 1e-8"
+  --expect "reports['patch1']['extra']['rel_error_0'] < 1e-8"
+  --expect "reports['patch0']['iterations_max'] <= 6 + 2")
+# The difference to the monolithic solution follows the coupling tolerance.
+foreach(tol 1e-4 1e-6 1e-8)
+  add_test(NAME coupling_membranes_tolerance_${tol} COMMAND ${run} --out ${ASP_RUNS}/membranes_${tol} --timeout 120
+    --participant patch0 "${mem} ${cc}/membranes.yaml --participant patch0 --report {report} --set parameters.tol=${tol} --set coupling.acceleration.type=aitken"
+    --participant patch1 "${mem} ${cc}/membranes.yaml --participant patch1 --report {report} --set parameters.tol=${tol} --set coupling.acceleration.type=aitken"
+    --expect "reports['patch0']['extra']['rel_error_0'] < 100 * ${tol}")
+endforeach()
+# Three participants, multi-coupling (one controller accelerates all data).
+add_test(NAME coupling_membranes_multi_three_processes COMMAND ${run} --out ${ASP_RUNS}/membranes3 --timeout 120
+  --participant patch0 "${mem} ${cc}/membranes3.yaml --participant patch0 --report {report}"
+  --participant patch1 "${mem} ${cc}/membranes3.yaml --participant patch1 --report {report}"
+  --participant patch2 "${mem} ${cc}/membranes3.yaml --participant patch2 --report {report}"
+  --expect "reports['patch0']['extra']['rel_error_0'] < 1e-8"
+  --expect "reports['patch1']['extra']['rel_error_1'] < 1e-8"
+  --expect "reports['patch2']['extra']['rel_error_1'] < 1e-8")
+
+# Elastic tube: serial and parallel IQN-ILS converge every window and agree with each other.
+foreach(scheme serial-implicit parallel-implicit)
+  add_test(NAME coupling_tube_${scheme} COMMAND ${run} --out ${ASP_RUNS}/tube_${scheme} --timeout 300
+    --participant fluid "${tube} ${cc}/elastic_tube.yaml --participant fluid --report {report} --set coupling.scheme=${scheme}"
+    --participant solid "${tube} ${cc}/elastic_tube.yaml --participant solid --report {report} --set coupling.scheme=${scheme}"
+    --expect "reports['solid']['windows'] == 100"
+    --expect "reports['solid']['iterations_max'] < 40")
+  set_tests_properties(coupling_tube_${scheme} PROPERTIES FIXTURES_SETUP tube_${scheme})
+endforeach()
+add_test(NAME coupling_tube_schemes_agree COMMAND ${ASPERITY_PYTHON} -c
+  "import json,sys; a=json.load(open('${ASP_RUNS}/tube_serial-implicit/fluid.json'))['extra']['pressure']; b=json.load(open('${ASP_RUNS}/tube_parallel-implicit/fluid.json'))['extra']['pressure']; d=max(abs(x-y) for x,y in zip(a,b))/max(abs(x) for x in a); print('max relative pressure difference', d); sys.exit(0 if d < 1e-3 else 1)")
+set_tests_properties(coupling_tube_schemes_agree PROPERTIES FIXTURES_REQUIRED "tube_serial-implicit;tube_parallel-implicit")
+
+# Killing a participant mid-run: the others exit non-zero within 10 s, naming it.
+foreach(victim fluid solid)
+  add_test(NAME coupling_kill_${victim} COMMAND ${run} --out ${ASP_RUNS}/kill_${victim} --timeout 120
+    --kill ${victim} --kill-after 1.5 --expect-lost ${victim}
+    --participant fluid "${tube} ${cc}/elastic_tube.yaml --participant fluid --set time.end=60"
+    --participant solid "${tube} ${cc}/elastic_tube.yaml --participant solid --set time.end=60")
+endforeach()
+
+# Participants given different coupling sections refuse to run together.
+add_test(NAME coupling_config_mismatch COMMAND ${run} --out ${ASP_RUNS}/mismatch --timeout 60
+  --expect-lost patch0
+  --participant patch0 "${mem} ${cc}/membranes.yaml --participant patch0 --set coupling.window=0.5"
+  --participant patch1 "${mem} ${cc}/membranes.yaml --participant patch1")
+set_tests_properties(coupling_config_mismatch PROPERTIES
+  PASS_REGULAR_EXPRESSION "patch1.*uses a different coupling configuration")
