@@ -2,6 +2,8 @@
 // reaches the monolithic solution, and wrong use is reported clearly.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <functional>
 #include <thread>
 
 #include "coupling_lib/errors.hpp"
@@ -157,4 +159,156 @@ TEST(CouplingConfigErrors, NamesWhatToFix) {
   bad.convergence.clear();
   EXPECT_NE(message(bad).find("needs convergence measures"), std::string::npos);
   EXPECT_THROW(Participant("fluid", c, {"x", true}), CouplingError);
+}
+
+namespace {
+// Two scalar participants on a one-node mesh: a = 0.5 b + 1 (first), b = 2 - 0.8 a (controller).
+CouplingConfig scalar_config() {
+  CouplingConfig c;
+  c.participants = {"a", "b"};
+  c.scheme = SchemeKind::serial_implicit;
+  c.first = "a";
+  c.window_size = 0.5;
+  c.end_time = 1.0;
+  c.max_iterations = 30;
+  c.meshes = {{"point", "a", 1}};
+  c.data = {{"x", "point", 1, "a", {"b"}}, {"y", "point", 1, "b", {"a"}}};
+  c.convergence = {{"x", 1e-12, std::nullopt}, {"y", 1e-12, std::nullopt}};
+  c.acceleration.kind = AccelerationConfig::Kind::iqn_ils;
+  return c;
+}
+
+struct ScalarRun {
+  std::string error_a, error_b;
+  ParticipantReport report_a, report_b;
+  int steps_a = 0;
+};
+
+// `hook(participant, window, iteration, value)` may alter the written value or call the API.
+ScalarRun run_scalar(const CouplingConfig& c, double a_dt_fraction,
+                     std::function<double(Participant&, double)> hook_a = nullptr,
+                     std::function<void(Participant&)> hook_b = nullptr) {
+  ScalarRun out;
+  ParticipantOptions o;
+  o.in_process = true;
+  o.run_id = "scalar-" + std::to_string(++run_counter);
+  std::thread tb([&] {
+    try {
+      Participant p("b", c, o);
+      p.initialize();
+      double x = 0, y;
+      while (p.is_coupling_ongoing()) {
+        p.read_data("point", "x", std::span<double>(&x, 1));
+        y = 2 - 0.8 * x;
+        p.write_data("point", "y", std::span<const double>(&y, 1));
+        if (hook_b) hook_b(p);
+        p.advance(p.max_time_step_size());
+      }
+      p.finalize();
+      out.report_b = p.report();
+    } catch (const std::exception& e) {
+      out.error_b = e.what();
+    }
+  });
+  try {
+    Participant p("a", c, o);
+    double point = 0;
+    p.set_mesh("point", std::span<const double>(&point, 1));
+    p.initialize();
+    double y = 0, x;
+    while (p.is_coupling_ongoing()) {
+      // Sub-steps: only the last write of the window is exchanged.
+      double dt = std::min(a_dt_fraction * c.window_size, p.max_time_step_size());
+      p.read_data("point", "y", std::span<double>(&y, 1));
+      x = 0.5 * y + 1 + p.time();  // time-dependent: every window needs iterations
+      if (hook_a) x = hook_a(p, x);
+      p.write_data("point", "x", std::span<const double>(&x, 1));
+      p.advance(dt);
+      ++out.steps_a;
+    }
+    p.finalize();
+    out.report_a = p.report();
+  } catch (const std::exception& e) {
+    out.error_a = e.what();
+  }
+  tb.join();
+  return out;
+}
+}  // namespace
+
+TEST(CouplingApi, SubcyclingInsideAWindow) {
+  // a takes 4 steps per window; exchanges happen only at window ends.
+  auto r = run_scalar(scalar_config(), 0.25);
+  ASSERT_EQ(r.error_a, "");
+  ASSERT_EQ(r.error_b, "");
+  EXPECT_EQ(r.report_a.windows, 2);
+  int iterations = r.report_a.iterations_total;
+  EXPECT_EQ(r.steps_a, 4 * iterations);
+}
+
+TEST(CouplingApi, NotANumberIsReportedWithDataWindowAndIteration) {
+  auto r = run_scalar(scalar_config(), 1.0, [](Participant& p, double x) {
+    return p.window() == 1 && p.iteration() == 1 ? std::nan("") : x;
+  });
+  for (const auto& e : {r.error_a, r.error_b}) {
+    EXPECT_NE(e.find("data 'x' written by 'a' contains NaN or Inf in window 2"), std::string::npos) << e;
+    EXPECT_NE(e.find("iteration 2"), std::string::npos) << e;
+  }
+}
+
+TEST(CouplingApi, WindowCutbackRestartsTheWindowSmaller) {
+  bool asked = false;
+  auto r = run_scalar(scalar_config(), 1.0, [&](Participant& p, double x) {
+    if (!asked && p.window() == 0 && p.iteration() == 1) {
+      p.request_window_cutback(0.5, "too much change");
+      asked = true;
+    }
+    return x;
+  });
+  ASSERT_EQ(r.error_a, "");
+  ASSERT_EQ(r.error_b, "");
+  // The first window was redone as 0.25; then 0.5 windows until t = 1: 0.25, 0.5, 0.25.
+  EXPECT_EQ(r.report_a.windows, 3);
+  ASSERT_FALSE(r.report_b.records.empty());
+  EXPECT_DOUBLE_EQ(r.report_b.records[0].size, 0.25);
+  EXPECT_EQ(r.report_b.records[0].cutbacks, 1);
+}
+
+TEST(CouplingApi, TopologyChangeDropsTheSecants) {
+  CouplingConfig c = scalar_config();
+  c.acceleration.reuse = 10;
+  auto plain = run_scalar(c, 1.0);
+  auto changed = run_scalar(c, 1.0, [](Participant& p, double x) {
+    if (p.window() == 1 && p.iteration() == 0) p.mark_topology_changed();
+    return x;
+  });
+  ASSERT_EQ(changed.error_a, "");
+  ASSERT_EQ(changed.error_b, "");
+  // With reuse, the second window starts from the first window's secant; after a topology change
+  // it must start over with relaxation and needs more iterations.
+  EXPECT_GT(changed.report_a.iterations[1], plain.report_a.iterations[1]);
+}
+
+TEST(CouplingApi, MisuseIsExplained) {
+  CouplingConfig c = scalar_config();
+  ParticipantOptions o;
+  o.in_process = true;
+  o.run_id = "misuse";
+  Participant a("a", c, o);
+  double v[2] = {0, 0};
+  EXPECT_THROW(a.set_mesh("nomesh", std::span<const double>(v, 1)), CouplingError);
+  try {
+    a.write_data("point", "y", std::span<const double>(v, 1));
+    FAIL();
+  } catch (const CouplingError& e) {
+    EXPECT_NE(std::string(e.what()).find("its writer is 'b'"), std::string::npos);
+  }
+  a.set_mesh("point", std::span<const double>(v, 1));
+  try {
+    a.write_data("point", "x", std::span<const double>(v, 2));
+    FAIL();
+  } catch (const CouplingError& e) {
+    EXPECT_NE(std::string(e.what()).find("2 values given, mesh 'point' needs 1"), std::string::npos);
+  }
+  EXPECT_THROW(a.advance(0.1), CouplingError);  // before initialize
 }
