@@ -137,7 +137,32 @@ SchemaPtr body_schema() {
                   "A body of the scene, chosen by its type.");
   s->discriminator = "type";
   s->variants["solid"] = solid_body_fields();
+  // The roughness layer: the orchestrator plans a poro_solver for it; its material and conditions
+  // are defined with the poro solver (issue 5), which does not exist yet, so a case with a poro
+  // body validates and plans but does not run.
+  s->variants["poro"] = {required("mesh", mesh_schema(), "the layer's mesh"),
+                         with_default("material", map_of(any()), "{}",
+                                      "poroelastic material (read by poro_solver)")};
   return s;
+}
+
+SchemaPtr interface_schema() {
+  return object(
+      {required("name", string(), "interface name"),
+       required("type", choice({"contact", "tied"}),
+                "contact: frictionless contact resolved by the contact broker; tied: matching "
+                "nodes glued (poro layer on its solid)"),
+       required("between", list(string(), 2, 2),
+                "the two sides as body.boundary (e.g. [layer.top, stamp.bottom])")},
+      "An interface between two bodies of the scene.");
+}
+
+SchemaPtr participants_schema() {
+  return map_of(object(
+      {required("executable", string(),
+                "program playing this participant: a name in build/bin, or a path"),
+       with_default("args", list(string()), "[]", "extra arguments")},
+      "Which program plays a participant (to swap in another implementation)."));
 }
 
 SchemaPtr monitor_schema() {
@@ -254,7 +279,10 @@ Schema build() {
        with_default("curves", map_of(curve_schema()), "{}", "named time curves"),
        with_default("time", time_schema(), "{}", "time stepping"),
        with_default("bodies", list(body_schema()), "[]", "the bodies of the scene"),
+       with_default("interfaces", list(interface_schema()), "[]", "interfaces between bodies"),
        optional("coupling", coupling_schema(), "coupling of participants"),
+       with_default("participants", participants_schema(), "{}",
+                    "programs of the participants (default: derived from the scene)"),
        with_default("monitors", list(monitor_schema()), "[]", "monitored time series"),
        with_default("metrics", list(metric_schema()), "[]", "derived metrics"),
        with_default("study", study_schema(), "{}", "refinement and variant studies"),

@@ -9,6 +9,7 @@
 
 #include "coupling_lib/codec.hpp"
 #include "coupling_lib/errors.hpp"
+#include "fem/progress.hpp"
 #include "fem/text.hpp"
 
 namespace asperity::coupling {
@@ -184,7 +185,10 @@ void Participant::initialize() {
   write_checkpoint_ = config_.implicit();
   initialized_ = true;
   last_advance_end_ = now_s();
-  log_.debug("initialized (run " + options_.run_id + ")");
+  std::string peers_text;
+  for (const auto& p : peers()) peers_text += (peers_text.empty() ? "" : ", ") + p;
+  log_.info(std::string(to_string(config_.scheme)) + (is_controller() ? " controller" : "") +
+            ", connected to " + peers_text + " (run " + options_.run_id + ")");
 }
 
 void Participant::member_initialize() {
@@ -396,6 +400,29 @@ void Participant::complete_window_controller() {
     for (const auto& d : config_.data)
       if (std::count(d.readers.begin(), d.readers.end(), name_)) read_[d.name] = controller_->input(d.name);
   report_.records = controller_->records();
+  {
+    // One line per iteration for the orchestrator's live display.
+    char buf[512];
+    const WindowRecord* recp = &report_.records.back();
+    for (const auto& r : report_.records)
+      if (r.window == window_) recp = &r;  // the window just decided, not the one it opened
+    const WindowRecord& rec = *recp;
+    std::string res;
+    for (const auto& m : rec.measures) {
+      char r[128];
+      std::snprintf(r, sizeof r, "%s\"%s\": %.3e", res.empty() ? "" : ", ", m.data.c_str(),
+                    m.norm > 0 ? m.change / m.norm : m.change);
+      res += r;
+    }
+    const bool done = dec.action == wire::Status::WINDOW_DONE;
+    std::snprintf(buf, sizeof buf,
+                  "{\"kind\": \"%s\", \"window\": %d, \"iteration\": %d, \"t\": %.9g, "
+                  "\"end\": %.9g, \"converged\": %s, \"residuals\": {%s}}",
+                  done ? "window" : "iteration", window_ + 1, iteration_ + 1,
+                  done ? window_start_ + window_size_ : window_start_, config_.end_time,
+                  done && dec.reason.empty() ? "true" : "false", res.c_str());
+    Progress::write(buf);
+  }
   apply(s);
   if (config_.serial() && ongoing_) receive_first_data();
 }
@@ -447,6 +474,14 @@ void Participant::apply(const wire::Status& s) {
 void Participant::finalize() {
   if (finalized_) return;
   finalized_ = true;
+  char buf[200];
+  std::snprintf(buf, sizeof buf,
+                "finished: %d windows, %d coupling iterations (mean %.2f, max %d); %.3f s in the "
+                "solver, %.3f s in coupling",
+                report_.windows, report_.iterations_total,
+                report_.windows ? double(report_.iterations_total) / report_.windows : 0.0,
+                report_.iterations_max, report_.solver_s, report_.coupling_s);
+  log_.info(buf);
   if (channel_) channel_->close(false, "finished");
 }
 

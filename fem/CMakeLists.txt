@@ -1,6 +1,6 @@
 # fem: the shared finite-element core (meshes, Q1, quadrature, dofs, assembly, Newton, output).
 # Text, logging and error helpers without numerical dependencies (coupling_lib uses them too).
-add_library(asperity_fem_text log.cpp text.cpp)
+add_library(asperity_fem_text log.cpp progress.cpp text.cpp)
 target_include_directories(asperity_fem_text PUBLIC ${CMAKE_SOURCE_DIR})
 add_library(asperity_fem
   assembler.cpp dof_map.cpp expression.cpp gmsh_reader.cpp linear_solver.cpp mesh.cpp newton.cpp

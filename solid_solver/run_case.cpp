@@ -11,6 +11,7 @@
 #include "config/case_schema.hpp"
 #include "config/metrics.hpp"
 #include "fem/log.hpp"
+#include "fem/progress.hpp"
 #include "fem/text.hpp"
 #include "solid_solver/solid_case.hpp"
 
@@ -129,10 +130,10 @@ RunResult simulate_case(const cfg::CaseFile& c, const RunDirectory& dir, const s
   if (c.root()["bodies"].size() == 0)
     c.fail(c.root(), "the case has no bodies for solid_solver", "add a body of type solid under 'bodies:'");
   for (const YAML::Node& body : c.root()["bodies"]) {
-    std::string type = body["type"].as<std::string>();
-    if (type != "solid") c.fail(body["type"], "solid_solver runs solid bodies only; this one is '" + type + "'");
+    if (body["type"].as<std::string>() != "solid") continue;  // other fields are not ours
     fields.push_back(std::make_unique<SolidField>(solid_setup_from_case(c, body)));
   }
+  if (fields.empty()) c.fail(c.root()["bodies"], "the case has no solid body for solid_solver");
   std::vector<Monitor> monitors = read_monitors(c, fields);
   const YAML::Node time = c.root()["time"];
   const double t_end = time["end"].as<double>(), dt = time["step"].as<double>();
@@ -209,6 +210,13 @@ RunResult simulate_case(const cfg::CaseFile& c, const RunDirectory& dir, const s
     int its = advance(t_now, t_new, s, 0);
     t_now = t_new;
     record(t_new);
+    if (prefix.empty()) {
+      char line[200];
+      std::snprintf(line, sizeof line,
+                    "{\"kind\": \"step\", \"step\": %d, \"steps\": %d, \"t\": %.9g, \"end\": %.9g, "
+                    "\"newton\": %d}", s, n_steps, t_new, t_end, its);
+      Progress::write(line);
+    }
     bool final_step = s == n_steps;
     if ((every > 0 && s % every == 0) || final_step)
       for (size_t b = 0; b < fields.size(); ++b) writers[b]->write_step(t_new, fields[b]->output_fields());
@@ -286,7 +294,8 @@ int solid_main(int argc, char** argv) {
     std::cerr << "solid_solver: " << e.what() << "\n";
     return 2;
   }
-  LogSinks::set_file(dir->path("logs/solid_solver.log"));
+  // Under the orchestrator stderr already goes to logs/solid_solver.log.
+  if (!std::getenv("ASPERITY_ORCHESTRATED")) LogSinks::set_file(dir->path("logs/solid_solver.log"));
   Logger log("solid");
   auto fail = [&](const std::string& why, int code) {
     log.error(why);

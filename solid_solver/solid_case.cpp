@@ -1,5 +1,6 @@
 #include "solid_solver/solid_case.hpp"
 
+#include "config/case_checks.hpp"
 #include "config/case_mesh.hpp"
 #include "fem/text.hpp"
 
@@ -11,15 +12,7 @@ const std::vector<std::string> kXYT = {"x", "y", "t"};
 
 TimeCurve curve_from_case(const cfg::CaseFile& c, const YAML::Node& holder) {
   if (!holder["curve"]) return TimeCurve();
-  std::string name = holder["curve"].as<std::string>();
-  YAML::Node curves = c.root()["curves"];
-  if (!curves[name]) {
-    std::vector<std::string> names;
-    for (auto it : curves) names.push_back(it.first.as<std::string>());
-    c.fail(holder["curve"], "no time curve named '" + name + "'" + did_you_mean(name, names),
-           names.empty() ? "define it under 'curves:'" : "curves defined: " + join(names));
-  }
-  YAML::Node cv = curves[name];
+  YAML::Node cv = cfg::require_curve(c, holder);
   if (cv["expression"]) return TimeCurve(c.expression(cv["expression"], {"t"}));
   std::vector<std::pair<double, double>> table;
   for (const auto& row : cv["table"]) table.emplace_back(row[0].as<double>(), row[1].as<double>());
@@ -35,18 +28,6 @@ VectorExpression vector_expression(const cfg::CaseFile& c, const YAML::Node& lis
   VectorExpression v{Expression::constant(0), Expression::constant(0)};
   for (size_t i = 0; i < list.size() && i < 2; ++i) v[i] = c.expression(list[i], vars);
   return v;
-}
-
-void check_boundary(const cfg::CaseFile& c, const Mesh<2>& mesh, const YAML::Node& node,
-                    bool allow_node_set) {
-  std::string name = node.as<std::string>();
-  if (mesh.has_boundary(name) || (allow_node_set && mesh.node_sets.count(name))) return;
-  std::vector<std::string> names;
-  for (const auto& [k, v] : mesh.boundaries) names.push_back(k);
-  if (allow_node_set)
-    for (const auto& [k, v] : mesh.node_sets) names.push_back(k);
-  c.fail(node, "the mesh has no boundary named '" + name + "'" + did_you_mean(name, names),
-         "boundaries of this mesh: " + join(names));
 }
 
 }  // namespace
@@ -76,7 +57,7 @@ SolidSetup solid_setup_from_case(const cfg::CaseFile& c, const YAML::Node& body)
              need == 1 ? "components " + comps + " takes one value: value: [v]"
                        : "give both components: value: [vx, vy]");
     if (type == "displacement") {
-      check_boundary(c, s.mesh, bc["boundary"], true);
+      cfg::require_boundary(c, s.mesh, bc["boundary"], true);
       DirichletCondition d;
       d.boundary = bc["boundary"].as<std::string>();
       using C = DirichletCondition::Components;
@@ -87,7 +68,7 @@ SolidSetup solid_setup_from_case(const cfg::CaseFile& c, const YAML::Node& body)
       d.curve = curve_from_case(c, bc);
       s.dirichlet.push_back(std::move(d));
     } else {
-      check_boundary(c, s.mesh, bc["boundary"], false);
+      cfg::require_boundary(c, s.mesh, bc["boundary"], false);
       if (comps != "all")
         c.fail(bc["components"], "'components' applies to displacement conditions only");
       LoadCondition l;

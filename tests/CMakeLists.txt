@@ -36,3 +36,4 @@ add_test(NAME docs_case_format_up_to_date
   COMMAND ${ASPERITY_PYTHON} ${ASP_TOOLS}/compare_output.py ${CMAKE_SOURCE_DIR}/docs/case-format.md
           $<TARGET_FILE:case_docs>)
 add_subdirectory(coupling)
+add_subdirectory(orchestrator)

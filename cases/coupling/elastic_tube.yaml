@@ -4,7 +4,7 @@
 # 10 + 3 sin(10 pi t) at the new time level, non-reflecting outlet at p = 0, initial velocity 10;
 # window = step = 0.01 to t = 1; serial-implicit with the fluid first; converged when the relative
 # change of both pressure and cross-section is below 1e-5; at most 40 iterations.
-# Participants: build/bin/tube_participant --participant fluid|solid.
+# Run it: ./asperity run cases/coupling/elastic_tube.yaml (the orchestrator starts both).
 name: elastic_tube
 description: 1D elastic tube, strongly coupled
 parameters:
@@ -30,3 +30,6 @@ coupling:
     - {data: pressure, relative: 1.0e-5}
     - {data: area, relative: 1.0e-5}
   acceleration: {type: iqn-ils, initial_relaxation: 0.1, reuse: 8, filter: 1.0e-4}
+participants:
+  fluid: {executable: tube_participant}
+  solid: {executable: tube_participant}

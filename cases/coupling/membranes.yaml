@@ -23,3 +23,6 @@ coupling:
     - {data: d0, relative: tol}
     - {data: lambda0, relative: tol}
   acceleration: {type: iqn-ils, initial_relaxation: 0.5, filter: 1.0e-12}
+participants:
+  patch0: {executable: membrane_participant}
+  patch1: {executable: membrane_participant}

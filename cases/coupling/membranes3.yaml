@@ -26,3 +26,7 @@ coupling:
     - {data: d1, relative: tol}
     - {data: lambda1, relative: tol}
   acceleration: {type: iqn-ils, initial_relaxation: 0.5, filter: 1.0e-12}
+participants:
+  patch0: {executable: membrane_participant}
+  patch1: {executable: membrane_participant}
+  patch2: {executable: membrane_participant}

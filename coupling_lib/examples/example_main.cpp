@@ -1,6 +1,8 @@
 #include "coupling_lib/examples/example_main.hpp"
 
 #include <chrono>
+#include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 
@@ -8,6 +10,14 @@
 #include "coupling_lib/case_config.hpp"
 
 namespace asperity::coupling::examples {
+
+std::string results_dir() {
+  const char* d = std::getenv("ASPERITY_RUN_DIR");
+  if (!d || !*d) return "";
+  std::string r = std::string(d) + "/results";
+  std::filesystem::create_directories(r);
+  return r;
+}
 
 int run_example(int argc, char** argv, const std::string& program,
                 const std::function<void(const cfg::CaseFile&, Participant&, nlohmann::json&)>& body) {

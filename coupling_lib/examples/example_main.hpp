@@ -21,6 +21,10 @@ struct ExampleArgs {
 // Parses the arguments, loads the case, runs `body(case, config, participant)` and writes the
 // report (iterations per window, times, plus what body adds to `extra`). Returns the exit code;
 // every error becomes one message on stderr and a non-zero exit.
+// Where a participant writes fields: $ASPERITY_RUN_DIR/results (set by the orchestrator), or
+// nowhere (empty) when it runs outside one.
+std::string results_dir();
+
 int run_example(int argc, char** argv, const std::string& program,
                 const std::function<void(const cfg::CaseFile&, Participant&, nlohmann::json& extra)>& body);
 

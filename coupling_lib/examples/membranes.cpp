@@ -159,7 +159,8 @@ std::vector<PatchSpec> default_chain(int patches, int m) {
   return chain;
 }
 
-PatchResult run_membrane_participant(int k, const std::vector<PatchSpec>& chain, Participant& p) {
+PatchResult run_membrane_participant(int k, const std::vector<PatchSpec>& chain, Participant& p,
+                                     const std::function<void(const MembranePatch&, double)>& on_window) {
   const int last = int(chain.size()) - 1;
   MembranePatch patch(chain[size_t(k)]);
   const int m = chain[size_t(k)].m;
@@ -187,6 +188,7 @@ PatchResult run_membrane_participant(int k, const std::vector<PatchSpec>& chain,
       p.write_data(left, "lambda" + std::to_string(k - 1), std::span<const double>(l.data(), size_t(m)));
     }
     p.advance(dt);
+    if (on_window && p.is_time_window_complete() && !p.requires_reading_checkpoint()) on_window(patch, p.time());
   }
   p.finalize();
   PatchResult r;

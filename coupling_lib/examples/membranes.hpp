@@ -7,6 +7,7 @@
 #include <Eigen/Dense>
 #include <Eigen/Sparse>
 
+#include <functional>
 #include <vector>
 
 namespace asperity::coupling::toy {
@@ -29,6 +30,7 @@ class MembranePatch {
   Eigen::VectorXd left_force() const;          // force this patch exerts on its left neighbour
   const PatchSpec& spec() const { return s_; }
   Eigen::VectorXd column_coords(int i) const;  // interface mesh coordinates (x, y per node)
+  const Eigen::VectorXd& displacement() const { return u_; }  // node i * m + j
 
  private:
   int node(int i, int j) const { return i * s_.m + j; }
@@ -61,6 +63,9 @@ std::vector<PatchSpec> default_chain(int patches, int m = 5);
 struct PatchResult {
   std::vector<std::pair<int, Eigen::VectorXd>> interfaces;  // (interface index, displacement)
 };
-PatchResult run_membrane_participant(int k, const std::vector<PatchSpec>& chain, Participant& p);
+// `on_window(patch, t)` is called after every converged window (e.g. to write fields).
+PatchResult run_membrane_participant(
+    int k, const std::vector<PatchSpec>& chain, Participant& p,
+    const std::function<void(const MembranePatch&, double)>& on_window = nullptr);
 
 }  // namespace asperity::coupling::toy

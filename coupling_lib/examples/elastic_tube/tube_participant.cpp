@@ -4,6 +4,9 @@
 
 #include "coupling_lib/examples/elastic_tube/tube.hpp"
 #include "coupling_lib/examples/example_main.hpp"
+#include "config/run_dir.hpp"
+#include "fem/structured_mesh.hpp"
+#include "fem/xdmf_writer.hpp"
 
 using namespace asperity;
 using namespace asperity::coupling;
@@ -41,6 +44,36 @@ int main(int argc, char** argv) {
     if (p.name() == "fluid") {
       tube::TubeFluid fluid(par);
       p.initialize();  // receives the solid's mesh and its initial cross-sections
+      // Fields for ParaView: the tube's upper half as a strip of cells, the wall displaced by the
+      // radius change (a view of the 1D model, not a 2D computation).
+      std::unique_ptr<XdmfWriter> out;
+      std::unique_ptr<TimeSeriesWriter> monitors;
+      Mesh<2> strip = make_structured_quad_mesh(rectangle({0, 0}, {par.length, par.r0}, n, 1));
+      const std::string dir = examples::results_dir();
+      if (!dir.empty()) {
+        out = std::make_unique<XdmfWriter>(dir + "/fluid.h5", dir + "/fluid.xdmf", strip, "fluid");
+        monitors = std::make_unique<TimeSeriesWriter>(
+            dir + "/../fluid_monitors.csv",
+            std::vector<std::string>{"t", "inlet_pressure", "mid_pressure", "outlet_pressure", "mid_area"});
+      }
+      auto write_fields = [&](double t) {
+        if (!out) return;
+        OutputField pf{"pressure", OutputField::Center::cell, 1, {}}, af{"area", OutputField::Center::cell, 1, {}},
+            uf{"velocity", OutputField::Center::cell, 1, {}}, disp{"displacement", OutputField::Center::node, 3, {}};
+        for (int i = 0; i < n; ++i) {
+          pf.values.push_back(fluid.pressure()[i]);
+          af.values.push_back(area[i]);
+          uf.values.push_back(fluid.velocity()[i]);
+        }
+        for (int nd = 0; nd < strip.n_nodes(); ++nd) {
+          int i = std::min(n - 1, int(strip.nodes[size_t(nd)].x() / dx));
+          double r = std::sqrt(area[i] / M_PI);
+          disp.values.insert(disp.values.end(), {0.0, (r - par.r0) * strip.nodes[size_t(nd)].y() / par.r0, 0.0});
+        }
+        out->write_step(t, {pf, af, uf, disp});
+        monitors->row({t, fluid.pressure()[0], fluid.pressure()[n / 2], fluid.pressure()[n - 1], area[n / 2]});
+      };
+      write_fields(0);
       tube::TubeFluid::State saved = fluid.checkpoint();
       int newton = 0;
       while (p.is_coupling_ongoing()) {
@@ -50,8 +83,12 @@ int main(int argc, char** argv) {
         newton += fluid.solve(p.time() + dt, dt, area);
         p.write_data("tube", "pressure", cspan(fluid.pressure()));
         p.advance(dt);
-        if (p.requires_reading_checkpoint()) fluid.restore(saved);
-        else fluid.accept();
+        if (p.requires_reading_checkpoint()) {
+          fluid.restore(saved);
+        } else {
+          fluid.accept();
+          write_fields(p.time());
+        }
       }
       p.finalize();
       extra["newton_iterations"] = newton;

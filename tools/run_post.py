@@ -1,14 +1,16 @@
 #!/usr/bin/env python3
-"""Draws the plots of a run directory: every monitored time series (monitors.csv, and the
-<variant>_monitors.csv of studies) and, for refinement studies, the error against mesh size.
+"""Post-processing of a run directory: plots of every monitored time series (*monitors.csv),
+of coupling iterations per window (progress.jsonl), of errors against mesh size for refinement
+studies, and one results.xdmf that opens every participant's fields together in ParaView.
 
-  plot_run.py RUN_DIR        writes RUN_DIR/plots/*.png and prints their paths
+  run_post.py RUN_DIR        writes RUN_DIR/plots/*.png and RUN_DIR/results.xdmf
 """
 import csv
 import glob
 import json
 import os
 import sys
+import xml.etree.ElementTree as ET
 
 import matplotlib
 
@@ -74,6 +76,54 @@ def plot_convergence(run, written):
     written.append(out)
 
 
+def plot_coupling(run, written):
+    path = os.path.join(run, "progress.jsonl")
+    if not os.path.exists(path):
+        return
+    windows = []
+    for line in open(path):
+        try:
+            j = json.loads(line)
+        except ValueError:
+            continue
+        if j.get("kind") == "window":
+            windows.append(j)
+    if not windows:
+        return
+    fig, ax = plt.subplots(figsize=(7, 4))
+    ax.plot([w["t"] for w in windows], [w["iteration"] for w in windows], "o-", ms=3, lw=1)
+    ax.set_xlabel("t [s] (end of window)")
+    ax.set_ylabel("coupling iterations")
+    ax.set_title(f"coupling iterations per window (mean "
+                 f"{sum(w['iteration'] for w in windows) / len(windows):.2f})")
+    ax.grid(alpha=0.3)
+    out = os.path.join(run, "plots", "coupling_iterations.png")
+    fig.tight_layout()
+    fig.savefig(out, dpi=110)
+    plt.close(fig)
+    written.append(out)
+
+
+def combine_xdmf(run, written):
+    """results.xdmf: every participant's temporal collection in one domain."""
+    parts = sorted(glob.glob(os.path.join(run, "results", "*.xdmf")))
+    if not parts:
+        return
+    root = ET.Element("Xdmf", Version="3.0")
+    domain = ET.SubElement(root, "Domain")
+    for p in parts:
+        grid = ET.parse(p).getroot().find("Domain/Grid")
+        if grid is None:
+            continue
+        for item in grid.iter("DataItem"):
+            if item.get("Format") == "HDF" and item.text and not item.text.startswith("results/"):
+                item.text = "results/" + item.text.strip()
+        domain.append(grid)
+    out = os.path.join(run, "results.xdmf")
+    ET.ElementTree(root).write(out, xml_declaration=True, encoding="utf-8")
+    written.append(out)
+
+
 def main():
     if len(sys.argv) != 2:
         print(__doc__)
@@ -83,6 +133,8 @@ def main():
     written = []
     plot_series(run, written)
     plot_convergence(run, written)
+    plot_coupling(run, written)
+    combine_xdmf(run, written)
     for w in written:
         print(w)
     return 0

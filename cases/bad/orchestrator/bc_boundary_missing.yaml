@@ -1,0 +1,9 @@
+# expect: the mesh has no boundary named 'rigt'. did you mean 'right'
+bodies:
+  - name: block
+    type: solid
+    mesh: {rectangle: {origin: [0, 0], size: [1, 1]}, cells: [2, 2]}
+    material: {E: 1.0e6, nu: 0.3}
+    boundary_conditions:
+      - {boundary: left, type: displacement, value: [0, 0]}
+      - {boundary: rigt, type: traction, value: [1, 0]}

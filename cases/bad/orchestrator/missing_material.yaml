@@ -1,0 +1,8 @@
+# expect: missing the required key 'material'
+bodies:
+  - name: block
+    type: solid
+    mesh: {rectangle: {origin: [0, 0], size: [1, 1]}, cells: [2, 2]}
+    boundary_conditions:
+      - {boundary: left, type: displacement, value: [0, 0]}
+      - {boundary: right, type: traction, value: [1, 0]}

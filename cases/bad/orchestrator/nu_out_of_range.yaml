@@ -1,0 +1,9 @@
+# expect: material.nu = 0.7 is out of range \(must be > -1, < 0.5\)
+bodies:
+  - name: block
+    type: solid
+    mesh: {rectangle: {origin: [0, 0], size: [1, 1]}, cells: [2, 2]}
+    material: {E: 1.0e6, nu: 0.7}
+    boundary_conditions:
+      - {boundary: left, type: displacement, value: [0, 0]}
+      - {boundary: right, type: traction, value: [1, 0]}

@@ -1,0 +1,11 @@
+# expect: parameter 'a': .*unknown name 'b'
+parameters:
+  a: 2*b
+bodies:
+  - name: block
+    type: solid
+    mesh: {rectangle: {origin: [0, 0], size: [1, 1]}, cells: [2, 2]}
+    material: {E: 1.0e6, nu: 0.3}
+    boundary_conditions:
+      - {boundary: left, type: displacement, value: [0, 0]}
+      - {boundary: right, type: traction, value: [1, 0]}

@@ -1,0 +1,160 @@
+#include "config/case_checks.hpp"
+
+#include <map>
+#include <set>
+
+#include "config/case_mesh.hpp"
+#include "config/case_schema.hpp"
+#include "fem/text.hpp"
+
+namespace asperity::cfg {
+
+void require_boundary(const CaseFile& c, const Mesh<2>& mesh, const YAML::Node& node,
+                      bool allow_node_set) {
+  std::string name = node.as<std::string>();
+  if (mesh.has_boundary(name) || (allow_node_set && mesh.node_sets.count(name))) return;
+  std::vector<std::string> names;
+  for (const auto& [k, v] : mesh.boundaries) names.push_back(k);
+  if (allow_node_set)
+    for (const auto& [k, v] : mesh.node_sets) names.push_back(k);
+  c.fail(node, "the mesh has no boundary named '" + name + "'" + did_you_mean(name, names),
+         "boundaries of this mesh: " + join(names));
+}
+
+YAML::Node require_curve(const CaseFile& c, const YAML::Node& holder) {
+  std::string name = holder["curve"].as<std::string>();
+  YAML::Node curves = c.root()["curves"];
+  if (!curves[name]) {
+    std::vector<std::string> names;
+    for (auto it : curves) names.push_back(it.first.as<std::string>());
+    c.fail(holder["curve"], "no time curve named '" + name + "'" + did_you_mean(name, names),
+           names.empty() ? "define it under 'curves:'" : "curves defined: " + join(names));
+  }
+  return curves[name];
+}
+
+YAML::Node require_body(const CaseFile& c, const YAML::Node& node, const std::string& what) {
+  std::string name = node.as<std::string>();
+  std::vector<std::string> names;
+  for (const YAML::Node& b : c.root()["bodies"]) {
+    names.push_back(b["name"].as<std::string>());
+    if (names.back() == name) return b;
+  }
+  c.fail(node, what + " names body '" + name + "', which does not exist" + did_you_mean(name, names),
+         names.empty() ? "the case has no bodies" : "bodies: " + join(names));
+}
+
+namespace {
+
+void check_body(const CaseFile& c, const YAML::Node& body, std::map<std::string, Mesh<2>>& meshes) {
+  const std::string name = body["name"].as<std::string>();
+  Mesh<2> mesh = mesh_from_case(c, body["mesh"]);
+  if (body["type"].as<std::string>() == "solid") {
+    for (const YAML::Node& bc : body["boundary_conditions"]) {
+      require_boundary(c, mesh, bc["boundary"], bc["type"].as<std::string>() == "displacement");
+      if (bc["curve"]) require_curve(c, bc);
+    }
+    if (body["body_force"] && body["body_force"]["curve"]) require_curve(c, body["body_force"]);
+  }
+  meshes.emplace(name, std::move(mesh));
+}
+
+}  // namespace
+
+namespace {
+
+void check_scene_without_variants(const CaseFile& c) {
+  const YAML::Node root = c.root();
+  std::map<std::string, Mesh<2>> meshes;
+  std::set<std::string> body_names;
+  for (const YAML::Node& b : root["bodies"]) {
+    if (!body_names.insert(b["name"].as<std::string>()).second)
+      c.fail(b["name"], "two bodies are named '" + b["name"].as<std::string>() + "'",
+             "body names must be unique");
+    check_body(c, b, meshes);
+  }
+  std::set<std::string> monitor_names;
+  for (const YAML::Node& m : root["monitors"]) {
+    YAML::Node body = require_body(c, m["body"], "monitor '" + m["name"].as<std::string>() + "'");
+    if (!monitor_names.insert(m["name"].as<std::string>()).second)
+      c.fail(m["name"], "two monitors are named '" + m["name"].as<std::string>() + "'");
+    std::string type = m["type"].as<std::string>();
+    if (type == "point" && !m["point"]) c.fail(m, "a point monitor needs 'point: [x, y]'");
+    if (type == "reaction") {
+      if (!m["boundary"]) c.fail(m, "a reaction monitor needs 'boundary'");
+      require_boundary(c, meshes.at(body["name"].as<std::string>()), m["boundary"], false);
+    }
+  }
+  std::set<std::string> metric_names(monitor_names);
+  for (const YAML::Node& d : root["metrics"]) {
+    std::string of = d["of"].as<std::string>();
+    if (!metric_names.count(of)) {
+      std::vector<std::string> names(metric_names.begin(), metric_names.end());
+      c.fail(d["of"], "metric '" + d["name"].as<std::string>() + "' is computed from '" + of +
+                          "', which is neither a monitor nor an earlier metric" + did_you_mean(of, names));
+    }
+    if (d["type"].as<std::string>() == "relative_error" && !d["reference"])
+      c.fail(d, "a relative_error metric needs 'reference'");
+    metric_names.insert(d["name"].as<std::string>());
+  }
+  std::set<std::string> interface_names;
+  for (const YAML::Node& i : root["interfaces"]) {
+    if (!interface_names.insert(i["name"].as<std::string>()).second)
+      c.fail(i["name"], "two interfaces are named '" + i["name"].as<std::string>() + "'");
+    for (const YAML::Node& side : i["between"]) {
+      std::string s = side.as<std::string>();
+      auto dot = s.find('.');
+      if (dot == std::string::npos || dot == 0 || dot + 1 == s.size())
+        c.fail(side, "interface side '" + s + "' must be body.boundary", "e.g. stamp.bottom");
+      std::vector<std::string> names(body_names.begin(), body_names.end());
+      if (!body_names.count(s.substr(0, dot)))
+        c.fail(side, "interface '" + i["name"].as<std::string>() + "' names body '" + s.substr(0, dot) +
+                         "', which does not exist" + did_you_mean(s.substr(0, dot), names),
+               "bodies: " + join(names));
+      const Mesh<2>& mesh = meshes.at(s.substr(0, dot));
+      if (!mesh.has_boundary(s.substr(dot + 1)))
+        c.fail(side, "body '" + s.substr(0, dot) + "' has no boundary '" + s.substr(dot + 1) + "'" +
+                         did_you_mean(s.substr(dot + 1), [&] {
+                           std::vector<std::string> b;
+                           for (const auto& [k, v] : mesh.boundaries) b.push_back(k);
+                           return b;
+                         }()),
+               "its boundaries: " + mesh.boundary_names());
+    }
+  }
+  if (root["participants"].size() > 0) {
+    std::vector<std::string> coupled;
+    if (root["coupling"])
+      for (const auto& p : root["coupling"]["participants"]) coupled.push_back(p.as<std::string>());
+    for (auto it : root["participants"]) {
+      std::string name = it.first.as<std::string>();
+      if (std::find(coupled.begin(), coupled.end(), name) == coupled.end())
+        c.fail(it.first, "participants." + name + " is not a participant of the coupling" +
+                             did_you_mean(name, coupled),
+               coupled.empty() ? "a case without 'coupling:' runs its solver directly"
+                               : "coupling participants: " + join(coupled));
+    }
+  }
+}
+
+}  // namespace
+
+void check_scene(const CaseFile& c, const std::vector<std::string>& overrides) {
+  check_scene_without_variants(c);
+  // Each variant of the study must be a valid case too.
+  for (const YAML::Node& v : c.root()["study"]["variants"]) {
+    std::vector<std::string> o = overrides;
+    for (auto it : v["set"]) {
+      YAML::Emitter e;
+      e << YAML::Flow << it.second;
+      o.push_back(it.first.as<std::string>() + "=" + e.c_str());
+    }
+    try {
+      check_scene_without_variants(CaseFile::load(c.path(), o, case_schema()));
+    } catch (const UserError& e) {
+      c.fail(v["name"], "study variant '" + v["name"].as<std::string>() + "' is not a valid case: " + e.what());
+    }
+  }
+}
+
+}  // namespace asperity::cfg

@@ -1,0 +1,116 @@
+#include "orchestrator/launcher.hpp"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <thread>
+
+#include "fem/errors.hpp"
+
+namespace asperity::orchestrator {
+namespace {
+double now_s() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+}  // namespace
+
+Launcher::Launcher() : t0_(now_s()) {}
+
+Launcher::~Launcher() { stop_all(2.0); }
+
+std::string Launcher::find_executable(const std::string& name) {
+  namespace fs = std::filesystem;
+  if (name.find('/') != std::string::npos) {
+    if (fs::exists(name)) return fs::absolute(name).string();
+    throw UserError("program '" + name + "' does not exist");
+  }
+  std::error_code ec;
+  fs::path self = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec && fs::exists(self.parent_path() / name)) return (self.parent_path() / name).string();
+  if (const char* path = std::getenv("PATH")) {
+    std::string p = path;
+    size_t a = 0;
+    while (a <= p.size()) {
+      size_t b = p.find(':', a);
+      if (b == std::string::npos) b = p.size();
+      fs::path cand = fs::path(p.substr(a, b - a)) / name;
+      if (!p.substr(a, b - a).empty() && access(cand.c_str(), X_OK) == 0) return cand.string();
+      a = b + 1;
+    }
+  }
+  throw UserError("program '" + name + "' was not found next to the orchestrator (" +
+                  (ec ? std::string("?") : self.parent_path().string()) + ") or on PATH; it may "
+                  "not be built yet, or name its path in participants.<name>.executable");
+}
+
+void Launcher::start(const std::string& name, const std::string& executable,
+                     const std::vector<std::string>& args, const std::map<std::string, std::string>& env,
+                     const std::string& log) {
+  const std::string exe = find_executable(executable);
+  pid_t pid = fork();
+  if (pid < 0) throw UserError("cannot start '" + name + "': " + std::strerror(errno));
+  if (pid == 0) {
+    int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (fd >= 0) {
+      dup2(fd, 1);
+      dup2(fd, 2);
+      close(fd);
+    }
+    signal(SIGINT, SIG_IGN);  // Ctrl-C reaches the orchestrator, which stops everyone in order
+    for (const auto& [k, v] : env) setenv(k.c_str(), v.c_str(), 1);
+    std::vector<char*> argv;
+    argv.push_back(const_cast<char*>(exe.c_str()));
+    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    execv(exe.c_str(), argv.data());
+    std::fprintf(stderr, "orchestrator: cannot execute %s: %s\n", exe.c_str(), std::strerror(errno));
+    _exit(127);
+  }
+  children_.push_back({name, exe, log, pid, true, 0, 0, 0});
+}
+
+bool Launcher::poll() {
+  bool changed = false;
+  for (auto& c : children_) {
+    if (!c.running) continue;
+    int status = 0;
+    pid_t r = waitpid(c.pid, &status, WNOHANG);
+    if (r != c.pid) continue;
+    c.running = false;
+    c.ended_at = now_s() - t0_;
+    if (WIFEXITED(status)) c.exit_code = WEXITSTATUS(status);
+    if (WIFSIGNALED(status)) c.signal = WTERMSIG(status), c.exit_code = 128 + c.signal;
+    changed = true;
+  }
+  return changed;
+}
+
+bool Launcher::any_running() const {
+  for (const auto& c : children_)
+    if (c.running) return true;
+  return false;
+}
+
+void Launcher::stop_all(double grace_s) {
+  for (auto& c : children_)
+    if (c.running) kill(c.pid, SIGTERM);
+  const double until = now_s() + grace_s;
+  while (any_running() && now_s() < until) {
+    poll();
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  for (auto& c : children_)
+    if (c.running) kill(c.pid, SIGKILL);
+  while (any_running()) {
+    poll();
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+}
+
+}  // namespace asperity::orchestrator

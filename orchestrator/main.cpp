@@ -1,0 +1,102 @@
+// orchestrator: the user's entry point. validate / plan / run / plot / sweep a case.
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "config/case_schema.hpp"
+#include "fem/errors.hpp"
+#include "fem/text.hpp"
+#include "orchestrator/plan.hpp"
+#include "orchestrator/run.hpp"
+#include "orchestrator/sweep.hpp"
+
+using namespace asperity;
+using namespace asperity::orchestrator;
+
+namespace {
+const char* kUsage =
+    "usage: orchestrator COMMAND ...\n"
+    "  validate CASE [--set key=value]...     check a case; nothing is launched\n"
+    "  plan CASE [--set key=value]...         the participants the scene needs (JSON)\n"
+    "  run CASE [--out DIR] [--set key=value]...\n"
+    "                                         run it; results, logs, plots in DIR\n"
+    "  plot DIR                               (re)draw the plots and results.xdmf of a run\n"
+    "  sweep CASE --set key=v1,v2,... [--set key2=a,b] [--fix key=value]... [--metric NAME] [--out DIR]\n"
+    "                                         run every combination, collect sweep.csv, plot\n";
+
+struct Args {
+  std::vector<std::string> positional, sets, fixed;
+  std::string out, metric;
+};
+
+Args parse(int argc, char** argv, int from) {
+  Args a;
+  for (int i = from; i < argc; ++i) {
+    std::string s = argv[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc) throw UserError(s + " needs a value");
+      return argv[++i];
+    };
+    if (s == "--set") a.sets.push_back(value());
+    else if (s == "--fix") a.fixed.push_back(value());
+    else if (s == "--out") a.out = value();
+    else if (s == "--metric") a.metric = value();
+    else if (!s.empty() && s[0] == '-')
+      throw UserError("unknown option '" + s + "'" + did_you_mean(s, {"--set", "--out", "--fix", "--metric"}));
+    else a.positional.push_back(s);
+  }
+  return a;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "help") {
+    std::cout << kUsage;
+    return argc < 2 ? 2 : 0;
+  }
+  const std::string cmd = argv[1];
+  try {
+    Args a = parse(argc, argv, 2);
+    auto need_case = [&] {
+      if (a.positional.size() != 1) throw UserError(cmd + " needs exactly one case file");
+      return a.positional.front();
+    };
+    if (cmd == "validate") {
+      std::string path = need_case();
+      if (!validate_case(path, a.sets)) return 2;
+      std::cout << path << ": ok\n";
+      return 0;
+    }
+    if (cmd == "plan") {
+      std::string path = need_case();
+      if (!validate_case(path, a.sets)) return 2;
+      Plan p = make_plan(cfg::CaseFile::load(path, a.sets, cfg::case_schema()));
+      nlohmann::json j = {{"coupled", p.coupled}, {"participants", nlohmann::json::array()}};
+      for (const auto& q : p.participants)
+        j["participants"].push_back({{"name", q.name}, {"executable", q.executable}, {"role", q.role}});
+      std::cout << j.dump(2) << "\n";
+      return 0;
+    }
+    if (cmd == "run") {
+      RunOptions o;
+      o.case_path = need_case();
+      o.out = a.out;
+      o.overrides = a.sets;
+      return run_case(o).exit_code;
+    }
+    if (cmd == "plot") {
+      if (a.positional.size() != 1) throw UserError("plot needs a run directory");
+      return post_process(a.positional.front());
+    }
+    if (cmd == "sweep") return sweep(need_case(), a.sets, a.fixed, a.metric, a.out);
+    std::cerr << "orchestrator: unknown command '" << cmd << "'"
+              << did_you_mean(cmd, {"validate", "plan", "run", "plot", "sweep"}) << "\n" << kUsage;
+    return 2;
+  } catch (const UserError& e) {
+    std::cerr << "orchestrator: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "orchestrator: internal error: " << e.what() << "\n";
+    return 3;
+  }
+}

@@ -1,0 +1,81 @@
+#include "orchestrator/progress_view.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <fstream>
+
+namespace asperity::orchestrator {
+namespace {
+double now_s() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+std::string clock_text(double s) {
+  char buf[32];
+  if (s < 60) std::snprintf(buf, sizeof buf, "%.1f s", s);
+  else if (s < 3600) std::snprintf(buf, sizeof buf, "%d min %02d s", int(s) / 60, int(s) % 60);
+  else std::snprintf(buf, sizeof buf, "%d h %02d min", int(s) / 3600, (int(s) % 3600) / 60);
+  return buf;
+}
+}  // namespace
+
+ProgressView::ProgressView(std::string path, bool terminal)
+    : path_(std::move(path)), terminal_(terminal), start_(now_s()) {}
+
+void ProgressView::update() {
+  std::ifstream in(path_, std::ios::binary);
+  if (!in) return;
+  in.seekg(offset_);
+  std::string chunk((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  offset_ += long(chunk.size());
+  partial_ += chunk;
+  size_t nl;
+  while ((nl = partial_.find('\n')) != std::string::npos) {
+    std::string line = partial_.substr(0, nl);
+    partial_.erase(0, nl + 1);
+    nlohmann::json j = nlohmann::json::parse(line, nullptr, false);
+    if (j.is_discarded()) continue;
+    if (j.value("kind", "") != "iteration") windows_.push_back(j);
+    show(j);
+  }
+}
+
+void ProgressView::show(const nlohmann::json& j) {
+  const std::string kind = j.value("kind", "");
+  const double t = j.value("t", 0.0), end = j.value("end", 1.0);
+  const double frac = end > 0 ? std::min(1.0, t / end) : 0;
+  const double elapsed = now_s() - start_;
+  const double eta = frac > 0 ? elapsed * (1 - frac) / frac : 0;
+  std::string res;
+  if (j.contains("residuals"))
+    for (auto it = j["residuals"].begin(); it != j["residuals"].end(); ++it) {
+      char b[64];
+      std::snprintf(b, sizeof b, " %s %.1e", it.key().c_str(), it.value().get<double>());
+      res += b;
+    }
+  char what[96];
+  if (kind == "step")
+    std::snprintf(what, sizeof what, "step %d/%d, newton %d", j.value("step", 0), j.value("steps", 0),
+                  j.value("newton", 0));
+  else
+    std::snprintf(what, sizeof what, "window %d, iteration %d", j.value("window", 0), j.value("iteration", 0));
+  if (terminal_) {
+    const int width = 24, full = int(std::round(frac * width));
+    std::string bar = std::string(size_t(full), '#') + std::string(size_t(width - full), '-');
+    std::fprintf(stdout, "\r  t = %-10.4g [%s] %3.0f%%  %s %s  %s, ETA %s   ", t, bar.c_str(),
+                 100 * frac, what, res.c_str(), clock_text(elapsed).c_str(), clock_text(eta).c_str());
+    std::fflush(stdout);
+    drawn_ = true;
+  } else if (kind != "iteration") {
+    std::fprintf(stdout, "  t = %-10.4g %3.0f%%  %s%s%s  (%s)\n", t, 100 * frac, what,
+                 res.empty() ? "" : "  residuals", res.c_str(), clock_text(elapsed).c_str());
+    std::fflush(stdout);
+  }
+}
+
+void ProgressView::finish() {
+  update();
+  if (terminal_ && drawn_) std::fprintf(stdout, "\n");
+  drawn_ = false;
+}
+
+}  // namespace asperity::orchestrator

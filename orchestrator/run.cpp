@@ -1,0 +1,290 @@
+#include "orchestrator/run.hpp"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <random>
+#include <thread>
+
+#include "config/case_checks.hpp"
+#include "config/case_schema.hpp"
+#include "config/run_dir.hpp"
+#include "coupling_lib/case_config.hpp"
+#include "orchestrator/launcher.hpp"
+#include "orchestrator/plan.hpp"
+#include "orchestrator/progress_view.hpp"
+
+#ifndef ASPERITY_SOURCE_DIR
+#define ASPERITY_SOURCE_DIR "."
+#endif
+
+namespace asperity::orchestrator {
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+std::atomic<int> g_signal{0};
+void on_signal(int s) { g_signal = s; }
+
+double now_s() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+std::string random_id() {
+  std::random_device rd;
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "run-%08x%04x", rd(), rd() & 0xffff);
+  return buf;
+}
+
+std::string default_out(const cfg::CaseFile& c) {
+  std::string name = c.root()["name"] ? c.root()["name"].as<std::string>()
+                                      : fs::path(c.path()).stem().string();
+  char stamp[32];
+  std::time_t t = std::time(nullptr);
+  std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", std::localtime(&t));
+  return "runs/" + name + "-" + stamp;
+}
+
+std::vector<std::string> last_lines(const std::string& path, size_t n) {
+  std::ifstream in(path);
+  std::vector<std::string> lines;
+  for (std::string l; std::getline(in, l);) lines.push_back(l);
+  if (lines.size() > n) lines.erase(lines.begin(), lines.end() - long(n));
+  return lines;
+}
+
+cfg::CaseFile load_checked(const std::string& path, const std::vector<std::string>& overrides) {
+  cfg::CaseFile c = cfg::CaseFile::load(path, overrides, cfg::case_schema());
+  cfg::check_scene(c, overrides);
+  if (c.root()["coupling"]) coupling::coupling_config_from_case(c);
+  make_plan(c);
+  return c;
+}
+
+void print_summary(const json& s, const std::string& dir, const cfg::CaseFile& c) {
+  std::cout << "\n" << (s.value("status", "") == "ok" ? "done" : "FAILED") << ": " << s.value("case", "")
+            << "  (" << s.value("wall_s", 0.0) << " s)\n";
+  if (s.contains("reason")) std::cout << "  reason: " << s["reason"].get<std::string>() << "\n";
+  if (s.contains("coupling") && s["coupling"].value("scheme", "none") != "none")
+    std::cout << "  coupling: " << s["coupling"].value("scheme", "") << ", "
+              << s["coupling"].value("converged_windows", 0) << " windows, iterations mean "
+              << s["coupling"].value("iterations_mean", 0.0) << " max "
+              << s["coupling"].value("iterations_max", 0) << "\n";
+  if (s.contains("metrics")) {
+    // The main run's metrics first: not those of study variants or refinement levels.
+    std::vector<std::string> prefixes;
+    for (const YAML::Node& v : c.root()["study"]["variants"]) prefixes.push_back(v["name"].as<std::string>() + "_");
+    auto headline = [&](const std::string& k) {
+      for (const auto& p : prefixes)
+        if (k.rfind(p, 0) == 0) return false;
+      auto u = k.find_last_of('_');
+      return u == std::string::npos || k.find_first_not_of("0123456789", u + 1) != std::string::npos;
+    };
+    int shown = 0;
+    for (auto it = s["metrics"].begin(); it != s["metrics"].end() && shown < 12; ++it)
+      if (it.value().is_number() && headline(it.key())) {
+        std::cout << "  " << it.key() << " = " << it.value().get<double>() << "\n";
+        ++shown;
+      }
+    if (int(s["metrics"].size()) > shown)
+      std::cout << "  (" << s["metrics"].size() << " metrics in summary.json)\n";
+  }
+  std::cout << "  results: " << dir << "/  (summary.json, results.xdmf for ParaView, plots/, logs/)\n";
+}
+
+}  // namespace
+
+bool validate_case(const std::string& path, const std::vector<std::string>& overrides) {
+  try {
+    load_checked(path, overrides);
+    return true;
+  } catch (const UserError& e) {
+    std::cerr << e.what() << "\n";
+  } catch (const YAML::Exception& e) {
+    std::cerr << path << ": error: " << e.what() << "\n";
+  }
+  return false;
+}
+
+int post_process(const std::string& run_dir) {
+  std::string cmd = "/usr/bin/python3 '" ASPERITY_SOURCE_DIR "/tools/run_post.py' '" + run_dir + "' > '" +
+                    run_dir + "/logs/post.log' 2>&1";
+  return std::system(cmd.c_str()) == 0 ? 0 : 1;
+}
+
+RunOutcome run_case(const RunOptions& o) {
+  RunOutcome out;
+  const double t0 = now_s();
+  cfg::CaseFile c;
+  Plan plan;
+  try {
+    c = load_checked(o.case_path, o.overrides);
+    plan = make_plan(c);
+  } catch (const UserError& e) {
+    std::cerr << e.what() << "\n";
+    out.exit_code = 2;
+    return out;
+  } catch (const YAML::Exception& e) {
+    std::cerr << o.case_path << ": error: " << e.what() << "\n";
+    out.exit_code = 2;
+    return out;
+  }
+  if (plan.coupled && !c.root()["coupling"]) {
+    std::string names;
+    for (const auto& p : plan.participants) names += (names.empty() ? "" : ", ") + p.name + " (" + p.executable + ")";
+    std::cerr << o.case_path << ": error: this scene couples " << names
+              << "; it needs a 'coupling:' section to run\n  hint: the contact broker (issue 8) will "
+                 "derive it from the interfaces; until then write it by hand (docs/coupling.md)\n";
+    out.exit_code = 2;
+    return out;
+  }
+  const std::string dir = fs::absolute(o.out.empty() ? default_out(c) : o.out).lexically_normal().string();
+  RunDirectory run(dir);
+  fs::create_directories(dir + "/reports");
+  run.write_text("case.yaml", c.resolved_yaml());
+  const std::string progress = dir + "/progress.jsonl";
+  std::ofstream(progress, std::ios::trunc).close();
+  out.run_dir = dir;
+
+  std::map<std::string, std::string> env = {
+      {"ASPERITY_RUN_ID", random_id()},
+      {"ASPERITY_RUN_DIR", dir},
+      {"ASPERITY_PROGRESS_FILE", progress},
+      {"ASPERITY_ORCHESTRATED", "1"},
+      {"OMPI_MCA_btl", "self"},
+      {"OMPI_MCA_btl_tcp_if_include", "lo"},
+      {"OMPI_MCA_oob_tcp_if_include", "lo"}};
+  if (!std::getenv("CYCLONEDDS_URI"))
+    env["CYCLONEDDS_URI"] = "file://" ASPERITY_SOURCE_DIR "/config/cyclonedds.xml";
+  const std::string case_abs = fs::absolute(o.case_path).string();
+
+  std::cout << "asperity: " << (plan.coupled ? "coupled run of " : "running ");
+  for (size_t i = 0; i < plan.participants.size(); ++i)
+    std::cout << (i ? ", " : "") << plan.participants[i].name << " (" << plan.participants[i].executable << ")";
+  std::cout << "\n  run directory: " << dir << "\n";
+
+  Launcher launcher;
+  json summary;
+  summary["case"] = o.case_path;
+  std::string failed, reason;
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  try {
+    json started = json::array();
+    for (const auto& p : plan.participants) {
+      std::vector<std::string> args{case_abs};
+      if (plan.coupled) {
+        args.insert(args.end(), {"--participant", p.name, "--report", dir + "/reports/" + p.name + ".json"});
+      } else {
+        args.insert(args.end(), {"--out", dir});
+      }
+      args.insert(args.end(), p.args.begin(), p.args.end());
+      for (const auto& s : o.overrides) args.insert(args.end(), {"--set", s});
+      launcher.start(p.name, p.executable, args, env, dir + "/logs/" + p.name + ".log");
+      const auto& ch = launcher.children().back();
+      started.push_back({{"name", p.name}, {"executable", ch.executable}, {"pid", ch.pid}, {"args", args}});
+    }
+    run.write_text("participants.json", started.dump(2) + "\n");
+  } catch (const UserError& e) {
+    failed = "orchestrator";
+    reason = e.what();
+  }
+
+  ProgressView view(progress, isatty(STDOUT_FILENO));
+  while (failed.empty() && launcher.any_running()) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    launcher.poll();
+    view.update();
+    if (g_signal) {
+      failed = "orchestrator";
+      reason = "interrupted (signal " + std::to_string(int(g_signal)) + "); all participants stopped";
+      break;
+    }
+    for (const auto& ch : launcher.children())
+      if (!ch.running && ch.exit_code != 0) {
+        failed = ch.name;
+        reason = "participant '" + ch.name + "' " +
+                 (ch.signal ? "was killed by signal " + std::to_string(ch.signal)
+                            : "exited with code " + std::to_string(ch.exit_code));
+        break;
+      }
+  }
+  // The others are stopped within 5 s: TERM, then KILL after 3 s.
+  launcher.stop_all(3.0);
+  view.finish();
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+
+  if (!plan.coupled && fs::exists(dir + "/summary.json")) {
+    std::ifstream(dir + "/summary.json") >> summary;  // the standalone solver wrote it
+    summary["case"] = o.case_path;
+  }
+  if (!failed.empty()) {
+    summary["status"] = "failed";
+    std::string why = reason;
+    if (summary.contains("reason") && failed != "orchestrator")
+      why += ": " + summary["reason"].get<std::string>();
+    summary["reason"] = why;
+    summary["failed_participant"] = failed;
+    for (const auto& ch : launcher.children())
+      if (ch.name == failed) summary["last_log_lines"] = last_lines(ch.log, 12);
+  } else if (plan.coupled) {
+    summary["status"] = "ok";
+  }
+  if (plan.coupled) {
+    json participants = json::object(), metrics = json::object();
+    // Iterations from the progress lines: they exist for failed runs too.
+    int windows = 0, its_max = 0, its_total = 0;
+    for (const auto& w : view.windows())
+      if (w.value("kind", "") == "window") {
+        ++windows;
+        its_total += w.value("iteration", 0);
+        its_max = std::max(its_max, w.value("iteration", 0));
+      }
+    double its_mean = windows ? double(its_total) / windows : 0;
+    std::string scheme = c.root()["coupling"]["scheme"].as<std::string>();
+    for (const auto& ch : launcher.children()) {
+      json p = {{"wall_s", ch.ended_at}, {"exit_code", ch.exit_code}};
+      std::ifstream rf(dir + "/reports/" + ch.name + ".json");
+      if (rf) {
+        json r;
+        rf >> r;
+        p["coupling_s"] = r.value("coupling_s", 0.0);
+        p["solver_s"] = r.value("solver_s", 0.0);
+        p["dofs"] = r.contains("extra") && r["extra"].contains("dofs") ? r["extra"]["dofs"] : json(nullptr);
+        if (r.contains("extra"))
+          for (auto it = r["extra"].begin(); it != r["extra"].end(); ++it)
+            if (it.value().is_number()) metrics[ch.name + "_" + it.key()] = it.value();
+      }
+      participants[ch.name] = p;
+    }
+    summary["participants"] = participants;
+    summary["steps"] = windows;
+    summary["coupling"] = {{"scheme", scheme}, {"iterations_mean", its_mean}, {"iterations_max", its_max},
+                           {"iterations_total", its_total}, {"converged_windows", windows}};
+    summary["metrics"] = metrics;
+  }
+  summary["wall_s"] = now_s() - t0;
+  summary["orchestrator"] = {{"participants_launched", [&] {
+                                json a = json::array();
+                                for (const auto& p : plan.participants) a.push_back(p.name);
+                                return a;
+                              }()}};
+  run.write_summary(summary);
+  if (o.post_process && post_process(dir) != 0)
+    std::cerr << "asperity: plotting failed (see " << dir << "/logs/post.log); the results are intact\n";
+  print_summary(summary, dir, c);
+  out.summary = summary;
+  out.exit_code = failed.empty() ? 0 : (g_signal ? 130 : 1);
+  return out;
+}
+
+}  // namespace asperity::orchestrator

@@ -1,0 +1,29 @@
+#pragma once
+// `orchestrator run`: validate, plan, launch, follow, summarise, plot.
+#include <nlohmann/json.hpp>
+
+#include <string>
+#include <vector>
+
+namespace asperity::orchestrator {
+
+struct RunOptions {
+  std::string case_path, out;
+  std::vector<std::string> overrides;
+  bool post_process = true;  // plots and the combined XDMF
+};
+
+struct RunOutcome {
+  int exit_code = 0;
+  std::string run_dir;
+  nlohmann::json summary;
+};
+
+RunOutcome run_case(const RunOptions& options);
+// Validation as `run` does it before launching: schema, cross-references, coupling, plan.
+// Prints the problem and returns false if there is one.
+bool validate_case(const std::string& path, const std::vector<std::string>& overrides);
+// Plots and results.xdmf of a run directory (tools/run_post.py).
+int post_process(const std::string& run_dir);
+
+}  // namespace asperity::orchestrator

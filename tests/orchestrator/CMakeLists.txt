@@ -1,0 +1,37 @@
+# The orchestrator (issue 6): validation messages, planning, coupled and standalone runs,
+# failures, swapped solvers, sweeps.
+set(orch $<TARGET_FILE:orchestrator>)
+add_test(NAME orchestrator_bad_cases
+  COMMAND ${ASPERITY_PYTHON} ${ASP_TOOLS}/check_bad_cases.py ${orch} ${ASP_CASES}/bad/orchestrator)
+add_test(NAME orchestrator_plans_only_what_the_scene_needs
+  COMMAND ${ASPERITY_PYTHON} ${ASP_TOOLS}/check_plans.py ${orch} ${ASP_CASES}/plan)
+add_test(NAME orchestrator_run_coupled_membranes
+  COMMAND ${ASPERITY_PYTHON} ${ASP_TOOLS}/check_run.py ${orch} ${ASP_CASES}/coupling/membranes3.yaml
+          ${ASP_RUNS}/orch_membranes3 --participants patch0,patch1,patch2
+          --expect "summary['coupling']['converged_windows'] == 4"
+          --expect "summary['metrics']['patch1_rel_error_1'] < 1e-8"
+          --plots coupling_iterations.png)
+add_test(NAME orchestrator_run_standalone_solid
+  COMMAND ${ASPERITY_PYTHON} ${ASP_TOOLS}/check_run.py ${orch} ${ASP_CASES}/verify/beam_vibration.yaml
+          ${ASP_RUNS}/orch_beam --participants solid_solver --set time.end=0.5
+          --expect "summary['metrics']['energy_drift'] < 0.01" --plots tip_uy.png,energy.png)
+add_test(NAME orchestrator_swapped_solid_converges
+  COMMAND ${ASPERITY_PYTHON} ${ASP_TOOLS}/check_run.py ${orch} ${ASP_CASES}/coupling/elastic_tube.yaml
+          ${ASP_RUNS}/orch_swap --participants fluid,solid --set participants.solid.executable=tube_solid_alt
+          --expect "summary['coupling']['converged_windows'] == 100"
+          --expect "abs(summary['metrics']['fluid_pressure_mid'] + 199.78) < 0.05")
+foreach(victim fluid solid)
+  add_test(NAME orchestrator_participant_killed_${victim}
+    COMMAND ${ASPERITY_PYTHON} ${ASP_TOOLS}/check_orchestrator_failure.py ${orch}
+            ${ASP_CASES}/coupling/elastic_tube.yaml ${ASP_RUNS}/orch_kill_${victim} --kill ${victim})
+endforeach()
+add_test(NAME orchestrator_interrupted
+  COMMAND ${ASPERITY_PYTHON} ${ASP_TOOLS}/check_orchestrator_failure.py ${orch}
+          ${ASP_CASES}/coupling/elastic_tube.yaml ${ASP_RUNS}/orch_interrupt --interrupt)
+add_test(NAME orchestrator_sweep
+  COMMAND ${ASPERITY_PYTHON} ${ASP_TOOLS}/check_sweep.py ${orch} ${ASP_CASES}/coupling/membranes.yaml
+          ${ASP_RUNS}/orch_sweep)
+asperity_failure_test(orchestrator_coupled_scene_needs_coupling 2 "this scene couples upper \\(solid_solver\\), lower \\(solid_solver\\), contact \\(contact_broker\\). it needs a 'coupling:' section"
+  ${orch} run ${ASP_CASES}/plan/blocks_in_contact.yaml --out ${ASP_RUNS}/orch_needs_coupling)
+asperity_failure_test(orchestrator_unknown_command 2 "unknown command 'rnu'. did you mean 'run'"
+  ${orch} rnu x.yaml)

@@ -1,0 +1,97 @@
+#!/usr/bin/env python3
+"""Failure handling of `orchestrator run`: a participant killed mid-run, or Ctrl-C.
+
+  check_orchestrator_failure.py ORCHESTRATOR CASE OUT --kill NAME | --interrupt
+
+Checks: the orchestrator exits non-zero (1, or 130 for an interrupt) within 10 s, stopping the
+others; summary.json says failed and names the participant; every participant process is gone;
+the HDF5 written so far opens and holds the last written step.
+"""
+import json
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import time
+
+import h5py
+
+
+def alive(pid):
+    try:
+        with open(f"/proc/{pid}/stat") as f:
+            return f.read().rsplit(")", 1)[1].split()[0] not in ("Z", "X")
+    except FileNotFoundError:
+        return False
+
+
+def main():
+    orch, case, out, mode = sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4]
+    victim = sys.argv[5] if mode == "--kill" else None
+    shutil.rmtree(out, ignore_errors=True)
+    p = subprocess.Popen([orch, "run", case, "--out", out, "--set", "time.end=60"],
+                         stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    deadline = time.time() + 60
+    participants = None
+    while time.time() < deadline:
+        try:
+            participants = json.load(open(os.path.join(out, "participants.json")))
+            windows = sum('"kind": "window"' in l for l in open(os.path.join(out, "progress.jsonl")))
+            if windows >= 20:
+                break
+        except (FileNotFoundError, ValueError):
+            pass
+        time.sleep(0.05)
+    else:
+        p.kill()
+        print("FAIL: the run did not start")
+        return 1
+    t0 = time.time()
+    if victim:
+        pid = next(x["pid"] for x in participants if x["name"] == victim)
+        os.kill(pid, signal.SIGKILL)
+    else:
+        p.send_signal(signal.SIGINT)
+    try:
+        text, _ = p.communicate(timeout=30)
+    except subprocess.TimeoutExpired:
+        p.kill()
+        print("FAIL: the orchestrator did not stop")
+        return 1
+    took = time.time() - t0
+    print(text[-2000:])
+    failures = []
+    want = 1 if victim else 130
+    if p.returncode != want:
+        failures.append(f"exit code {p.returncode}, expected {want}")
+    if took > 10:
+        failures.append(f"stopping took {took:.1f} s")
+    s = json.load(open(os.path.join(out, "summary.json")))
+    if s.get("status") != "failed":
+        failures.append(f"summary status {s.get('status')}")
+    named = victim or "orchestrator"
+    if s.get("failed_participant") != named:
+        failures.append(f"failed_participant {s.get('failed_participant')}, expected {named}")
+    if victim and (victim not in s.get("reason", "") or not s.get("last_log_lines") is not None):
+        failures.append(f"reason does not name {victim}: {s.get('reason')}")
+    if not victim and "interrupted" not in s.get("reason", ""):
+        failures.append(f"reason: {s.get('reason')}")
+    left = [x["name"] for x in participants if alive(x["pid"])]
+    if left:
+        failures.append(f"participants still running: {left}")
+    h5 = os.path.join(out, "results", "fluid.h5")
+    with h5py.File(h5, "r") as f:
+        steps = sorted(k for k in f if k.startswith("step_"))
+        last = f[steps[-1]]["pressure"][...]
+        print(f"{h5}: {len(steps)} steps readable, last pressure field has {last.size} values")
+        if len(steps) < 20:
+            failures.append(f"only {len(steps)} steps in {h5}")
+    print(f"stopped {took:.2f} s after the {'kill' if victim else 'interrupt'}")
+    for f in failures:
+        print("FAIL:", f)
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
