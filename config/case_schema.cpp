@@ -219,12 +219,18 @@ SchemaPtr output_schema() {
 SchemaPtr coupling_schema() {
   auto mesh = object({required("name", string(), "interface mesh name"),
                       required("owner", string(), "participant that defines its nodes"),
-                      with_default("dim", range(integer(), 1, 3), "2", "spatial dimension")});
+                      with_default("dim", range(integer(), 1, 3), "2", "spatial dimension"),
+                      optional("interface", string(),
+                               "a case interface: body participants use their side of it (the "
+                               "owner's side defines the nodes)")});
   auto data = object({required("name", string(), "data set name"),
                       required("mesh", string(), "mesh it lives on"),
                       with_default("components", range(integer(), 1, 9), "1", "values per node"),
                       required("from", string(), "the participant that writes it"),
-                      required("to", list(string(), 1), "the participants that read it")});
+                      required("to", list(string(), 1), "the participants that read it"),
+                      optional("quantity", string(),
+                               "meaning for field solvers: displacement, velocity, position, "
+                               "force (default: the name)")});
   auto measure = object({required("data", string(), "measured data set"),
                          optional("relative", positive(""), "converged when |change| <= relative |value|"),
                          optional("absolute", positive(""), "converged when |change| <= absolute")},

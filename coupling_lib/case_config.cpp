@@ -22,11 +22,13 @@ CouplingConfig coupling_config_from_case(const cfg::CaseFile& c) {
   k.max_cutbacks = n["max_cutbacks"].as<int>();
   k.peer_timeout_s = n["peer_timeout"].as<double>();
   for (const auto& m : n["meshes"])
-    k.meshes.push_back({m["name"].as<std::string>(), m["owner"].as<std::string>(), m["dim"].as<int>()});
+    k.meshes.push_back({m["name"].as<std::string>(), m["owner"].as<std::string>(), m["dim"].as<int>(),
+                        m["interface"] ? m["interface"].as<std::string>() : ""});
   for (const auto& d : n["data"]) {
     DataConfig dc{d["name"].as<std::string>(), d["mesh"].as<std::string>(), d["components"].as<int>(),
                   d["from"].as<std::string>(), {}};
     for (const auto& r : d["to"]) dc.readers.push_back(r.as<std::string>());
+    if (d["quantity"]) dc.quantity = d["quantity"].as<std::string>();
     k.data.push_back(dc);
   }
   for (const auto& m : n["convergence"]) {
@@ -51,6 +53,15 @@ CouplingConfig coupling_config_from_case(const cfg::CaseFile& c) {
     k.validate();
   } catch (const CouplingError& e) {
     c.fail(n, e.what());
+  }
+  for (size_t i = 0; i < k.meshes.size(); ++i) {
+    if (k.meshes[i].interface.empty()) continue;
+    bool found = false;
+    for (const auto& in : c.root()["interfaces"]) found = found || in["name"].as<std::string>() == k.meshes[i].interface;
+    if (!found)
+      c.fail(n["meshes"][i]["interface"], "coupling mesh '" + k.meshes[i].name + "' names interface '" +
+                                              k.meshes[i].interface + "', which the case does not define",
+             "define it under 'interfaces:'");
   }
   return k;
 }

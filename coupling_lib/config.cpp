@@ -116,9 +116,9 @@ std::uint64_t CouplingConfig::digest() const {
   s << to_string(scheme) << '|' << first << '|' << controller_name() << '|' << window_size << '|'
     << end_time << '|' << min_iterations << '|' << max_iterations << '|';
   for (const auto& p : participants) s << p << ',';
-  for (const auto& m : meshes) s << m.name << ':' << m.owner << ':' << m.dim << ',';
+  for (const auto& m : meshes) s << m.name << ':' << m.owner << ':' << m.dim << ':' << m.interface << ',';
   for (const auto& d : data) {
-    s << d.name << ':' << d.mesh << ':' << d.components << ':' << d.writer;
+    s << d.name << ':' << d.mesh << ':' << d.components << ':' << d.writer << ':' << d.quantity;
     for (const auto& r : d.readers) s << ':' << r;
     s << ',';
   }

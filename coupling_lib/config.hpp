@@ -14,6 +14,8 @@ struct MeshConfig {
   std::string name;
   std::string owner;  // the participant that defines its nodes
   int dim = 2;
+  // For body participants: the case interface whose sides are the mesh (each body uses its side).
+  std::string interface;
 };
 
 struct DataConfig {
@@ -22,6 +24,10 @@ struct DataConfig {
   int components = 1;  // 1 = scalar, dim = vector per node
   std::string writer;
   std::vector<std::string> readers;
+  // What the values mean to field solvers: displacement, velocity, position, force, ... (empty:
+  // the data's name).
+  std::string quantity;
+  const std::string& meaning() const { return quantity.empty() ? name : quantity; }
 };
 
 struct MeasureConfig {

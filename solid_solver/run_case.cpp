@@ -13,6 +13,8 @@
 #include "fem/log.hpp"
 #include "fem/progress.hpp"
 #include "fem/text.hpp"
+#include "solid_solver/coupled_body.hpp"
+#include "solid_solver/monitors.hpp"
 #include "solid_solver/solid_case.hpp"
 
 namespace asperity::solid {
@@ -20,95 +22,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-
-struct Monitor {
-  std::string name;
-  std::string type, quantity, component, boundary;
-  int body = 0, node = -1;
-  double scale = 1;
-  TimeSeries series;
-};
-
-std::vector<Monitor> read_monitors(const cfg::CaseFile& c, const std::vector<std::unique_ptr<SolidField>>& fields) {
-  std::vector<Monitor> out;
-  std::vector<std::string> names;
-  for (const auto& f : fields) names.push_back(f->setup().name);
-  for (const YAML::Node& m : c.root()["monitors"]) {
-    Monitor mon;
-    mon.name = m["name"].as<std::string>();
-    mon.type = m["type"].as<std::string>();
-    mon.quantity = m["quantity"].as<std::string>();
-    mon.component = m["component"].as<std::string>();
-    mon.scale = c.number(m["scale"]);
-    std::string body = m["body"].as<std::string>();
-    auto it = std::find(names.begin(), names.end(), body);
-    if (it == names.end())
-      c.fail(m["body"], "monitor '" + mon.name + "' names body '" + body + "', which does not exist" +
-                            did_you_mean(body, names), "bodies: " + join(names));
-    mon.body = int(it - names.begin());
-    const Mesh<2>& mesh = fields[size_t(mon.body)]->mesh();
-    if (mon.type == "point") {
-      if (!m["point"]) c.fail(m, "a point monitor needs 'point: [x, y]'");
-      Eigen::Vector2d p(m["point"][0].as<double>(), m["point"][1].as<double>());
-      mon.node = mesh.nearest_node(p);
-    } else if (mon.type == "reaction") {
-      if (!m["boundary"]) c.fail(m, "a reaction monitor needs 'boundary'");
-      mon.boundary = m["boundary"].as<std::string>();
-      if (!mesh.has_boundary(mon.boundary))
-        c.fail(m["boundary"], "body '" + body + "' has no boundary '" + mon.boundary + "'",
-               "boundaries: " + mesh.boundary_names());
-    }
-    out.push_back(std::move(mon));
-  }
-  return out;
-}
-
-double pick(const Eigen::Vector2d& v, const std::string& component) {
-  return component == "x" ? v.x() : component == "y" ? v.y() : v.norm();
-}
-
-double monitor_value(const Monitor& m, const SolidField& f) {
-  if (m.type == "energy") return m.scale * (f.kinetic_energy() + f.strain_energy());
-  if (m.type == "reaction") return m.scale * pick(f.reaction(m.boundary), m.component);
-  Eigen::Vector2d v = m.quantity == "velocity" ? f.nodal_velocity(m.node) : f.nodal_displacement(m.node);
-  if (m.quantity == "position") v += f.mesh().nodes[size_t(m.node)];
-  return m.scale * pick(v, m.component);
-}
-
-void derive_metrics(const cfg::CaseFile& c, const std::vector<Monitor>& monitors,
-                    std::map<std::string, double>& metrics) {
-  for (const Monitor& m : monitors) metrics[m.name] = series_final(m.series);
-  for (const YAML::Node& d : c.root()["metrics"]) {
-    std::string name = d["name"].as<std::string>(), type = d["type"].as<std::string>();
-    std::string of = d["of"].as<std::string>();
-    const Monitor* mon = nullptr;
-    std::vector<std::string> names;
-    for (const Monitor& m : monitors) {
-      names.push_back(m.name);
-      if (m.name == of) mon = &m;
-    }
-    if (type == "relative_error") {
-      if (!d["reference"]) c.fail(d, "a relative_error metric needs 'reference'");
-      auto it = metrics.find(of);
-      if (it == metrics.end())
-        c.fail(d["of"], "metric '" + name + "' refers to '" + of + "', which is not a metric" +
-                            did_you_mean(of, names));
-      double ref = c.number(d["reference"]);
-      metrics[name] = std::abs(it->second - ref) / std::abs(ref);
-      continue;
-    }
-    if (!mon)
-      c.fail(d["of"], "metric '" + name + "' refers to monitor '" + of + "', which does not exist" +
-                          did_you_mean(of, names), "monitors: " + join(names));
-    const TimeSeries& s = mon->series;
-    metrics[name] = type == "final"       ? series_final(s)
-                    : type == "max"       ? series_max(s)
-                    : type == "min"       ? series_min(s)
-                    : type == "amplitude" ? series_amplitude(s)
-                    : type == "period"    ? series_period(s)
-                                          : series_relative_drift(s);
-  }
-}
 
 std::string newton_failure(const SolidField& f, int step, double t, const NewtonReport& rep) {
   char head[256];
@@ -134,7 +47,9 @@ RunResult simulate_case(const cfg::CaseFile& c, const RunDirectory& dir, const s
     fields.push_back(std::make_unique<SolidField>(solid_setup_from_case(c, body)));
   }
   if (fields.empty()) c.fail(c.root()["bodies"], "the case has no solid body for solid_solver");
-  std::vector<Monitor> monitors = read_monitors(c, fields);
+  std::vector<const SolidField*> views;
+  for (const auto& f : fields) views.push_back(f.get());
+  std::vector<Monitor> monitors = read_monitors(c, views);
   const YAML::Node time = c.root()["time"];
   const double t_end = time["end"].as<double>(), dt = time["step"].as<double>();
   const int n_steps = std::max(1, int(std::ceil(t_end / dt - 1e-9)));
@@ -247,7 +162,9 @@ namespace {
 void usage(std::ostream& o) {
   o << "usage: solid_solver CASE.yaml --out DIR [--set key.path=value]... [--quiet]\n"
        "  Runs the solid bodies of CASE and writes the run directory DIR (summary.json, logs/,\n"
-       "  results/*.h5 + *.xdmf, monitors.csv, case.yaml).\n";
+       "  results/*.h5 + *.xdmf, monitors.csv, case.yaml).\n"
+       "       solid_solver CASE.yaml --participant BODY [--report FILE] [--set ...]\n"
+       "  Plays the coupling participant BODY (started by the orchestrator).\n";
 }
 
 std::string yaml_inline(const YAML::Node& n) {
@@ -259,27 +176,34 @@ std::string yaml_inline(const YAML::Node& n) {
 }  // namespace
 
 int solid_main(int argc, char** argv) {
-  std::string case_path, out;
+  std::string case_path, out, participant, report;
   std::vector<std::string> overrides;
   bool quiet = false;
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
     if (a == "--help" || a == "-h") return usage(std::cout), 0;
-    if ((a == "--out" || a == "--set") && i + 1 >= argc) {
+    if ((a == "--out" || a == "--set" || a == "--participant" || a == "--report") && i + 1 >= argc) {
       std::cerr << "solid_solver: " << a << " needs a value\n";
       return usage(std::cerr), 2;
     }
     if (a == "--out") out = argv[++i];
     else if (a == "--set") overrides.push_back(argv[++i]);
     else if (a == "--quiet") quiet = true;
+    else if (a == "--participant") participant = argv[++i];
+    else if (a == "--report") report = argv[++i];
     else if (!a.empty() && a[0] == '-') {
-      std::cerr << "solid_solver: unknown option '" << a << "'" << did_you_mean(a, {"--out", "--set", "--quiet", "--help"}) << "\n";
+      std::cerr << "solid_solver: unknown option '" << a << "'"
+              << did_you_mean(a, {"--out", "--set", "--quiet", "--help", "--participant", "--report"}) << "\n";
       return usage(std::cerr), 2;
     } else if (case_path.empty()) case_path = a;
     else {
       std::cerr << "solid_solver: more than one case file given ('" << case_path << "', '" << a << "')\n";
       return 2;
     }
+  }
+  if (!participant.empty() && !case_path.empty()) {
+    if (quiet) LogSinks::set_stderr_level(LogLevel::warn);
+    return run_coupled_body(case_path, overrides, participant, report);
   }
   if (case_path.empty() || out.empty()) return usage(std::cerr), 2;
   if (quiet) LogSinks::set_stderr_level(LogLevel::warn);

@@ -142,6 +142,13 @@ void SolidField::setup_constraints() {
       }
     }
   }
+  for (const std::string& b : setup_.coupled_dirichlet) {
+    auto nodes = m.boundary_nodes(b);
+    external_values_[b].assign(2 * nodes.size(), 0.0);
+    for (size_t j = 0; j < nodes.size(); ++j)
+      for (int i = 0; i < 2; ++i)
+        external_refs_.push_back({b, int(2 * j) + i, dofs_.constrain_component(nodes[j], i)});
+  }
   dofs_.finalize();
 }
 
@@ -152,6 +159,8 @@ void SolidField::set_dirichlet_values(double t) {
     double v = bc.value[size_t(which)]({r.position.x(), r.position.y(), t}) * bc.curve(t);
     dofs_.set_value(r.id, v);
   }
+  for (const ExternalRef& r : external_refs_)
+    dofs_.set_value(r.id, external_values_[r.boundary][size_t(r.value_index)]);
   dofs_.apply_constraints(u_);
 }
 
@@ -489,6 +498,33 @@ std::vector<double> SolidField::interface_positions(const std::string& boundary)
     Vec2 x = setup_.mesh.nodes[size_t(n)] + nodal_displacement(n);
     out.insert(out.end(), {x.x(), x.y()});
   }
+  return out;
+}
+
+std::vector<double> SolidField::interface_displacements(const std::string& boundary) const {
+  std::vector<double> out;
+  for (int n : setup_.mesh.boundary_nodes(boundary)) {
+    Vec2 d = nodal_displacement(n);
+    out.insert(out.end(), {d.x(), d.y()});
+  }
+  return out;
+}
+
+void SolidField::set_interface_displacements(const std::string& boundary, std::span<const double> values) {
+  auto it = external_values_.find(boundary);
+  if (it == external_values_.end())
+    throw UserError("body '" + setup_.name + "': boundary '" + boundary +
+                    "' does not take coupled displacements");
+  if (values.size() != it->second.size())
+    throw UserError("interface displacements on '" + boundary + "': expected " +
+                    std::to_string(it->second.size()) + " values, got " + std::to_string(values.size()));
+  it->second.assign(values.begin(), values.end());
+}
+
+std::vector<double> SolidField::interface_reactions(const std::string& boundary) const {
+  std::vector<double> g = net_force(t_new_), out;
+  for (int n : setup_.mesh.boundary_nodes(boundary))
+    out.insert(out.end(), {g[size_t(2 * n)], g[size_t(2 * n + 1)]});
   return out;
 }
 

@@ -59,6 +59,8 @@ struct SolidSetup {
   TimeCurve body_force_curve;
   std::optional<VectorExpression> manufactured;  // exact displacement, (x, y)
   VectorExpression initial_displacement, initial_velocity;  // (x, y)
+  // Boundaries whose displacement comes from coupling (all components, set_interface_displacements).
+  std::vector<std::string> coupled_dirichlet;
   bool dynamic = false;
   double theta = 1;
   NewtonOptions newton;
@@ -109,6 +111,13 @@ class SolidField final : public NonlinearProblem {
   void set_interface_forces(const std::string& boundary, std::span<const double> forces);
   std::vector<double> interface_positions(const std::string& boundary) const;
   std::vector<double> interface_velocities(const std::string& boundary) const;
+  std::vector<double> interface_displacements(const std::string& boundary) const;
+  // Displacements prescribed on a coupled_dirichlet boundary (2 per node), used from the next
+  // solve_step on.
+  void set_interface_displacements(const std::string& boundary, std::span<const double> values);
+  // Forces the supports of a coupled_dirichlet boundary exert on the body, per node, at the
+  // current state: what the body pushes onto its neighbour, negated.
+  std::vector<double> interface_reactions(const std::string& boundary) const;
 
   struct Checkpoint {
     double t;
@@ -153,6 +162,12 @@ class SolidField final : public NonlinearProblem {
     Vec2 position;
   };
   std::vector<ConstraintRef> constraint_refs_;
+  struct ExternalRef {
+    std::string boundary;
+    int value_index, id;  // into external_values_[boundary], constraint id
+  };
+  std::vector<ExternalRef> external_refs_;
+  std::map<std::string, std::vector<double>> external_values_;
 
   // Reference geometry per cell and quadrature point (computed once).
   int nq_ = 0;

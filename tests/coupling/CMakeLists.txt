@@ -55,3 +55,15 @@ add_test(NAME coupling_config_mismatch COMMAND ${run} --out ${ASP_RUNS}/mismatch
   --participant patch1 "${mem} ${cc}/membranes.yaml --participant patch1")
 set_tests_properties(coupling_config_mismatch PROPERTIES
   PASS_REGULAR_EXPRESSION "patch1.*uses a different coupling configuration")
+
+# solid_solver as participants: two blocks glued Dirichlet-Neumann equal the single body.
+asperity_case_test(coupling_tied_blocks_monolithic_reference solid_solver coupling/tied_blocks_monolithic.yaml)
+add_test(NAME coupling_tied_blocks_partitioned
+  COMMAND ${ASPERITY_PYTHON} ${ASP_TOOLS}/check_run.py $<TARGET_FILE:orchestrator> ${cc}/tied_blocks.yaml
+          ${ASP_RUNS}/tied_blocks --participants lower,upper
+          --expect "summary['coupling']['converged_windows'] == 2")
+set_tests_properties(coupling_tied_blocks_monolithic_reference PROPERTIES FIXTURES_SETUP tied_mono)
+set_tests_properties(coupling_tied_blocks_partitioned PROPERTIES FIXTURES_SETUP tied_part)
+add_test(NAME coupling_tied_blocks_equal_monolithic COMMAND ${ASPERITY_PYTHON} -c
+  "import json,sys; a=json.load(open('${ASP_RUNS}/tied_blocks/summary.json'))['metrics']; b=json.load(open('${ASP_RUNS}/coupling_tied_blocks_monolithic_reference/summary.json'))['metrics']; d=max(abs(a['upper_tip_'+k]-b['tip_'+k])/abs(b['tip_'+k]) for k in ('ux','uy')); print('partitioned vs monolithic tip displacement, relative difference', d); sys.exit(0 if d < 1e-8 else 1)")
+set_tests_properties(coupling_tied_blocks_equal_monolithic PROPERTIES FIXTURES_REQUIRED "tied_mono;tied_part")
