@@ -4,6 +4,9 @@ add_executable(asperity_unit_tests
   unit/test_dofs_assembly.cpp unit/test_expression.cpp unit/test_mesh.cpp unit/test_newton.cpp
   unit/test_schema.cpp unit/test_solid_field.cpp unit/test_solid_tangent.cpp)
 target_link_libraries(asperity_unit_tests PRIVATE asperity_solid GTest::gtest_main)
+add_executable(asperity_contact_tests unit/test_mortar.cpp)
+target_link_libraries(asperity_contact_tests PRIVATE asperity_mortar GTest::gtest_main)
+gtest_discover_tests(asperity_contact_tests DISCOVERY_TIMEOUT 60)
 add_executable(asperity_coupling_tests unit/test_coupling_math.cpp unit/test_coupling_inproc.cpp)
 target_link_libraries(asperity_coupling_tests PRIVATE asperity_coupling_toys GTest::gtest_main)
 include(GoogleTest)

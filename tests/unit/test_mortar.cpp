@@ -1,0 +1,141 @@
+// The dual mortar library: D, M, weighted gaps, normals, forces, search, complementarity.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <functional>
+#include <random>
+
+#include "contact_broker/mortar.hpp"
+#include "contact_broker/search.hpp"
+
+using namespace asperity::contact;
+
+namespace {
+// A lower body's top surface y = y0 (walked right to left: the body lies to the left, below) and
+// an upper body's bottom surface (walked left to right), with different node counts.
+Surface lower_top(int n, double y0, double x0 = 0, double x1 = 1) {
+  Surface s;
+  for (int i = 0; i <= n; ++i) s.x.emplace_back(x1 - (x1 - x0) * i / n, y0);
+  for (int i = 0; i < n; ++i) s.segments.push_back({i, i + 1});
+  return s;
+}
+Surface upper_bottom(int n, std::function<double(double)> y, double x0 = 0, double x1 = 1) {
+  Surface s;
+  for (int i = 0; i <= n; ++i) {
+    double x = x0 + (x1 - x0) * i / n;
+    s.x.emplace_back(x, y(x));
+  }
+  for (int i = 0; i < n; ++i) s.segments.push_back({i, i + 1});
+  return s;
+}
+}  // namespace
+
+TEST(Mortar, FlatNonMatchingSurfacesAreExact) {
+  const double g0 = 0.01;
+  Surface slave = lower_top(7, 0.0), master = upper_bottom(5, [&](double) { return g0; }, -0.1, 1.1);
+  MortarCoupling mc = mortar_coupling(slave, master, 0.1);
+  double length = 0;
+  for (size_t j = 0; j < slave.x.size(); ++j) {
+    EXPECT_NEAR((mc.normal[j] - Vec2(0, 1)).norm(), 0, 1e-14);
+    double msum = 0;
+    for (const auto& [k, m] : mc.M[j]) msum += m;
+    EXPECT_NEAR(msum, mc.D[j], 1e-13) << "node " << j;   // master partition of unity
+    EXPECT_NEAR(mc.gap[j], g0 * mc.D[j], 1e-15);          // weighted gap of a uniform gap
+    length += mc.D[j];
+  }
+  EXPECT_NEAR(length, 1.0, 1e-14);
+  EXPECT_NEAR(mc.D[0], 1.0 / 14, 1e-14);  // end node: half a segment
+  EXPECT_NEAR(mc.D[1], 1.0 / 7, 1e-14);
+  // Forces balance for any multipliers, and a uniform pressure gives a uniform load.
+  std::vector<double> lambda(slave.x.size(), 2.5), fs, fm;
+  contact_forces(mc, lambda, fs, fm, int(master.x.size()));
+  double sy = 0, my = 0, sx = 0, mx = 0;
+  for (size_t j = 0; j < slave.x.size(); ++j) sx += fs[2 * j], sy += fs[2 * j + 1];
+  for (size_t k = 0; k < master.x.size(); ++k) mx += fm[2 * k], my += fm[2 * k + 1];
+  EXPECT_NEAR(sy, -2.5, 1e-13);  // pressure 2.5 on length 1 pushes the slave down
+  EXPECT_NEAR(my, 2.5, 1e-13);
+  EXPECT_NEAR(sx + mx, 0, 1e-14);
+}
+
+TEST(Mortar, CurvedMasterGapConvergesToTheExactIntegral) {
+  // Master: the bottom of a circle of radius R touching y = 0 at x = 0.5: g(x) = R - sqrt(R^2 - (x - 0.5)^2).
+  const double R = 2.0;
+  auto circle = [&](double x) { return R - std::sqrt(R * R - (x - 0.5) * (x - 0.5)); };
+  Surface slave = lower_top(8, 0.0);
+  double previous = 1;
+  for (int n : {16, 32, 64}) {
+    Surface master = upper_bottom(n, circle, -0.2, 1.2);
+    MortarCoupling mc = mortar_coupling(slave, master, 0.5, 6);
+    // Reference: int N_j g ds on the slave with the exact g (the slave is flat, n = e_y).
+    double err = 0;
+    for (size_t j = 0; j < slave.x.size(); ++j) {
+      double ref = 0, xj = slave.x[j].x(), h = 1.0 / 8;
+      for (int q = 0; q < 2000; ++q) {
+        double x = xj - h + 2 * h * (q + 0.5) / 2000, N = std::max(0.0, 1 - std::abs(x - xj) / h);
+        if (x >= 0 && x <= 1) ref += N * circle(x) * 2 * h / 2000;
+      }
+      err = std::max(err, std::abs(mc.gap[j] - ref));
+    }
+    EXPECT_LT(err, previous / 3) << n;  // the master's chord error is O(h^2)
+    previous = err;
+  }
+  // The chord error of the finest master (h = 1.4 / 64) is h^2 / (8 R), weighted by int N_j = 1/8.
+  const double h = 1.4 / 64;
+  EXPECT_LT(previous, h * h / (8 * R) / 8);
+}
+
+TEST(Mortar, ComplementarityActivatesPenetrationAndReleasesSeparation) {
+  Surface slave = lower_top(4, 0.0);
+  // Master dips below the slave in the middle: penetration there, a gap at the ends.
+  Surface master = upper_bottom(8, [](double x) { return 0.02 * (x - 0.5) * (x - 0.5) * 16 - 0.01; }, -0.1, 1.1);
+  MortarCoupling mc = mortar_coupling(slave, master, 0.2);
+  std::vector<double> lambda(slave.x.size(), 0.0), fn(slave.x.size(), 0.0);
+  std::vector<char> active;
+  int changes = update_multipliers(mc, 100.0, fn, lambda, active);
+  EXPECT_GT(changes, 0);
+  for (size_t j = 0; j < slave.x.size(); ++j) {
+    EXPECT_EQ(bool(active[j]), mc.gap[j] < 0) << j;
+    EXPECT_NEAR(lambda[j], std::max(0.0, -100.0 * mc.gap[j]), 1e-14);
+  }
+  // With the pressure offset f_n, the multiplier relaxes to f_n where the surfaces separate.
+  std::vector<double> f(slave.x.size(), 0.3);
+  std::vector<double> l2 = lambda;
+  update_multipliers(mc, 100.0, f, l2, active);
+  for (size_t j = 0; j < slave.x.size(); ++j) {
+    if (!active[j]) {
+      EXPECT_DOUBLE_EQ(l2[j], 0.3);
+    }
+  }
+  EXPECT_DOUBLE_EQ(complementarity(0.3, 0.3, 0.5, 100.0), 0.0);  // separated, lambda = f_n
+  EXPECT_DOUBLE_EQ(complementarity(0.8, 0.3, 0.0, 100.0), 0.0);  // closed, any lambda >= f_n
+  EXPECT_GT(complementarity(0.8, 0.3, 0.5, 100.0), 0.0);          // open but pressed: violated
+}
+
+TEST(SegmentTree, FindsTheSameSegmentsAsBruteForce) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(0, 10);
+  std::vector<Vec2> x;
+  std::vector<std::array<int, 2>> segs;
+  for (int i = 0; i < 500; ++i) {
+    x.emplace_back(u(rng), u(rng));
+    x.push_back(x.back() + Vec2(0.3 * (u(rng) - 5) / 5, 0.3 * (u(rng) - 5) / 5));
+    segs.push_back({2 * i, 2 * i + 1});
+  }
+  SegmentTree tree(x, segs);
+  for (int q = 0; q < 50; ++q) {
+    Box b;
+    b.add(Vec2(u(rng), u(rng)));
+    b.inflate(0.5);
+    std::vector<int> got;
+    tree.query(b, got);
+    std::sort(got.begin(), got.end());
+    std::vector<int> want;
+    for (size_t s = 0; s < segs.size(); ++s) {
+      Box sb;
+      sb.add(x[size_t(segs[s][0])]);
+      sb.add(x[size_t(segs[s][1])]);
+      if (sb.overlaps(b)) want.push_back(int(s));
+    }
+    EXPECT_EQ(got, want);
+  }
+}
