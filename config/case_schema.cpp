@@ -153,7 +153,13 @@ SchemaPtr interface_schema() {
                 "contact: frictionless contact resolved by the contact broker; tied: matching "
                 "nodes glued (poro layer on its solid)"),
        required("between", list(string(), 2, 2),
-                "the two sides as body.boundary (e.g. [layer.top, stamp.bottom])")},
+                "the two sides as body.boundary (e.g. [layer.top, stamp.bottom]); for contact the "
+                "first is the slave side, where the Lagrange multiplier lives"),
+       optional("c_n", positive("Pa/m"),
+                "contact: complementarity constant of eq:w_KKT (default: the smaller Young's "
+                "modulus of the two bodies over the mean slave segment length)"),
+       with_default("search_distance", positive("m"), "0.1",
+                    "contact: surfaces farther apart are not paired")},
       "An interface between two bodies of the scene.");
 }
 
@@ -247,7 +253,11 @@ SchemaPtr coupling_schema() {
        with_default("data", list(string()), "[]",
                     "accelerated data; empty: serial = what the first participant reads, parallel = all"),
        with_default("scaling", choice({"none", "value"}), "value",
-                    "per-data-set scaling by the RMS of its values")});
+                    "per-data-set scaling by the RMS of its values"),
+       with_default("on_topology_change", choice({"drop_all", "drop_spanning"}), "drop_all",
+                    "when a participant reports a topology change (contact active set): drop every "
+                    "stored secant, or only the one spanning the change (secants of the old active "
+                    "set can then extrapolate to forces the solids cannot carry)")});
   return object(
       {required("participants", list(string(), 2), "participant names"),
        with_default("scheme",

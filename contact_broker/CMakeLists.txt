@@ -2,3 +2,7 @@
 add_library(asperity_mortar mortar.cpp search.cpp)
 target_include_directories(asperity_mortar PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(asperity_mortar PUBLIC asperity_fem asperity::eigen)
+add_executable(contact_broker main.cpp broker.cpp)
+target_link_libraries(contact_broker PRIVATE asperity_mortar asperity_coupling_case asperity::json)
+add_executable(contact_monolithic monolithic_main.cpp monolithic.cpp)
+target_link_libraries(contact_monolithic PRIVATE asperity_mortar asperity_solid asperity::json)

@@ -15,16 +15,19 @@ double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(
 bool project_onto_slave(const Vec2& xa, const Vec2& xb, const Vec2& na, const Vec2& nb, const Vec2& p,
                         double& xi) {
   xi = 0;
+  double step = 0;
   for (int it = 0; it < 30; ++it) {
     Vec2 xs = 0.5 * (1 - xi) * xa + 0.5 * (1 + xi) * xb, n = 0.5 * (1 - xi) * na + 0.5 * (1 + xi) * nb;
     Vec2 dxs = 0.5 * (xb - xa), dn = 0.5 * (nb - na);
     double f = cross(xs - p, n), df = cross(dxs, n) + cross(xs - p, dn);
     if (std::abs(df) < 1e-300) return false;
-    double step = f / df;
+    step = f / df;
     xi -= step;
     if (std::abs(step) < 1e-14) return std::isfinite(xi);
   }
-  return false;
+  // For tiny segments round-off in f (relative to the segment length) keeps the steps near
+  // 1e-11: accept what stagnated there (a position error of ~1e-10 segment lengths).
+  return std::abs(step) < 1e-9 && std::isfinite(xi);
 }
 
 }  // namespace
@@ -50,6 +53,8 @@ MortarCoupling mortar_coupling(const Surface& slave, const Surface& master, doub
   mc.D.assign(ns, 0.0);
   mc.gap.assign(ns, 0.0);
   mc.M.assign(ns, {});
+  mc.Mt.assign(ns, {});
+  mc.Dt.assign(ns, {});
   mc.projected.assign(ns, 0);
   SegmentTree tree(master.x, master.segments);
   const auto rule = gauss_1d(gauss_points);
@@ -99,6 +104,14 @@ MortarCoupling mortar_coupling(const Surface& slave, const Surface& master, doub
         mc.M[size_t(b)][c] += Pb * Nc * w;
         mc.M[size_t(b)][d] += Pb * Nd * w;
         mc.projected[size_t(a)] = mc.projected[size_t(b)] = 1;
+        mc.Mt[size_t(a)][c] += Na * Nc * w;
+        mc.Mt[size_t(a)][d] += Na * Nd * w;
+        mc.Mt[size_t(b)][c] += Nb * Nc * w;
+        mc.Mt[size_t(b)][d] += Nb * Nd * w;
+        mc.Dt[size_t(a)][a] += Na * Na * w;
+        mc.Dt[size_t(a)][b] += Na * Nb * w;
+        mc.Dt[size_t(b)][a] += Nb * Na * w;
+        mc.Dt[size_t(b)][b] += Nb * Nb * w;
       }
     }
   }
@@ -119,6 +132,30 @@ void contact_forces(const MortarCoupling& mc, const std::vector<double>& lambda,
       master_forces[2 * size_t(k) + 1] += m * t.y();
     }
   }
+}
+
+std::array<int, 2> self_intersection(const Surface& s) {
+  SegmentTree tree(s.x, s.segments);
+  std::vector<int> near;
+  for (size_t i = 0; i < s.segments.size(); ++i) {
+    const Vec2 &p1 = s.x[size_t(s.segments[i][0])], &p2 = s.x[size_t(s.segments[i][1])];
+    Box b;
+    b.add(p1);
+    b.add(p2);
+    near.clear();
+    tree.query(b, near);
+    for (int j : near) {
+      if (j <= int(i)) continue;
+      const auto& sj = s.segments[size_t(j)];
+      const auto& si = s.segments[i];
+      if (sj[0] == si[0] || sj[0] == si[1] || sj[1] == si[0] || sj[1] == si[1]) continue;  // neighbours
+      const Vec2 &q1 = s.x[size_t(sj[0])], &q2 = s.x[size_t(sj[1])];
+      const double d1 = cross(p2 - p1, q1 - p1), d2 = cross(p2 - p1, q2 - p1);
+      const double d3 = cross(q2 - q1, p1 - q1), d4 = cross(q2 - q1, p2 - q1);
+      if (d1 * d2 < 0 && d3 * d4 < 0) return {int(i), j};
+    }
+  }
+  return {-1, -1};
 }
 
 int update_multipliers(const MortarCoupling& mc, double c_n, const std::vector<double>& f_n,

@@ -37,6 +37,9 @@ struct MortarCoupling {
   std::vector<double> D, gap;             // per slave node
   std::vector<std::map<int, double>> M;   // per slave node: master node -> value
   std::vector<char> projected;            // slave node has any mortar segment
+  // For linearising the weighted gap (standard test functions): g_j ~ n_j . (sum_k Mt_jk x_k -
+  // sum_l Dt_jl x_l) with Mt_jk = int N_j N^m_k, Dt_jl = int N_j N_l.
+  std::vector<std::map<int, double>> Mt, Dt;
 };
 
 // `search_distance`: master segments farther than this from a slave segment are not considered.
@@ -52,6 +55,9 @@ void contact_forces(const MortarCoupling& mc, const std::vector<double>& lambda,
 // returns the number of nodes whose active state changed. `active` is updated.
 int update_multipliers(const MortarCoupling& mc, double c_n, const std::vector<double>& f_n,
                        std::vector<double>& lambda, std::vector<char>& active);
+
+// Index pair of two non-adjacent segments of `s` that intersect, or {-1, -1}.
+std::array<int, 2> self_intersection(const Surface& s);
 
 // C(lambda, g) of eq:w_KKT.
 inline double complementarity(double lambda, double f_n, double g, double c_n) {

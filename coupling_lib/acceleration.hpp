@@ -21,6 +21,9 @@ class Accelerator {
   virtual void end_window() {}
   // The operator changed under us (active set, topology): forget every secant it built.
   virtual void forget_history() {}
+  // The operator changed between the previous iterate and this one: form no secant across the
+  // change, keep the older ones.
+  virtual void break_secant() { forget_history(); }
   // The caller's scaling changed by these per-entry factors: rescale what is stored.
   virtual void rescale(const Eigen::VectorXd& factor) {}
   // Columns currently used (IQN-ILS), for reports.
@@ -68,6 +71,7 @@ class IqnIls final : public Accelerator {
   void start_window(int window) override;
   Eigen::VectorXd next(const Eigen::VectorXd& x, const Eigen::VectorXd& h) override;
   void forget_history() override;
+  void break_secant() override { have_prev_ = false; }
   void rescale(const Eigen::VectorXd& factor) override;
   int columns() const override { return int(cols_.size()); }
 

@@ -49,6 +49,9 @@ CouplingConfig coupling_config_from_case(const cfg::CaseFile& c) {
   for (const auto& d : a["data"]) k.acceleration.data.push_back(d.as<std::string>());
   k.acceleration.scaling = a["scaling"].as<std::string>() == "none" ? AccelerationConfig::Scaling::none
                                                                      : AccelerationConfig::Scaling::value;
+  k.acceleration.on_topology_change = a["on_topology_change"].as<std::string>() == "drop_all"
+                                          ? AccelerationConfig::TopologyChange::drop_all
+                                          : AccelerationConfig::TopologyChange::drop_spanning;
   try {
     k.validate();
   } catch (const CouplingError& e) {

@@ -89,10 +89,10 @@ void CouplingConfig::validate() const {
     mesh_config(d.mesh);
     known(d.writer, "writer of data '" + d.name + "'");
     if (d.readers.empty()) fail("data '" + d.name + "' has no reader");
-    for (const auto& r : d.readers) {
-      known(r, "reader of data '" + d.name + "'");
-      if (r == d.writer) fail("data '" + d.name + "' is read by its own writer");
-    }
+    for (const auto& r : d.readers) known(r, "reader of data '" + d.name + "'");
+    if (d.readers.size() == 1 && d.readers[0] == d.writer && !implicit())
+      fail("data '" + d.name + "' is read only by its writer, which means something only in implicit "
+           "schemes (the writer gets the accelerated value back)");
     if (d.components < 1) fail("data '" + d.name + "' needs at least one component");
   }
   for (const auto& m : convergence) {

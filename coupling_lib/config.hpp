@@ -23,6 +23,8 @@ struct DataConfig {
   std::string mesh;
   int components = 1;  // 1 = scalar, dim = vector per node
   std::string writer;
+  // May include the writer: it then reads back the accelerated value, i.e. state it carries
+  // through the coupling iteration (the contact broker's multipliers).
   std::vector<std::string> readers;
   // What the values mean to field solvers: displacement, velocity, position, force, ... (empty:
   // the data's name).
@@ -45,6 +47,8 @@ struct AccelerationConfig {
   // Accelerated data; empty = serial: the data the first participant reads; parallel: all.
   std::vector<std::string> data;
   enum class Scaling { none, value } scaling = Scaling::value;  // per-data-set preconditioning
+  // After a topology change: drop only the secant across it, or every stored secant.
+  enum class TopologyChange { drop_spanning, drop_all } on_topology_change = TopologyChange::drop_all;
 };
 
 struct CouplingConfig {

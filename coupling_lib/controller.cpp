@@ -185,7 +185,12 @@ Controller::Decision Controller::iterate(const std::map<std::string, Eigen::Vect
   const std::map<std::string, Eigen::VectorXd> used = inputs_;  // x_k: what readers used
   for (const auto& d : c_.data) inputs_[d.name] = outputs.at(d.name);
   if (accel_) {
-    if (topology_changed) accel_->forget_history();
+    if (topology_changed) {
+      if (c_.acceleration.on_topology_change == AccelerationConfig::TopologyChange::drop_all)
+        accel_->forget_history();
+      else
+        accel_->break_secant();
+    }
     if (it == 0) update_weights(outputs);
     const Eigen::VectorXd xs = gather(used).cwiseProduct(weights_);
     const Eigen::VectorXd hs = gather(outputs).cwiseProduct(weights_);

@@ -396,9 +396,11 @@ void Participant::complete_window_controller() {
         add_field(m.mutable_status()->mutable_fields(), d.name, controller_->input(d.name));
     channel_->send(p, m);
   }
-  if (!config_.serial())
-    for (const auto& d : config_.data)
-      if (std::count(d.readers.begin(), d.readers.end(), name_)) read_[d.name] = controller_->input(d.name);
+  // Parallel: the controller reads what the controller decided, like everyone. Serial: only its own
+  // data comes back this way; the first participant's data arrive with its next exchange.
+  for (const auto& d : config_.data)
+    if (std::count(d.readers.begin(), d.readers.end(), name_) && (!config_.serial() || d.writer == name_))
+      read_[d.name] = controller_->input(d.name);
   report_.records = controller_->records();
   {
     // One line per iteration for the orchestrator's live display.

@@ -73,6 +73,10 @@ void print_summary(const json& s, const std::string& dir, const cfg::CaseFile& c
   std::cout << "\n" << (s.value("status", "") == "ok" ? "done" : "FAILED") << ": " << s.value("case", "")
             << "  (" << s.value("wall_s", 0.0) << " s)\n";
   if (s.contains("reason")) std::cout << "  reason: " << s["reason"].get<std::string>() << "\n";
+  if (s.contains("last_log_lines")) {
+    std::cout << "  last lines of logs/" << s.value("failed_participant", "") << ".log:\n";
+    for (const auto& l : s["last_log_lines"]) std::cout << "    " << l.get<std::string>() << "\n";
+  }
   if (s.contains("coupling") && s["coupling"].value("scheme", "none") != "none")
     std::cout << "  coupling: " << s["coupling"].value("scheme", "") << ", "
               << s["coupling"].value("converged_windows", 0) << " windows, iterations mean "

@@ -194,13 +194,17 @@ void SolidField::update_velocity() {
     v_[i] = (u_[i] - u_old_[i]) / (th * dt_) - (1 - th) / th * v_old_[i];
 }
 
-NewtonReport SolidField::solve_step(double t_new) {
+void SolidField::begin_step(double t_new) {
   t_new_ = t_new;
   dt_ = t_new - t_;
   u_ = u_old_;  // start from the accepted state (also after a rejected coupling iterate)
   set_dirichlet_values(t_new);
   update_velocity();
   timings_ = {};
+}
+
+NewtonReport SolidField::solve_step(double t_new) {
+  begin_step(t_new);
   NewtonReport rep = solve_newton(*this, solver_, setup_.newton, log_);
   timings_.assemble_s = rep.assemble_s;
   timings_.solve_s = rep.solve_s;

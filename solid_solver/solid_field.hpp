@@ -87,6 +87,11 @@ class SolidField final : public NonlinearProblem {
   // Time stepping: solve_step starts from the accepted state; accept_step makes it the new one.
   void initialize(double t0);
   NewtonReport solve_step(double t_new);
+  // The set-up of solve_step without the solve, for drivers with their own Newton (the contact
+  // monolithic reference).
+  void begin_step(double t_new);
+  // Free unknown of a node's component, or -1 if it is prescribed.
+  int free_dof(int node, int component) const { return dofs_.free_index(2 * node + component); }
   void accept_step();
   double time() const { return t_; }
 

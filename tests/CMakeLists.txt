@@ -40,3 +40,4 @@ add_test(NAME docs_case_format_up_to_date
           $<TARGET_FILE:case_docs>)
 add_subdirectory(coupling)
 add_subdirectory(orchestrator)
+add_subdirectory(contact)

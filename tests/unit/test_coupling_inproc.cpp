@@ -149,8 +149,11 @@ TEST(CouplingConfigErrors, NamesWhatToFix) {
   bad.first = "patch9";
   EXPECT_NE(message(bad).find("first 'patch9' is not a participant"), std::string::npos);
   bad = c;
-  bad.data[0].readers = {"patch0"};
-  EXPECT_NE(message(bad).find("read by its own writer"), std::string::npos);
+  bad.data[0].readers = {"patch0"};  // read back by its writer: fine in implicit schemes ...
+  EXPECT_EQ(message(bad), "no error");
+  bad.scheme = SchemeKind::serial_explicit;  // ... meaningless in explicit ones
+  bad.convergence.clear();
+  EXPECT_NE(message(bad).find("is read only by its writer"), std::string::npos);
   bad = membrane_chain_config(3);
   bad.scheme = SchemeKind::serial_implicit;
   bad.first = "patch0";

@@ -139,3 +139,24 @@ TEST(SegmentTree, FindsTheSameSegmentsAsBruteForce) {
     EXPECT_EQ(got, want);
   }
 }
+
+TEST(Mortar, SelfIntersectionIsFound) {
+  Surface s = lower_top(6, 0.0);
+  EXPECT_EQ(self_intersection(s)[0], -1);
+  s.x[3] = Vec2(0.9, 0.1);  // segment 3-4 now runs vertically through segment 0-1
+  s.x[4] = Vec2(0.9, -0.1);
+  EXPECT_GE(self_intersection(s)[0], 0);
+}
+
+TEST(Mortar, TinySegmentsStillProject) {
+  // 1e4 segments of length 1e-4 at coordinates of order 1: the projection must converge despite
+  // round-off (a fixed absolute tolerance once made most of them fail).
+  Surface slave = lower_top(10000, 0.0), master = upper_bottom(13000, [](double) { return 3e-5; }, -0.01, 1.01);
+  MortarCoupling mc = mortar_coupling(slave, master, 2e-4);
+  double length = 0;
+  for (size_t j = 0; j < mc.D.size(); ++j) {
+    ASSERT_TRUE(mc.projected[j]) << j;
+    length += mc.D[j];
+  }
+  EXPECT_NEAR(length, 1.0, 1e-10);
+}

@@ -1,0 +1,52 @@
+# Contact patch test: two identical elastic blocks with non-matching meshes (5 and 3 cells along
+# the interface) pressed together frictionlessly by a prescribed uniform displacement of the upper
+# block's top. The exact solution is a homogeneous compression: the contact pressure must be
+# uniform. Each block is its own solid_solver participant; contact_broker resolves the contact.
+name: contact_patch
+description: dual mortar patch test, three participants
+parameters:
+  E: 1000
+  nu: 0.3
+  delta: 0.002
+curves:
+  ramp: {expression: t}
+time: {mode: static, end: 1.0, step: 1.0}
+bodies:
+  - name: lower
+    type: solid
+    mesh: {rectangle: {origin: [0, 0], size: [1, 0.5]}, cells: [5, 2]}
+    material: {E: E, nu: nu}
+    boundary_conditions:
+      - {boundary: bottom, type: displacement, components: y, value: [0]}
+      - {boundary: bottom_left, type: displacement, components: x, value: [0]}
+  - name: upper
+    type: solid
+    mesh: {rectangle: {origin: [0, 0.5], size: [1, 0.5]}, cells: [3, 2]}
+    material: {E: E, nu: nu}
+    boundary_conditions:
+      - {boundary: top, type: displacement, components: y, value: [-delta], curve: ramp}
+      - {boundary: top_left, type: displacement, components: x, value: [0]}
+interfaces:
+  - {name: touch, type: contact, between: [lower.top, upper.bottom]}
+coupling:
+  participants: [lower, upper, contact]
+  scheme: multi
+  controller: contact
+  window: 1.0
+  max_iterations: 100
+  meshes:
+    - {name: lower_top, owner: lower, interface: touch}
+    - {name: upper_bottom, owner: upper, interface: touch}
+  data:
+    - {name: lower_position, mesh: lower_top, components: 2, from: lower, to: [contact], quantity: position}
+    - {name: upper_position, mesh: upper_bottom, components: 2, from: upper, to: [contact], quantity: position}
+    - {name: lambda, mesh: lower_top, components: 1, from: contact, to: [contact], quantity: multiplier}
+    - {name: lower_force, mesh: lower_top, components: 2, from: contact, to: [lower], quantity: force}
+    - {name: upper_force, mesh: upper_bottom, components: 2, from: contact, to: [upper], quantity: force}
+  convergence:
+    - {data: lower_position, absolute: 1.0e-12}
+    - {data: upper_position, absolute: 1.0e-12}
+    - {data: lambda, relative: 1.0e-10, absolute: 1.0e-10}
+  acceleration: {type: iqn-ils, initial_relaxation: 0.5, filter: 1.0e-10}
+participants:
+  contact: {executable: contact_broker}

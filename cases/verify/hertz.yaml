@@ -1,0 +1,52 @@
+# Hertz line contact, plane strain: an elastic cylinder (R = 1) pressed onto an elastic block by a
+# prescribed displacement of its top. Against Hertz with the computed force per depth P':
+#   1/E* = sum (1 - nu_i^2) / E_i,  a = sqrt(4 P' R / (pi E*)),  p_max = 2 P' / (pi a).
+# Meshes (Gmsh, cases/meshes/hertz_*.geo): about 0.006 near the contact point, a ~ 0.1.
+# The block's top is the slave surface (the multipliers live there).
+name: hertz
+description: Hertz line contact, dual mortar, three participants
+parameters:
+  E: 1000
+  nu: 0.3
+  delta: 0.006
+curves:
+  ramp: {expression: t}
+time: {mode: static, end: 1.0, step: 0.5}
+bodies:
+  - name: block
+    type: solid
+    mesh: {file: ../meshes/hertz_block.msh}
+    material: {E: E, nu: nu}
+    boundary_conditions:
+      - {boundary: bottom, type: displacement, value: [0, 0]}
+  - name: cylinder
+    type: solid
+    mesh: {file: ../meshes/hertz_cylinder.msh}
+    material: {E: E, nu: nu}
+    boundary_conditions:
+      - {boundary: top, type: displacement, components: y, value: [-delta], curve: ramp}
+      - {boundary: centre, type: displacement, components: x, value: [0]}
+interfaces:
+  - {name: touch, type: contact, between: [block.top, cylinder.arc], search_distance: 0.05}
+coupling:
+  participants: [block, cylinder, contact]
+  scheme: multi
+  controller: contact
+  window: 0.5
+  max_iterations: 200
+  meshes:
+    - {name: block_top, owner: block, interface: touch}
+    - {name: cylinder_arc, owner: cylinder, interface: touch}
+  data:
+    - {name: block_position, mesh: block_top, components: 2, from: block, to: [contact], quantity: position}
+    - {name: cylinder_position, mesh: cylinder_arc, components: 2, from: cylinder, to: [contact], quantity: position}
+    - {name: lambda, mesh: block_top, components: 1, from: contact, to: [contact], quantity: multiplier}
+    - {name: block_force, mesh: block_top, components: 2, from: contact, to: [block], quantity: force}
+    - {name: cylinder_force, mesh: cylinder_arc, components: 2, from: contact, to: [cylinder], quantity: force}
+  convergence:
+    - {data: block_position, absolute: 1.0e-10}
+    - {data: cylinder_position, absolute: 1.0e-10}
+    - {data: lambda, relative: 1.0e-8}
+  acceleration: {type: iqn-ils, initial_relaxation: 0.5, reuse: 4, filter: 1.0e-8}
+participants:
+  contact: {executable: contact_broker}

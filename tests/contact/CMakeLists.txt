@@ -1,0 +1,38 @@
+# Contact (issue 8): mortar patch test, several pairs, Hertz, lift-off, the monolithic reference,
+# bad input. Every run is solid_solver participants plus contact_broker through the orchestrator.
+set(orch $<TARGET_FILE:orchestrator>)
+set(check ${ASPERITY_PYTHON} ${ASP_TOOLS}/check_run.py ${orch})
+add_test(NAME contact_patch_test COMMAND ${check} ${ASP_CASES}/verify/contact_patch.yaml ${ASP_RUNS}/contact_patch
+  --participants lower,upper,contact
+  --expect "summary['metrics']['contact_touch_pressure_spread'] <= 1e-6"
+  --expect "abs(summary['metrics']['contact_touch_peak_pressure'] / (1000 * 0.002 / (1 - 0.3**2)) - 1) < 0.01")
+add_test(NAME contact_two_pairs_one_broker COMMAND ${check} ${ASP_CASES}/verify/contact_pairs.yaml ${ASP_RUNS}/contact_pairs
+  --participants lower_a,upper_a,lower_b,upper_b,contact
+  --expect "summary['metrics']['contact_a_pressure_spread'] <= 1e-6"
+  --expect "summary['metrics']['contact_b_pressure_spread'] <= 1e-6"
+  --expect "abs(summary['metrics']['contact_b_peak_pressure'] / summary['metrics']['contact_a_peak_pressure'] - 2) < 0.01")
+add_test(NAME contact_hertz_run COMMAND ${check} ${ASP_CASES}/verify/hertz.yaml ${ASP_RUNS}/contact_hertz
+  --participants block,cylinder,contact)
+set_tests_properties(contact_hertz_run PROPERTIES FIXTURES_SETUP hertz)
+add_test(NAME contact_hertz_against_theory
+  COMMAND ${ASPERITY_PYTHON} ${ASP_TOOLS}/check_hertz.py ${ASP_RUNS}/contact_hertz 1000 0.3 1000 0.3 1 --max-error 0.05)
+set_tests_properties(contact_hertz_against_theory PROPERTIES FIXTURES_REQUIRED hertz)
+add_test(NAME contact_liftoff_run COMMAND ${check} ${ASP_CASES}/verify/contact_liftoff.yaml ${ASP_RUNS}/contact_liftoff
+  --participants block,cylinder,contact --expect "summary['coupling']['converged_windows'] == 8")
+set_tests_properties(contact_liftoff_run PROPERTIES FIXTURES_SETUP liftoff)
+add_test(NAME contact_liftoff_active_set_grows_then_empties
+  COMMAND ${ASPERITY_PYTHON} ${ASP_TOOLS}/check_liftoff.py ${ASP_RUNS}/contact_liftoff)
+set_tests_properties(contact_liftoff_active_set_grows_then_empties PROPERTIES FIXTURES_REQUIRED liftoff)
+add_test(NAME contact_partitioned_converges_to_monolithic
+  COMMAND ${ASPERITY_PYTHON} ${ASP_TOOLS}/check_contact_tolerance.py ${orch} $<TARGET_FILE:contact_monolithic>
+          ${ASP_CASES}/verify/hertz.yaml ${ASP_RUNS}/contact_tolerance
+          --set bodies.block.mesh.file=../meshes/hertz_block_coarse.msh
+          --set bodies.cylinder.mesh.file=../meshes/hertz_cylinder_coarse.msh)
+add_test(NAME contact_monolithic_hertz COMMAND $<TARGET_FILE:contact_monolithic> ${ASP_CASES}/verify/hertz.yaml
+  --out ${ASP_RUNS}/contact_monolithic_hertz)
+set_tests_properties(contact_monolithic_hertz PROPERTIES FIXTURES_SETUP hertz_mono)
+add_test(NAME contact_monolithic_hertz_against_theory
+  COMMAND ${ASPERITY_PYTHON} ${ASP_TOOLS}/check_hertz.py ${ASP_RUNS}/contact_monolithic_hertz 1000 0.3 1000 0.3 1)
+set_tests_properties(contact_monolithic_hertz_against_theory PROPERTIES FIXTURES_REQUIRED hertz_mono)
+asperity_failure_test(contact_bad_interpenetrating 1 "interface 'touch': 'lower' and 'upper' interpenetrate at the start by up to 0.02"
+  ${orch} run ${ASP_CASES}/bad/contact/interpenetrating.yaml --out ${ASP_RUNS}/contact_bad_interpenetrating)
