@@ -44,10 +44,19 @@ SchemaPtr linear_solver_schema() {
 
 SchemaPtr time_schema() {
   return object(
-      {with_default("mode", choice({"static", "dynamic"}), "static",
-                    "static: quasi-static load steps; dynamic: inertia and one-step-theta"),
+      {with_default("mode", choice({"static", "dynamic", "steady"}), "static",
+                    "static: quasi-static load steps (poro: consolidation without inertia); "
+                    "dynamic: inertia and one-step-theta; steady: no time derivatives at all (the "
+                    "stationary problem of each load step)"),
        with_default("end", positive("s"), "1", "end time (static: pseudo-time of the load curves)"),
-       with_default("step", positive("s"), "1", "time step (static: load step)"),
+       with_default("step", positive("s"), "1", "time step (static: load step), the first one if "
+                    "step_growth > 1"),
+       with_default("step_growth", range(number(), 1.0, 10.0), "1",
+                    "each step is this factor longer than the one before (up to max_step)"),
+       optional("max_step", positive("s"), "longest step when step_growth > 1"),
+       with_default("hit", list(positive("s")), "[]",
+                    "times the stepping lands on exactly (steps shortened), e.g. where results are "
+                    "compared"),
        with_default("theta", range(number(), 0.0, 1.0, true), "1",
                     "one-step-theta parameter: 1 = backward Euler, 0.5 = trapezoidal rule"),
        with_default("max_cutbacks", range(integer(), 0, 20), "4",
@@ -132,17 +141,107 @@ std::vector<Field> solid_body_fields() {
   };
 }
 
+SchemaPtr poro_material_schema() {
+  return object(
+      {required("E", positive("Pa"), "Young's modulus of the skeleton's Neo-Hookean part (ex1:strainenergysp)"),
+       required("nu", range(number(), -1.0, 0.5, true, true), "Poisson's ratio of the skeleton (0: the beta -> 0 limit)"),
+       with_default("c_tilde", nonnegative("Pa"), "0", "c~ of the c~ (tr C - 3)^alpha term"),
+       with_default("alpha", range(integer(), 2, 20), "2",
+                    "exponent alpha of that term (an integer >= 2, so the reference state is stress-free)"),
+       required("kappa", positive("Pa"), "kappa^P of psi_vol (volume change of the solid phase)"),
+       required("eta", nonnegative("Pa"),
+                "eta^P of psi_pen, the penalty that keeps the porosity positive (0 switches it off)"),
+       required("porosity", range(number(), 0.0, 1.0, true, true), "initial porosity phi0"),
+       required("permeability", positive("m^2"), "initial material permeability K0"),
+       with_default("permeability_model", choice({"kozeny_carman", "constant"}), "kozeny_carman",
+                    "kozeny_carman: eq:kozcar; constant: K = K0"),
+       with_default("density", nonnegative("kg/m^3"), "0",
+                    "density of the solid phase (dynamic runs: mixture inertia (1 - phi0) rho)")},
+      "Poroelastic material of the roughness layer (paper section 3.3 and eq:kozcar).");
+}
+
+SchemaPtr poro_bc_schema() {
+  return object(
+      {required("boundary", string(), "name of a mesh boundary (or a node set for displacement)"),
+       required("type",
+                choice({"displacement", "traction", "force", "fluid_velocity", "fluid_pressure",
+                        "no_outflow"}),
+                "displacement, traction, force: skeleton / mixture as for solids; fluid_velocity: "
+                "prescribed fluid velocity (normal: the Darcy normal velocity of eq:porof_bcs); "
+                "fluid_pressure: prescribed pore pressure p (traction -p n on the fluid); "
+                "no_outflow: impermeable wall moving with the skeleton, (v - v_s) . n = 0 by the "
+                "Nitsche terms of eq:w_contact_f. Unlisted boundaries are drained (p = 0) and "
+                "traction-free"),
+       with_default("components", choice({"all", "x", "y", "normal"}), "all",
+                    "which components a displacement or fluid_velocity condition fixes"),
+       with_default("value", list(expression(kXYT), 0, 2), "[]",
+                    "[vx, vy] for all/traction/force, [v] for x, y, normal and fluid_pressure; "
+                    "none for no_outflow; expressions of x, y (reference position) and t"),
+       optional("curve", string(), "name of a time curve multiplying the value")},
+      "A boundary condition of a poro layer.");
+}
+
+std::vector<Field> poro_body_fields() {
+  auto section = object({required("name", string(), "section name (leak-rate monitors refer to it)"),
+                         required("from", vec2(number("m")), "start point (reference configuration)"),
+                         required("to", vec2(number("m")), "end point; flow to the right of from -> to counts positive")},
+                        "A straight cross-section for the leak rate eq:leakrate.");
+  auto stab = object(
+      {with_default("pspg", range(number(), 0.0, 2.0, true, true), "0.5",
+                    "delta of the Darcy-residual pressure stabilisation (tau = delta k / mu); stable "
+                    "for 0 < delta < 2"),
+       with_default("undrained", nonnegative(""), "1",
+                    "factor of tau_u = h^2 / (4 M_d) of the undrained-limit pressure stabilisation "
+                    "(rate form; vanishes in steady states; 0 switches it off)"),
+       with_default("nitsche", positive(""), "10",
+                    "no-outflow penalty 1/gamma_P = nitsche mu phi0 h / K0")},
+      "Stabilisation of the equal-order element (docs/poro.md).");
+  auto reference = object(
+      {required("type", choice({"terzaghi", "mandel", "layer_leak"}),
+                "terzaghi: 1D consolidation under a sudden load (pressure along the column and top "
+                "settlement); mandel: centre pressure of Mandel's problem (quarter model, centre at "
+                "the lower-left corner of the mesh); layer_leak: stationary leak rate against the 1D "
+                "reduction of docs/poro.md"),
+       optional("load", positive("Pa"), "terzaghi: the applied total stress"),
+       optional("force", positive("N/m"), "mandel: the force on the plate per unit depth (quarter model: half the total)"),
+       optional("section", string(), "layer_leak: the section whose leak rate is compared"),
+       optional("stress_boundary", string(), "layer_leak: boundary with the squeezing traction"),
+       optional("inlet", string(), "layer_leak: boundary with the inlet pressure"),
+       optional("outlet", string(), "layer_leak: boundary with the outlet pressure"),
+       required("times", list(nonnegative("s"), 1),
+                "comparison times (make them step times with time.hit)")},
+      "An analytic or reduced reference solution the run is compared with; the errors go to "
+      "metrics (docs/poro.md lists them).");
+  return {
+      required("mesh", mesh_schema(), "the layer's mesh"),
+      required("material", poro_material_schema(), "poroelastic material"),
+      required("fluid",
+               object({required("viscosity", positive("Pa s"), "dynamic viscosity mu"),
+                       with_default("density", nonnegative("kg/m^3"), "1000", "density rho^f")}),
+               "the fluid in the pores"),
+      with_default("quadrature", range(integer(), 2, 6), "2", "Gauss points per direction"),
+      with_default("boundary_conditions", list(poro_bc_schema()), "[]", "boundary conditions"),
+      with_default("sections", list(section), "[]", "cross-sections for leak rates"),
+      with_default("rigid_plates", list(string()), "[]",
+                   "boundaries whose nodes share one vertical displacement (a rigid frictionless "
+                   "plate; load it with a force condition)"),
+      with_default("stabilisation", stab, "{}", "stabilisation parameters"),
+      optional("manufactured",
+               object({required("displacement", vec2(expression(kXY, "m")), "exact skeleton displacement"),
+                       required("fluid_velocity", vec2(expression(kXY, "m/s")), "exact fluid velocity"),
+                       required("pressure", expression(kXY, "Pa"), "exact pore pressure")}),
+               "a stationary manufactured solution (time.mode steady): sources are derived exactly, "
+               "errors of d, v, p reported"),
+      optional("reference", reference, "a reference solution to compare with"),
+  };
+}
+
 SchemaPtr body_schema() {
   auto s = object({required("name", string(), "unique name of the body")},
                   "A body of the scene, chosen by its type.");
   s->discriminator = "type";
   s->variants["solid"] = solid_body_fields();
-  // The roughness layer: the orchestrator plans a poro_solver for it; its material and conditions
-  // are defined with the poro solver (issue 5), which does not exist yet, so a case with a poro
-  // body validates and plans but does not run.
-  s->variants["poro"] = {required("mesh", mesh_schema(), "the layer's mesh"),
-                         with_default("material", map_of(any()), "{}",
-                                      "poroelastic material (read by poro_solver)")};
+  s->variants["poro"] = poro_body_fields();
   return s;
 }
 
@@ -174,14 +273,20 @@ SchemaPtr participants_schema() {
 SchemaPtr monitor_schema() {
   return object(
       {required("name", string(), "name of the time series and of its final-value metric"),
-       required("type", choice({"point", "energy", "reaction"}),
+       required("type", choice({"point", "energy", "reaction", "leak_rate"}),
                 "point: a nodal value at the node nearest to `point`; energy: kinetic + strain "
-                "energy of the body; reaction: total reaction force on a boundary"),
+                "energy of the body; reaction: total reaction force on a boundary; leak_rate: "
+                "eq:leakrate through a section of a poro layer (m^2/s per unit depth)"),
        required("body", string(), "the body monitored"),
        optional("point", vec2(number("m")), "reference position (type point)"),
        optional("boundary", string(), "boundary (type reaction)"),
-       with_default("quantity", choice({"displacement", "velocity", "position"}), "displacement",
-                    "nodal quantity (type point)"),
+       optional("section", string(), "section of a poro layer (type leak_rate)"),
+       with_default("quantity",
+                    choice({"displacement", "velocity", "position", "pressure", "fluid_velocity",
+                            "porosity", "seepage"}),
+                    "displacement",
+                    "nodal quantity (type point); velocity is the skeleton's for poro layers; "
+                    "pressure, fluid_velocity, porosity, seepage (phi (v - v_s)) only for poro layers"),
        with_default("component", choice({"x", "y", "magnitude"}), "y", "component"),
        with_default("scale", expression({}), "1", "factor applied to the value (e.g. 1/load)")},
       "A monitored quantity, written to monitors.csv every step.");

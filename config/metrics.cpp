@@ -1,5 +1,8 @@
 #include "config/metrics.hpp"
 
+#include "config/case_file.hpp"
+#include "fem/text.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -37,6 +40,47 @@ double series_relative_drift(const TimeSeries& s) {
 
 double observed_rate(double h_coarse, double e_coarse, double h_fine, double e_fine) {
   return std::log(e_coarse / e_fine) / std::log(h_coarse / h_fine);
+}
+
+}  // namespace asperity
+
+namespace asperity {
+
+void derive_case_metrics(const cfg::CaseFile& c,
+                         const std::vector<std::pair<std::string, const TimeSeries*>>& series,
+                         std::map<std::string, double>& metrics) {
+  std::vector<std::string> names;
+  for (const auto& [name, s] : series) {
+    metrics[name] = series_final(*s);
+    names.push_back(name);
+  }
+  for (const YAML::Node& d : c.root()["metrics"]) {
+    std::string name = d["name"].as<std::string>(), type = d["type"].as<std::string>();
+    std::string of = d["of"].as<std::string>();
+    if (type == "relative_error") {
+      if (!d["reference"]) c.fail(d, "a relative_error metric needs 'reference'");
+      auto it = metrics.find(of);
+      if (it == metrics.end())
+        c.fail(d["of"], "metric '" + name + "' refers to '" + of + "', which is not a metric" +
+                            did_you_mean(of, names));
+      double ref = c.number(d["reference"]);
+      metrics[name] = std::abs(it->second - ref) / std::abs(ref);
+      continue;
+    }
+    const TimeSeries* mon = nullptr;
+    for (const auto& [n, s] : series)
+      if (n == of) mon = s;
+    if (!mon)
+      c.fail(d["of"], "metric '" + name + "' refers to monitor '" + of + "', which does not exist" +
+                          did_you_mean(of, names), "monitors: " + join(names));
+    const TimeSeries& s = *mon;
+    metrics[name] = type == "final"       ? series_final(s)
+                    : type == "max"       ? series_max(s)
+                    : type == "min"       ? series_min(s)
+                    : type == "amplitude" ? series_amplitude(s)
+                    : type == "period"    ? series_period(s)
+                                          : series_relative_drift(s);
+  }
 }
 
 }  // namespace asperity

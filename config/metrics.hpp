@@ -4,6 +4,10 @@
 #include <string>
 #include <vector>
 
+namespace asperity::cfg {
+class CaseFile;
+}
+
 namespace asperity {
 
 struct TimeSeries {
@@ -20,5 +24,10 @@ double series_period(const TimeSeries& s);
 double series_relative_drift(const TimeSeries& s);  // max |v - v0| / |v0|
 // Observed convergence rate between two (h, error) pairs.
 double observed_rate(double h_coarse, double e_coarse, double h_fine, double e_fine);
+
+// Final values of the named series and the case's `metrics` section derived from them.
+void derive_case_metrics(const cfg::CaseFile& c,
+                         const std::vector<std::pair<std::string, const TimeSeries*>>& series,
+                         std::map<std::string, double>& metrics);
 
 }  // namespace asperity

@@ -1,5 +1,6 @@
 #include "fem/dof_map.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <stdexcept>
@@ -23,8 +24,15 @@ int DofMap::constrain_direction(int node, const Eigen::VectorXd& direction, doub
   return int(values_.size()) - 1;
 }
 
+void DofMap::tie(int master_dof, int dof) {
+  if (finalized_) throw std::logic_error("DofMap: tie added after finalize()");
+  if (master_dof != dof) ties_.emplace_back(master_dof, dof);
+}
+
 void DofMap::finalize() {
   finalized_ = true;
+  std::vector<char> tied(size_t(n_dofs()), 0);
+  for (auto [m, d] : ties_) tied[size_t(d)] = 1;
   std::vector<std::vector<int>> of_node{size_t(n_nodes_)};
   for (size_t i = 0; i < constraints_.size(); ++i)
     of_node[size_t(constraints_[i].node)].push_back(int(i));
@@ -58,8 +66,10 @@ void DofMap::finalize() {
         fixed_sign_of_dof_[size_t(dof(node, int(k)))] = std::copysign(1.0, constraints_[size_t(id)].direction[k]);
         free_of_dof_[size_t(dof(node, int(k)))] = kFixed;
       }
-      for (int c = 0; c < nc_; ++c)
-        if (free_of_dof_[size_t(dof(node, c))] != kFixed) free_of_dof_[size_t(dof(node, c))] = n_free_++;
+      for (int c = 0; c < nc_; ++c) {
+        size_t k = size_t(dof(node, c));
+        if (free_of_dof_[k] != kFixed && !tied[k]) free_of_dof_[k] = n_free_++;
+      }
       continue;
     }
     Eigen::MatrixXd N(Eigen::Index(ids.size()), nc_);
@@ -79,6 +89,27 @@ void DofMap::finalize() {
     mixed_of_node_[size_t(node)] = int(mixed_.size());
     mixed_.push_back(std::move(m));
   }
+  // Tied dofs take their master's unknown (masters resolved through chains of ties).
+  std::vector<char> done(ties_.size(), 0);
+  for (size_t pass = 0; pass <= ties_.size(); ++pass) {
+    bool changed = false;
+    for (size_t k = 0; k < ties_.size(); ++k) {
+      auto [m, d] = ties_[k];
+      if (done[k] || tied[size_t(m)]) continue;  // master still waiting for its own master
+      done[k] = 1;
+      if (free_of_dof_[size_t(m)] == kMixed || free_of_dof_[size_t(d)] == kMixed ||
+          fixed_constraint_of_dof_[size_t(d)] >= 0)
+        throw std::logic_error("DofMap: a tie involves a node with a direction constraint");
+      free_of_dof_[size_t(d)] = free_of_dof_[size_t(m)];
+      fixed_constraint_of_dof_[size_t(d)] = fixed_constraint_of_dof_[size_t(m)];
+      fixed_sign_of_dof_[size_t(d)] = fixed_sign_of_dof_[size_t(m)];
+      tied[size_t(d)] = 0;
+      changed = true;
+    }
+    if (!changed) break;
+  }
+  for (char t : tied)
+    if (t) throw std::logic_error("DofMap: circular ties");
 }
 
 void DofMap::dof_terms(int d, std::vector<std::pair<int, double>>& out) const {
@@ -120,9 +151,10 @@ void DofMap::add_free(std::span<double> u, std::span<const double> s, double alp
 }
 
 void DofMap::restrict(std::span<const double> r, std::span<double> r_free) const {
+  std::fill(r_free.begin(), r_free.end(), 0.0);
   for (int d = 0; d < n_dofs(); ++d) {
     int f = free_of_dof_[size_t(d)];
-    if (f >= 0) r_free[size_t(f)] = r[size_t(d)];
+    if (f >= 0) r_free[size_t(f)] += r[size_t(d)];
   }
   for (const MixedNode& m : mixed_)
     for (size_t j = 0; j < m.free_ids.size(); ++j) {

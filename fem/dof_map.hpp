@@ -24,6 +24,9 @@ class DofMap {
   // constraint along the same direction of a node replaces the earlier one.
   int constrain_component(int node, int component, double value = 0);
   int constrain_direction(int node, const Eigen::VectorXd& direction, double value = 0);
+  // Make `dof` the same unknown as `master_dof` (a rigid connection: both move together). Only
+  // for dofs of nodes without direction constraints; a fixed master fixes `dof` alike.
+  void tie(int master_dof, int dof);
   void finalize();
 
   void set_value(int constraint_id, double value) { values_[size_t(constraint_id)] = value; }
@@ -40,7 +43,7 @@ class DofMap {
   void apply_constraints(std::span<double> u) const;
   // u += alpha * T s
   void add_free(std::span<double> u, std::span<const double> s, double alpha = 1) const;
-  // r_free = T^T r
+  // r_free = T^T r (tied dofs add up)
   void restrict(std::span<const double> r, std::span<double> r_free) const;
   bool is_fixed(int dof) const { return free_of_dof_[size_t(dof)] == kFixed; }
 
@@ -59,6 +62,7 @@ class DofMap {
   int n_nodes_, nc_, n_free_ = 0;
   bool finalized_ = false;
   std::vector<Constraint> constraints_;
+  std::vector<std::pair<int, int>> ties_;  // (master dof, dof)
   std::vector<double> values_;
   std::vector<int> free_of_dof_;
   std::vector<int> fixed_constraint_of_dof_;  // for simple fixed dofs: constraint id, else -1

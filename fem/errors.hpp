@@ -43,11 +43,18 @@ class SolverError : public UserError {
   using UserError::UserError;
 };
 
+// A trial state with no physical meaning at a point of an element (inverted element, no admissible
+// porosity, ...): Newton's line search rejects the step instead of failing the solve.
+class LocalStateError : public SolverError {
+ public:
+  using SolverError::SolverError;
+};
+
 // J <= 0 at a quadrature point: the element is inverted.
-class InvertedElementError : public SolverError {
+class InvertedElementError : public LocalStateError {
  public:
   InvertedElementError(int element, int qp, double J)
-      : SolverError("element " + std::to_string(element) + " is inverted (J = " +
+      : LocalStateError("element " + std::to_string(element) + " is inverted (J = " +
                     std::to_string(J) + " at quadrature point " + std::to_string(qp) + ")"),
         element_(element), J_(J) {}
   int element() const { return element_; }

@@ -11,7 +11,8 @@ namespace asperity {
 
 enum class Op {
   number, variable, neg, add, sub, mul, div, pow, lt, le, gt, ge, eq, ne, land, lor, select,
-  sin, cos, tan, asin, acos, atan, atan2, sinh, cosh, tanh, exp, log, sqrt, abs, min, max
+  sin, cos, tan, asin, acos, atan, atan2, sinh, cosh, tanh, exp, log, sqrt, abs, min, max,
+  floor, ceil
 };
 
 struct Expression::Node {
@@ -33,7 +34,7 @@ constexpr FunctionInfo kFunctions[] = {
     {"acos", Op::acos, 1}, {"atan", Op::atan, 1},   {"atan2", Op::atan2, 2}, {"sinh", Op::sinh, 1},
     {"cosh", Op::cosh, 1}, {"tanh", Op::tanh, 1},   {"exp", Op::exp, 1},   {"log", Op::log, 1},
     {"sqrt", Op::sqrt, 1}, {"abs", Op::abs, 1},     {"pow", Op::pow, 2},   {"min", Op::min, 2},
-    {"max", Op::max, 2}};
+    {"max", Op::max, 2},   {"floor", Op::floor, 1}, {"ceil", Op::ceil, 1}};
 
 class Parser {
  public:
@@ -245,6 +246,8 @@ T eval(const std::vector<Expression::Node>& n, int i, std::span<const T> vars) {
     case Op::abs: return abs(A());
     case Op::min: { T a = A(), b = B(); return value_of(a) <= value_of(b) ? a : b; }
     case Op::max: { T a = A(), b = B(); return value_of(a) >= value_of(b) ? a : b; }
+    case Op::floor: return T(std::floor(value_of(A())));  // piecewise constant: no derivative
+    case Op::ceil: return T(std::ceil(value_of(A())));
   }
   return T(0.0);
 }

@@ -4,7 +4,8 @@
 // Grammar (C-like precedence): ternary ?:, || &&, comparisons, + -, * /, unary -, ^ (right assoc),
 // calls f(a, ...), numbers, names. Names are free variables (given at parse time, values given at
 // evaluation) or constants (folded at parse time). Functions: sin cos tan asin acos atan atan2
-// sinh cosh tanh exp log sqrt abs pow min max; constants pi and e are always known.
+// sinh cosh tanh exp log sqrt abs pow min max
+// floor ceil; constants pi and e are always known.
 #include <map>
 #include <memory>
 #include <span>

@@ -37,9 +37,9 @@ NewtonReport solve_newton(NonlinearProblem& problem, LinearSolver& solver,
   auto t0 = std::chrono::steady_clock::now();
   try {
     problem.assemble(true);
-  } catch (const InvertedElementError& e) {
+  } catch (const LocalStateError& e) {
     rep.failure = std::string(e.what()) + " in the initial guess of the step (the prescribed "
-                  "displacements of the step alone invert it)";
+                  "values of the step alone make the state inadmissible)";
     rep.residuals.push_back(std::numeric_limits<double>::infinity());
     return rep;
   }
@@ -73,7 +73,7 @@ NewtonReport solve_newton(NonlinearProblem& problem, LinearSolver& solver,
       try {
         problem.assemble(true);
         r_trial = norm(problem.residual());
-      } catch (const InvertedElementError& e) {
+      } catch (const LocalStateError& e) {
         r_trial = std::numeric_limits<double>::infinity();
         rejected_reason = e.what();
       }

@@ -26,6 +26,12 @@ std::vector<Monitor> read_monitors(const cfg::CaseFile& c, const std::vector<con
       c.fail(m["body"], "monitor '" + mon.name + "' names body '" + body + "', which does not exist" +
                             did_you_mean(body, names), "bodies: " + join(names));
     mon.body = int(it - names.begin());
+    if (mon.type == "leak_rate" || (mon.type == "point" && mon.quantity != "displacement" &&
+                                    mon.quantity != "velocity" && mon.quantity != "position"))
+      c.fail(m, "monitor '" + mon.name + "': body '" + body + "' is a solid; " +
+                    (mon.type == "leak_rate" ? std::string("leak rates") : "quantity '" + mon.quantity + "'") +
+                    " exist only for poro layers",
+             "solids monitor displacement, velocity or position");
     const Mesh<2>& mesh = fields[size_t(mon.body)]->mesh();
     if (mon.type == "point") {
       if (!m["point"]) c.fail(m, "a point monitor needs 'point: [x, y]'");
@@ -60,37 +66,9 @@ double monitor_value(const Monitor& m, const SolidField& f) {
 
 void derive_metrics(const cfg::CaseFile& c, const std::vector<Monitor>& monitors,
                     std::map<std::string, double>& metrics) {
-  for (const Monitor& m : monitors) metrics[m.name] = series_final(m.series);
-  for (const YAML::Node& d : c.root()["metrics"]) {
-    std::string name = d["name"].as<std::string>(), type = d["type"].as<std::string>();
-    std::string of = d["of"].as<std::string>();
-    const Monitor* mon = nullptr;
-    std::vector<std::string> names;
-    for (const Monitor& m : monitors) {
-      names.push_back(m.name);
-      if (m.name == of) mon = &m;
-    }
-    if (type == "relative_error") {
-      if (!d["reference"]) c.fail(d, "a relative_error metric needs 'reference'");
-      auto it = metrics.find(of);
-      if (it == metrics.end())
-        c.fail(d["of"], "metric '" + name + "' refers to '" + of + "', which is not a metric" +
-                            did_you_mean(of, names));
-      double ref = c.number(d["reference"]);
-      metrics[name] = std::abs(it->second - ref) / std::abs(ref);
-      continue;
-    }
-    if (!mon)
-      c.fail(d["of"], "metric '" + name + "' refers to monitor '" + of + "', which does not exist" +
-                          did_you_mean(of, names), "monitors: " + join(names));
-    const TimeSeries& s = mon->series;
-    metrics[name] = type == "final"       ? series_final(s)
-                    : type == "max"       ? series_max(s)
-                    : type == "min"       ? series_min(s)
-                    : type == "amplitude" ? series_amplitude(s)
-                    : type == "period"    ? series_period(s)
-                                          : series_relative_drift(s);
-  }
+  std::vector<std::pair<std::string, const TimeSeries*>> series;
+  for (const Monitor& m : monitors) series.emplace_back(m.name, &m.series);
+  derive_case_metrics(c, series, metrics);
 }
 
 }  // namespace asperity::solid

@@ -9,6 +9,8 @@
 #include <memory>
 
 #include "config/case_schema.hpp"
+#include "config/stepping.hpp"
+#include "config/time_grid.hpp"
 #include "config/metrics.hpp"
 #include "fem/log.hpp"
 #include "fem/progress.hpp"
@@ -51,8 +53,9 @@ RunResult simulate_case(const cfg::CaseFile& c, const RunDirectory& dir, const s
   for (const auto& f : fields) views.push_back(f.get());
   std::vector<Monitor> monitors = read_monitors(c, views);
   const YAML::Node time = c.root()["time"];
-  const double t_end = time["end"].as<double>(), dt = time["step"].as<double>();
-  const int n_steps = std::max(1, int(std::ceil(t_end / dt - 1e-9)));
+  const std::vector<double> times = cfg::time_grid(cfg::time_grid_spec(time));
+  const int n_steps = int(times.size());
+  const double t_end = times.back();
   const int every = c.root()["output"]["every"].as<int>();
 
   RunResult res;
@@ -83,46 +86,16 @@ RunResult simulate_case(const cfg::CaseFile& c, const RunDirectory& dir, const s
            (n_steps > 1 ? "s" : ""));
   auto last_report = Clock::now();
   const int max_cutbacks = time["max_cutbacks"].as<int>();
-  int cutbacks_total = 0;
-  // Advances every body from the accepted time to t_target, halving the step on failure.
-  std::function<int(double, double, int, int)> advance = [&](double t_from, double t_to, int step,
-                                                             int depth) -> int {
-    std::vector<SolidField::Checkpoint> saved;
-    for (auto& f : fields) saved.push_back(f->checkpoint());
-    int its = 0;
-    for (size_t b = 0; b < fields.size(); ++b) {
-      NewtonReport rep = fields[b]->solve_step(t_to);
-      res.assemble_s += rep.assemble_s;
-      res.solve_s += rep.solve_s;
-      res.newton_iterations += rep.iterations;
-      if (!rep.converged) {
-        if (depth >= max_cutbacks) {
-          std::string msg = newton_failure(*fields[b], step, t_to, rep);
-          if (max_cutbacks > 0)
-            msg += "\n  (after " + std::to_string(depth) + " step halvings; time.max_cutbacks = " +
-                   std::to_string(max_cutbacks) + ")";
-          throw SolverError(msg);
-        }
-        for (size_t k = 0; k < fields.size(); ++k) fields[k]->restore(saved[k]);
-        ++cutbacks_total;
-        char buf[160];
-        std::snprintf(buf, sizeof buf, "step %d: Newton failed at t = %.6g (%s); halving the step",
-                      step, t_to, rep.failure.substr(0, 60).c_str());
-        log.warn(buf);
-        double t_mid = 0.5 * (t_from + t_to);
-        int first = advance(t_from, t_mid, step, depth + 1);  // sequenced: first half first
-        int second = advance(t_mid, t_to, step, depth + 1);
-        return std::max(first, second);
-      }
-      its = std::max(its, rep.iterations);
-    }
-    for (auto& f : fields) f->accept_step();
-    return its;
+  cfg::SteppingStats stats;
+  std::vector<SolidField*> stepped;
+  for (auto& f : fields) stepped.push_back(f.get());
+  auto failure = [&](size_t b, int step, double t, const NewtonReport& rep) {
+    return newton_failure(*fields[b], step, t, rep);
   };
   double t_now = 0;
   for (int s = 1; s <= n_steps; ++s) {
-    const double t_new = s == n_steps ? t_end : s * dt;
-    int its = advance(t_now, t_new, s, 0);
+    const double t_new = times[size_t(s - 1)];
+    int its = cfg::advance_fields(stepped, t_now, t_new, s, 0, max_cutbacks, stats, log, failure);
     t_now = t_new;
     record(t_new);
     if (prefix.empty()) {
@@ -143,6 +116,10 @@ RunResult simulate_case(const cfg::CaseFile& c, const RunDirectory& dir, const s
       last_report = Clock::now();
     }
   }
+  res.assemble_s = stats.assemble_s;
+  res.solve_s = stats.solve_s;
+  res.newton_iterations = stats.newton_iterations;
+  const int cutbacks_total = stats.cutbacks;
   res.metrics["step_cutbacks"] = cutbacks_total;
   res.steps = n_steps;
   derive_metrics(c, monitors, res.metrics);
@@ -157,164 +134,14 @@ RunResult simulate_case(const cfg::CaseFile& c, const RunDirectory& dir, const s
   return res;
 }
 
-namespace {
-
-void usage(std::ostream& o) {
-  o << "usage: solid_solver CASE.yaml --out DIR [--set key.path=value]... [--quiet]\n"
-       "  Runs the solid bodies of CASE and writes the run directory DIR (summary.json, logs/,\n"
-       "  results/*.h5 + *.xdmf, monitors.csv, case.yaml).\n"
-       "       solid_solver CASE.yaml --participant BODY [--report FILE] [--set ...]\n"
-       "  Plays the coupling participant BODY (started by the orchestrator).\n";
-}
-
-std::string yaml_inline(const YAML::Node& n) {
-  YAML::Emitter e;
-  e << YAML::Flow << n;
-  return e.c_str();
-}
-
-}  // namespace
-
 int solid_main(int argc, char** argv) {
-  std::string case_path, out, participant, report;
-  std::vector<std::string> overrides;
-  bool quiet = false;
-  for (int i = 1; i < argc; ++i) {
-    std::string a = argv[i];
-    if (a == "--help" || a == "-h") return usage(std::cout), 0;
-    if ((a == "--out" || a == "--set" || a == "--participant" || a == "--report") && i + 1 >= argc) {
-      std::cerr << "solid_solver: " << a << " needs a value\n";
-      return usage(std::cerr), 2;
-    }
-    if (a == "--out") out = argv[++i];
-    else if (a == "--set") overrides.push_back(argv[++i]);
-    else if (a == "--quiet") quiet = true;
-    else if (a == "--participant") participant = argv[++i];
-    else if (a == "--report") report = argv[++i];
-    else if (!a.empty() && a[0] == '-') {
-      std::cerr << "solid_solver: unknown option '" << a << "'"
-              << did_you_mean(a, {"--out", "--set", "--quiet", "--help", "--participant", "--report"}) << "\n";
-      return usage(std::cerr), 2;
-    } else if (case_path.empty()) case_path = a;
-    else {
-      std::cerr << "solid_solver: more than one case file given ('" << case_path << "', '" << a << "')\n";
-      return 2;
-    }
-  }
-  if (!participant.empty() && !case_path.empty()) {
-    if (quiet) LogSinks::set_stderr_level(LogLevel::warn);
-    return run_coupled_body(case_path, overrides, participant, report);
-  }
-  if (case_path.empty() || out.empty()) return usage(std::cerr), 2;
-  if (quiet) LogSinks::set_stderr_level(LogLevel::warn);
-  auto t0 = Clock::now();
-  std::unique_ptr<RunDirectory> dir;
-  nlohmann::json summary;
-  summary["case"] = case_path;
-  summary["solver"] = "solid_solver";
-  try {
-    dir = std::make_unique<RunDirectory>(out);
-  } catch (const UserError& e) {
-    std::cerr << "solid_solver: " << e.what() << "\n";
-    return 2;
-  }
-  // Under the orchestrator stderr already goes to logs/solid_solver.log.
-  if (!std::getenv("ASPERITY_ORCHESTRATED")) LogSinks::set_file(dir->path("logs/solid_solver.log"));
-  Logger log("solid");
-  auto fail = [&](const std::string& why, int code) {
-    log.error(why);
-    summary["status"] = "failed";
-    summary["reason"] = why;
-    summary["wall_s"] = since(t0);
-    dir->write_summary(summary);
-    return code;
-  };
-  cfg::CaseFile c;
-  try {
-    c = cfg::CaseFile::load(case_path, overrides, cfg::case_schema());
-    dir->write_text("case.yaml", c.resolved_yaml());
-  } catch (const UserError& e) {
-    return fail(e.what(), 2);
-  } catch (const YAML::Exception& e) {
-    return fail(case_path + ": " + e.what(), 2);
-  }
-  try {
-    std::map<std::string, double> metrics;
-    RunResult base;
-    const YAML::Node study = c.root()["study"];
-    if (const YAML::Node refinement = study["refinement"]) {
-      std::vector<double> h, l2, h1;
-      for (const YAML::Node& cells : refinement["cells"]) {
-        int nx = cells[0].as<int>();
-        std::vector<std::string> level = overrides;
-        for (const YAML::Node& b : c.root()["bodies"])
-          if (!b["mesh"]["file"])
-            level.push_back("bodies." + b["name"].as<std::string>() + ".mesh.cells=" + yaml_inline(cells));
-        cfg::CaseFile lc = cfg::CaseFile::load(case_path, level, cfg::case_schema());
-        std::string tag = std::to_string(nx);
-        base = simulate_case(lc, *dir, "n" + tag + "_");
-        for (const auto& [k, v] : base.metrics) metrics[k + "_" + tag] = v;
-        metrics["dofs_" + tag] = double(base.dofs);
-        metrics["wall_s_" + tag] = base.wall_s;
-        if (base.metrics.count("l2_error")) {
-          h.push_back(1.0 / nx);
-          l2.push_back(base.metrics["l2_error"]);
-          h1.push_back(base.metrics["h1_error"]);
-          if (h.size() > 1) {
-            size_t k = h.size() - 1;
-            metrics["l2_rate_" + tag] = observed_rate(h[k - 1], l2[k - 1], h[k], l2[k]);
-            metrics["h1_rate_" + tag] = observed_rate(h[k - 1], h1[k - 1], h[k], h1[k]);
-            metrics["l2_rate"] = metrics["l2_rate_" + tag];
-            metrics["h1_rate"] = metrics["h1_rate_" + tag];
-          }
-        }
-      }
-      for (const auto& [k, v] : base.metrics) metrics[k] = v;  // finest level unprefixed
-    } else {
-      base = simulate_case(c, *dir, "");
-      metrics = base.metrics;
-    }
-    for (const YAML::Node& variant : study["variants"]) {
-      std::vector<std::string> vo = overrides;
-      for (auto it : variant["set"]) vo.push_back(it.first.as<std::string>() + "=" + yaml_inline(it.second));
-      std::string name = variant["name"].as<std::string>();
-      cfg::CaseFile vc = cfg::CaseFile::load(case_path, vo, cfg::case_schema());
-      log.info("variant " + name);
-      RunResult r = simulate_case(vc, *dir, name + "_");
-      for (const auto& [k, v] : r.metrics) metrics[name + "_" + k] = v;
-      metrics[name + "_dofs"] = double(r.dofs);
-      metrics[name + "_wall_s"] = r.wall_s;
-    }
-    summary["status"] = "ok";
-    summary["wall_s"] = since(t0);
-    summary["steps"] = base.steps;
-    summary["dofs"] = base.dofs;
-    summary["participants"]["solid_solver"] = {{"dofs", base.dofs},
-                                               {"wall_s", since(t0)},
-                                               {"assemble_s", base.assemble_s},
-                                               {"solve_s", base.solve_s},
-                                               {"newton_iterations", base.newton_iterations}};
-    summary["coupling"] = {{"scheme", "none"}, {"iterations_mean", 1}, {"iterations_max", 1},
-                           {"converged_windows", base.steps}};
-    nlohmann::json m = nlohmann::json::object();
-    for (const auto& [k, v] : metrics) m[k] = std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
-    summary["metrics"] = m;
-    dir->write_summary(summary);
-    // A short human summary: the metrics of the main run (variants and levels are in the file).
-    std::string shown;
-    for (const auto& [k, v] : base.metrics) {
-      char buf[96];
-      std::snprintf(buf, sizeof buf, "%s%s = %.6g", shown.empty() ? "" : ", ", k.c_str(), v);
-      shown += buf;
-    }
-    if (!shown.empty()) log.info("metrics: " + shown);
-    log.info("results in " + out + " (summary.json, results/*.xdmf)");
-    return 0;
-  } catch (const InputError& e) {
-    return fail(e.what(), 2);
-  } catch (const UserError& e) {
-    return fail(e.what(), 1);
-  }
+  cfg::SolverProgram p;
+  p.name = "solid_solver";
+  p.tag = "solid";
+  p.what = "the solid bodies";
+  p.simulate = simulate_case;
+  p.participant = run_coupled_body;
+  return cfg::standalone_main(argc, argv, p);
 }
 
 }  // namespace asperity::solid

@@ -6,16 +6,11 @@
 
 #include "config/case_file.hpp"
 #include "config/run_dir.hpp"
+#include "config/standalone.hpp"
 
 namespace asperity::solid {
 
-struct RunResult {
-  std::map<std::string, double> metrics;
-  int steps = 0;
-  long dofs = 0;
-  int newton_iterations = 0;
-  double wall_s = 0, assemble_s = 0, solve_s = 0;
-};
+using cfg::RunResult;
 
 // One simulation of the case as given. Files get `prefix` (results/<prefix><body>.h5, ...).
 RunResult simulate_case(const cfg::CaseFile& c, const RunDirectory& dir, const std::string& prefix);

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "fem/assembler.hpp"
+#include "fem/conditions.hpp"
 #include "fem/dof_map.hpp"
 #include "fem/expression.hpp"
 #include "fem/linear_solver.hpp"
@@ -28,22 +29,9 @@
 namespace asperity::solid {
 
 using Vec2 = Eigen::Vector2d;
-// Expressions of (x, y, t) for each component.
-using VectorExpression = std::array<Expression, 2>;
-
-struct DirichletCondition {
-  std::string boundary;
-  enum class Components { all, x, y, normal } components = Components::all;
-  VectorExpression value;  // value[0] only for x, y, normal
-  TimeCurve curve;
-};
-
-struct LoadCondition {
-  std::string boundary;
-  VectorExpression value;  // nominal traction per reference length
-  TimeCurve curve;
-  bool total_force = false;  // value is a total force spread over the reference length
-};
+using asperity::DirichletCondition;
+using asperity::LoadCondition;
+using asperity::VectorExpression;
 
 struct SolidSetup {
   std::string name = "solid";

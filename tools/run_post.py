@@ -49,31 +49,99 @@ def plot_series(run, written):
 
 
 def plot_convergence(run, written):
+    """Errors against mesh size for every refinement-study metric NAME_error_N (slope 1 for H1
+    norms, 2 otherwise)."""
     summary_path = os.path.join(run, "summary.json")
     if not os.path.exists(summary_path):
         return
     metrics = json.load(open(summary_path)).get("metrics", {})
-    levels = sorted(int(k.split("_")[-1]) for k in metrics if k.startswith("l2_error_"))
-    if len(levels) < 2:
+    groups = {}
+    for k, v in metrics.items():
+        head, _, tail = k.rpartition("_")
+        if head.endswith("error") and tail.isdigit() and isinstance(v, (int, float)):
+            groups.setdefault(head, {})[int(tail)] = v
+    groups = {k: g for k, g in groups.items() if len(g) >= 2}
+    if not groups:
         return
-    h = [1.0 / n for n in levels]
-    fig, ax = plt.subplots(figsize=(6, 4.5))
-    for norm, order in (("l2", 2), ("h1", 1)):
-        e = [metrics.get(f"{norm}_error_{n}") for n in levels]
-        if None in e:
-            continue
-        ax.loglog(h, e, "o-", label=f"{norm.upper()} error")
-        ax.loglog(h, [e[-1] * (x / h[-1]) ** order for x in h], "k--", lw=0.8,
-                  label=f"slope {order}")
+    fig, ax = plt.subplots(figsize=(6.5, 4.8))
+    for name in sorted(groups):
+        levels = sorted(groups[name])
+        h = [1.0 / n for n in levels]
+        e = [groups[name][n] for n in levels]
+        order = 1 if "h1" in name else 2
+        line, = ax.loglog(h, e, "o-", label=name.replace("_error", ""))
+        ax.loglog(h, [e[-1] * (x / h[-1]) ** order for x in h], "--", lw=0.7, color=line.get_color())
     ax.set_xlabel("h (relative)")
-    ax.set_ylabel("error")
-    ax.legend()
+    ax.set_ylabel("error (dashed: slope 1 for H1, 2 for L2)")
+    ax.legend(fontsize=8)
     ax.grid(alpha=0.3, which="both")
     out = os.path.join(run, "plots", "convergence.png")
     fig.tight_layout()
     fig.savefig(out, dpi=110)
     plt.close(fig)
     written.append(out)
+
+
+def plot_poro_references(run, written):
+    """Comparisons a poro run writes against its reference solution."""
+    for path in sorted(glob.glob(os.path.join(run, "*leak_curve.csv"))):
+        head, cols = read_csv(path)
+        if head is None:
+            continue
+        c = dict(zip(head, cols))
+        fig, ax = plt.subplots(figsize=(6.5, 4.5))
+        ax.semilogy([s / 1e3 for s in c["solid_stress"]], [q * 1e6 for q in c["leak_rate_1d"]], "k-",
+                    label="1D reduction")
+        ax.semilogy([s / 1e3 for s in c["solid_stress"]], [q * 1e6 for q in c["leak_rate"]], "o",
+                    label="poro_solver")
+        ax.set_xlabel("solid stress [kPa]")
+        ax.set_ylabel("stationary leak rate [mm^2/s per unit depth]")
+        ax.set_title(f"max relative difference {max(c['rel_err']):.2e}")
+        ax.legend()
+        ax.grid(alpha=0.3, which="both")
+        out = os.path.join(run, "plots", os.path.basename(path)[:-4] + ".png")
+        fig.tight_layout()
+        fig.savefig(out, dpi=110)
+        plt.close(fig)
+        written.append(out)
+    for path in sorted(glob.glob(os.path.join(run, "*terzaghi.csv"))):
+        head, cols = read_csv(path)
+        if head is None:
+            continue
+        c = dict(zip(head, cols))
+        fig, ax = plt.subplots(figsize=(6, 5))
+        for t in sorted(set(c["t"])):
+            rows = sorted((z, p, pe) for tt, z, p, pe in zip(c["t"], c["z"], c["p"], c["p_exact"]) if tt == t)
+            line, = ax.plot([r[2] for r in rows], [r[0] for r in rows], "-", lw=1)
+            ax.plot([r[1] for r in rows], [r[0] for r in rows], "o", ms=3, color=line.get_color(),
+                    label=f"t = {t:g} s")
+        ax.invert_yaxis()
+        ax.set_xlabel("pore pressure [Pa] (lines: series solution)")
+        ax.set_ylabel("depth below the drained boundary [m]")
+        ax.legend(fontsize=8)
+        ax.grid(alpha=0.3)
+        out = os.path.join(run, "plots", os.path.basename(path)[:-4] + ".png")
+        fig.tight_layout()
+        fig.savefig(out, dpi=110)
+        plt.close(fig)
+        written.append(out)
+    for path in sorted(glob.glob(os.path.join(run, "*mandel.csv"))):
+        head, cols = read_csv(path)
+        if head is None:
+            continue
+        c = dict(zip(head, cols))
+        fig, ax = plt.subplots(figsize=(6.5, 4.5))
+        ax.semilogx(c["t"], c["p_center_exact"], "k-", label="analytic")
+        ax.semilogx(c["t"], c["p_center"], "o", label="poro_solver")
+        ax.set_xlabel("t [s]")
+        ax.set_ylabel("centre pore pressure [Pa]")
+        ax.legend()
+        ax.grid(alpha=0.3, which="both")
+        out = os.path.join(run, "plots", os.path.basename(path)[:-4] + ".png")
+        fig.tight_layout()
+        fig.savefig(out, dpi=110)
+        plt.close(fig)
+        written.append(out)
 
 
 def plot_coupling(run, written):
@@ -133,6 +201,7 @@ def main():
     written = []
     plot_series(run, written)
     plot_convergence(run, written)
+    plot_poro_references(run, written)
     plot_coupling(run, written)
     combine_xdmf(run, written)
     for w in written:

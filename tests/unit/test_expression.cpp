@@ -15,6 +15,7 @@ TEST(Expression, PrecedenceAndFunctions) {
   EXPECT_DOUBLE_EQ(Expression::parse("-2^2", {})({}), -4);
   EXPECT_NEAR(Expression::parse("sin(pi/2) + exp(0) + atan2(1, 1)", {})({}), 2 + M_PI / 4, 1e-15);
   EXPECT_DOUBLE_EQ(Expression::parse("max(min(3, 4), 2)", {})({}), 3);
+  EXPECT_DOUBLE_EQ(Expression::parse("floor(2.5) + ceil(2.5) + ceil(-0.5)", {})({}), 5);
 }
 
 TEST(Expression, VariablesConstantsAndConditionals) {

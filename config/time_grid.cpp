@@ -1,0 +1,36 @@
+#include "config/time_grid.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace asperity::cfg {
+
+TimeGridSpec time_grid_spec(const YAML::Node& time) {
+  TimeGridSpec s;
+  s.end = time["end"].as<double>();
+  s.step = time["step"].as<double>();
+  s.growth = time["step_growth"].as<double>();
+  if (time["max_step"]) s.max_step = time["max_step"].as<double>();
+  for (const YAML::Node& h : time["hit"]) s.hit.push_back(h.as<double>());
+  std::sort(s.hit.begin(), s.hit.end());
+  return s;
+}
+
+std::vector<double> time_grid(const TimeGridSpec& s) {
+  std::vector<double> out;
+  double t = 0, dt = s.step;
+  auto hit = s.hit.begin();
+  while (t < s.end * (1 - 1e-12)) {
+    double next = t + dt;
+    while (hit != s.hit.end() && *hit <= t + 1e-9 * dt) ++hit;  // passed (or reached) already
+    if (hit != s.hit.end() && *hit < next - 1e-9 * dt) next = *hit;
+    if (next > s.end - 1e-9 * dt) next = s.end;
+    out.push_back(next);
+    t = next;
+    dt *= s.growth;
+    if (s.max_step > 0) dt = std::min(dt, s.max_step);
+  }
+  return out;
+}
+
+}  // namespace asperity::cfg

@@ -1,0 +1,140 @@
+// The poro field: the assembled Jacobian against central differences of the residual (every
+// volume and facet term, inertia, theta < 1, contact flags), and basic consistency checks.
+#include <gtest/gtest.h>
+
+#include <petscmat.h>
+
+#include <random>
+
+#include "fem/structured_mesh.hpp"
+#include "poro_solver/poro_field.hpp"
+
+using namespace asperity;
+using namespace asperity::poro;
+
+namespace {
+PoroMaterial layer_material(bool kozeny_carman) {
+  PoroMaterial m;
+  m.E = 0.25e6;
+  m.nu = 0.2;
+  m.c_tilde = 0.25e6;
+  m.alpha = 3;
+  m.kappa = 0.8e6;
+  m.eta = 1e3;
+  m.phi0 = 0.5;
+  m.K0 = 4.6e-10;
+  m.kozeny_carman = kozeny_carman;
+  m.viscosity = 1e-3;
+  m.fluid_density = 1000;
+  m.solid_density = 1200;
+  return m;
+}
+
+PoroSetup small_layer(bool inertia, bool steady) {
+  PoroSetup s;
+  s.mesh = make_structured_quad_mesh(rectangle({0, 0}, {1e-3, 2e-4}, 3, 2));
+  s.material = layer_material(true);
+  s.inertia = inertia;
+  s.steady = steady;
+  s.theta = 0.6;
+  DirichletCondition fix;
+  fix.boundary = "bottom";
+  fix.value = {Expression::constant(0), Expression::constant(0)};
+  s.skeleton_dirichlet = {fix};
+  DirichletCondition wall;
+  wall.boundary = "bottom";
+  wall.components = DirichletCondition::Components::normal;
+  wall.value = {Expression::constant(0), Expression::constant(0)};
+  s.fluid_dirichlet = {wall};
+  PressureCondition in;
+  in.boundary = "left";
+  in.value = Expression::parse("1e4*(1 + y/2e-4)", {"x", "y", "t"});
+  s.pressures = {in};
+  s.no_outflow = {"top"};
+  LoadCondition load;
+  load.boundary = "top";
+  load.value = {Expression::constant(1e3), Expression::constant(-2e4)};
+  s.loads = {load};
+  return s;
+}
+
+std::vector<double> residual_copy(PoroField& f) {
+  f.assemble(false);
+  auto r = f.residual();
+  return {r.begin(), r.end()};
+}
+
+// Max relative difference between the Jacobian and central differences, over all columns.
+double jacobian_error(PoroField& f, unsigned seed) {
+  const int n = f.n_free_dofs();
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> U(-1, 1);
+  std::vector<double> delta(static_cast<size_t>(n));
+  for (double& d : delta) d = 0.05 * U(rng);
+  f.update(delta, 1.0);  // a generic state (scaled unknowns are O(1) per field)
+  f.assemble(true);
+  Mat A = f.jacobian();
+  double worst = 0, scale = 0;
+  std::vector<double> e(size_t(n), 0.0);
+  std::vector<PetscInt> rows(static_cast<size_t>(n));
+  for (int i = 0; i < n; ++i) rows[size_t(i)] = i;
+  for (int j = 0; j < n; ++j) {
+    const double h = 1e-6;
+    e.assign(size_t(n), 0.0);
+    e[size_t(j)] = h;
+    f.update(e, 1.0);
+    std::vector<double> rp = residual_copy(f);
+    f.update(e, -2.0);
+    std::vector<double> rm = residual_copy(f);
+    f.update(e, 1.0);
+    std::vector<PetscScalar> col(static_cast<size_t>(n));
+    PetscInt cj = j;
+    MatGetValues(A, n, rows.data(), 1, &cj, col.data());
+    for (int i = 0; i < n; ++i) {
+      double fd = (rp[size_t(i)] - rm[size_t(i)]) / (2 * h);
+      worst = std::max(worst, std::abs(fd - col[size_t(i)]));
+      scale = std::max(scale, std::abs(col[size_t(i)]));
+    }
+  }
+  std::printf("jacobian error %.3e (scale %.3e, %d unknowns)\n", worst / scale, scale, n);
+  return worst / scale;
+}
+}  // namespace
+
+TEST(PoroTangent, MatchesFiniteDifferencesQuasiStatic) {
+  PoroField f(small_layer(false, false));
+  f.initialize(0);
+  f.begin_step(0.1);
+  EXPECT_LT(jacobian_error(f, 1), 1e-6);
+}
+
+TEST(PoroTangent, MatchesFiniteDifferencesWithInertiaAndContactFlags) {
+  PoroField f(small_layer(true, false));
+  f.initialize(0);
+  f.begin_step(0.1);
+  std::vector<double> flags = {0, 1, 1, 0.5};  // left to right along the top
+  f.set_contact_flags("top", flags);
+  EXPECT_LT(jacobian_error(f, 2), 1e-6);
+}
+
+TEST(PoroTangent, MatchesFiniteDifferencesSteady) {
+  PoroField f(small_layer(false, true));
+  f.initialize(0);
+  f.begin_step(1);
+  EXPECT_LT(jacobian_error(f, 3), 1e-6);
+}
+
+TEST(PoroField, InitialStateIsAtRestWithTheInitialPorosity) {
+  PoroSetup s = small_layer(false, false);
+  s.loads.clear();
+  s.pressures.clear();
+  PoroField f(std::move(s));
+  f.initialize(0);
+  f.begin_step(0.1);
+  f.assemble(false);
+  double r = 0;
+  for (double v : f.residual()) r = std::max(r, std::abs(v));
+  EXPECT_LT(r, 1e-14);
+  auto pr = f.projected();
+  for (double phi : pr.porosity) EXPECT_NEAR(phi, 0.5, 1e-14);
+}
