@@ -53,9 +53,12 @@ NewtonReport solve_newton(NonlinearProblem& problem, LinearSolver& solver,
     rep.failure = "the residual is not finite at the start of the solve";
     return rep;
   }
+  std::string last_rejection;  // why the line search last shortened a step
   while (!converged(r)) {
     if (rep.iterations >= opt.max_iterations) {
       rep.failure = "no convergence in " + std::to_string(opt.max_iterations) + " iterations";
+      if (!last_rejection.empty())
+        rep.failure += " (the line search kept rejecting trial states: " + last_rejection + ")";
       return rep;
     }
     ++rep.iterations;
@@ -76,6 +79,7 @@ NewtonReport solve_newton(NonlinearProblem& problem, LinearSolver& solver,
       } catch (const LocalStateError& e) {
         r_trial = std::numeric_limits<double>::infinity();
         rejected_reason = e.what();
+        last_rejection = rejected_reason;
       }
       rep.assemble_s += seconds_since(ta);
       bool finite = std::isfinite(r_trial);

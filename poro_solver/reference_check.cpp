@@ -51,7 +51,6 @@ class TerzaghiCheck final : public ReferenceCheck {
     }
     int k = time_index(times_, t);
     if (k < 0) return;
-    ++seen_;
     double u = 0;
     for (int n : top_nodes_) u -= f.nodal_displacement(n).y() / double(top_nodes_.size());
     const double ue = ref_.settlement(t);
@@ -68,9 +67,6 @@ class TerzaghiCheck final : public ReferenceCheck {
     per_time_[name] = worst;
   }
   void finish(std::map<std::string, double>& metrics) override {
-    if (seen_ != int(times_.size()))
-      throw UserError("terzaghi reference: " + std::to_string(times_.size() - size_t(seen_)) +
-                      " of the comparison times are not step times; add them to time.hit");
     metrics["p_rel_err_max"] = p_err_;
     metrics["u_rel_err_max"] = u_err_;
     metrics["p_overshoot"] = overshoot_;
@@ -85,7 +81,6 @@ class TerzaghiCheck final : public ReferenceCheck {
   TimeSeriesWriter csv_;
   double top_ = 0, p_err_ = 0, u_err_ = 0, overshoot_ = 0;
   std::vector<int> top_nodes_;
-  int seen_ = 0;
   std::map<std::string, double> per_time_;
 };
 
@@ -100,7 +95,6 @@ class MandelCheck final : public ReferenceCheck {
   void record(const PoroField& f, double t, int) override {
     int k = time_index(times_, t);
     if (k < 0) return;
-    ++seen_;
     const double ph = f.nodal_pressure(centre_), pe = ref_.pressure(0.0, t);
     err_ = std::max(err_, std::abs(ph - pe) / ref_.p0());
     peak_ = std::max(peak_, ph / ref_.p0());
@@ -108,9 +102,6 @@ class MandelCheck final : public ReferenceCheck {
     csv_.row({t, ph, pe});
   }
   void finish(std::map<std::string, double>& metrics) override {
-    if (seen_ != int(times_.size()))
-      throw UserError("mandel reference: " + std::to_string(times_.size() - size_t(seen_)) +
-                      " of the comparison times are not step times; add them to time.hit");
     metrics["p_center_rel_err_max"] = err_;
     metrics["mandel_peak"] = peak_;
     metrics["mandel_peak_exact"] = peak_exact_;
@@ -122,7 +113,7 @@ class MandelCheck final : public ReferenceCheck {
   Mandel ref_;
   std::vector<double> times_;
   TimeSeriesWriter csv_;
-  int centre_ = 0, seen_ = 0;
+  int centre_ = 0;
   double err_ = 0, peak_ = 0, peak_exact_ = 0;
 };
 
@@ -151,9 +142,6 @@ class LayerLeakCheck final : public ReferenceCheck {
     csv_.row({t, sigma, p_in, p_out, q, q1, e});
   }
   void finish(std::map<std::string, double>& metrics) override {
-    if (seen_ != int(times_.size()))
-      throw UserError("layer_leak reference: " + std::to_string(times_.size() - size_t(seen_)) +
-                      " of the comparison times are not step times; add them to time.hit");
     metrics["leak_rel_err_max"] = err_;
     metrics["leak_levels"] = seen_;
   }
@@ -185,12 +173,17 @@ class LayerLeakCheck final : public ReferenceCheck {
 }  // namespace
 
 std::unique_ptr<ReferenceCheck> make_reference_check(const cfg::CaseFile& c, const YAML::Node& body,
-                                                     const PoroField& f, const RunDirectory& dir,
-                                                     const std::string& prefix) {
+                                                     const PoroField& f, const std::vector<double>& step_times,
+                                                     const RunDirectory& dir, const std::string& prefix) {
   const YAML::Node r = body["reference"];
   if (!r) return nullptr;
   std::vector<double> times;
-  for (const YAML::Node& t : r["times"]) times.push_back(t.as<double>());
+  for (const YAML::Node& t : r["times"]) {
+    times.push_back(t.as<double>());
+    if (time_index(step_times, times.back()) < 0)
+      c.fail(t, "comparison time " + t.as<std::string>() + " is not a step time",
+             "add it to time.hit so that the stepping lands on it");
+  }
   const std::string type = r["type"].as<std::string>();
   auto need = [&](const char* key) {
     if (!r[key]) c.fail(r, "a " + type + " reference needs '" + key + "'");

@@ -6,6 +6,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "config/case_file.hpp"
 #include "config/run_dir.hpp"
@@ -21,9 +22,10 @@ class ReferenceCheck {
   virtual void finish(std::map<std::string, double>& metrics) = 0;
 };
 
-// Null if the layer names no reference.
+// Null if the layer names no reference. `step_times` are the run's step times: every comparison
+// time must be one of them.
 std::unique_ptr<ReferenceCheck> make_reference_check(const cfg::CaseFile& c, const YAML::Node& body,
-                                                     const PoroField& f, const RunDirectory& dir,
-                                                     const std::string& prefix);
+                                                     const PoroField& f, const std::vector<double>& step_times,
+                                                     const RunDirectory& dir, const std::string& prefix);
 
 }  // namespace asperity::poro

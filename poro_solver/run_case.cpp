@@ -42,7 +42,14 @@ cfg::RunResult simulate_case(const cfg::CaseFile& c, const RunDirectory& dir, co
   std::vector<YAML::Node> bodies;
   for (const YAML::Node& body : c.root()["bodies"]) {
     if (body["type"].as<std::string>() != "poro") continue;
-    fields.push_back(std::make_unique<PoroField>(poro_setup_from_case(c, body)));
+    PoroSetup setup = poro_setup_from_case(c, body);
+    try {
+      fields.push_back(std::make_unique<PoroField>(std::move(setup)));
+    } catch (const InputError&) {
+      throw;
+    } catch (const UserError& e) {
+      c.fail(body, e.what());  // geometry problems found while setting the layer up
+    }
     bodies.push_back(body);
   }
   if (fields.empty())
@@ -50,11 +57,11 @@ cfg::RunResult simulate_case(const cfg::CaseFile& c, const RunDirectory& dir, co
   std::vector<const PoroField*> views;
   for (const auto& f : fields) views.push_back(f.get());
   std::vector<Monitor> monitors = read_monitors(c, views);
-  std::vector<std::unique_ptr<ReferenceCheck>> references;
-  for (size_t b = 0; b < fields.size(); ++b)
-    references.push_back(make_reference_check(c, bodies[b], *fields[b], dir, prefix));
   const YAML::Node time = c.root()["time"];
   const std::vector<double> times = cfg::time_grid(cfg::time_grid_spec(time));
+  std::vector<std::unique_ptr<ReferenceCheck>> references;
+  for (size_t b = 0; b < fields.size(); ++b)
+    references.push_back(make_reference_check(c, bodies[b], *fields[b], times, dir, prefix));
   const int n_steps = int(times.size());
   const int every = c.root()["output"]["every"].as<int>();
 

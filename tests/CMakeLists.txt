@@ -44,3 +44,4 @@ add_test(NAME docs_case_format_up_to_date
 add_subdirectory(coupling)
 add_subdirectory(orchestrator)
 add_subdirectory(contact)
+add_subdirectory(poro)

@@ -58,7 +58,9 @@ def plot_convergence(run, written):
     groups = {}
     for k, v in metrics.items():
         head, _, tail = k.rpartition("_")
-        if head.endswith("error") and tail.isdigit() and isinstance(v, (int, float)):
+        # refinement levels are the ones the study ran (it writes dofs_N for each)
+        if head.endswith("error") and tail.isdigit() and f"dofs_{tail}" in metrics \
+                and int(tail) > 0 and isinstance(v, (int, float)):
             groups.setdefault(head, {})[int(tail)] = v
     groups = {k: g for k, g in groups.items() if len(g) >= 2}
     if not groups:

@@ -44,4 +44,7 @@ bodies:
 monitors:
   - {name: settlement, type: point, body: column, point: [0, H], quantity: displacement, component: y, scale: -1}
   - {name: base_pressure, type: point, body: column, point: [0, 0], quantity: pressure}
+study:
+  # Without the undrained-limit stabilisation the first step overshoots near the drained top.
+  variants: [{name: unstabilised, set: {bodies.column.stabilisation.undrained: 0}}]
 output: {every: 10}

@@ -1,0 +1,10 @@
+# A leak-rate monitor names a section the layer does not have.
+bodies:
+  - name: layer
+    type: poro
+    mesh: {rectangle: {origin: [0, 0], size: [1.0e-3, 1.0e-4]}, cells: [4, 2]}
+    fluid: {viscosity: 1.0e-3}
+    material: {E: 0.25e6, nu: 0.0, kappa: 0.8e6, eta: 1.0e3, porosity: 0.5, permeability: 4.6e-10}
+    sections: [{name: A-A, from: [5.0e-4, 0], to: [5.0e-4, 1.0e-4]}]
+monitors:
+  - {name: leak, type: leak_rate, body: layer, section: A-B}
