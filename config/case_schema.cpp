@@ -147,7 +147,7 @@ SchemaPtr poro_material_schema() {
        required("nu", range(number(), -1.0, 0.5, true, true), "Poisson's ratio of the skeleton (0: the beta -> 0 limit)"),
        with_default("c_tilde", nonnegative("Pa"), "0", "c~ of the c~ (tr C - 3)^alpha term"),
        with_default("alpha", range(integer(), 2, 20), "2",
-                    "exponent alpha of that term (an integer >= 2, so the reference state is stress-free)"),
+                    "exponent alpha of that term (even, >= 2: stress-free reference, stiffening in compression)"),
        required("kappa", positive("Pa"), "kappa^P of psi_vol (volume change of the solid phase)"),
        required("eta", nonnegative("Pa"),
                 "eta^P of psi_pen, the penalty that keeps the porosity positive (0 switches it off)"),
@@ -341,7 +341,9 @@ SchemaPtr coupling_schema() {
                       required("to", list(string(), 1), "the participants that read it"),
                       optional("quantity", string(),
                                "meaning for field solvers: displacement, velocity, position, "
-                               "force (default: the name)")});
+                               "force; poro layers also fluid_force, active (contact flags from the "
+                               "broker), seepage, porosity, permeability, pressure; the broker: "
+                               "multiplier, active (default: the name)")});
   auto measure = object({required("data", string(), "measured data set"),
                          optional("relative", positive(""), "converged when |change| <= relative |value|"),
                          optional("absolute", positive(""), "converged when |change| <= absolute")},

@@ -29,6 +29,7 @@ struct Pair {
   std::string name;
   Side slave, master;
   std::string lambda;  // data of the multipliers (on the slave mesh)
+  std::string active_flags;  // optional: 1 on active slave nodes (a poro layer's no-outflow terms)
   double c_n = 0, search = 0.1;
   std::vector<char> active;
   int changes_total = 0;
@@ -80,6 +81,7 @@ int run_broker(const std::string& case_path, const std::vector<std::string>& ove
           if (d.writer == name && d.meaning() == "force") s->force = d.name;
         }
         if (d.mesh == p.slave.mesh && d.writer == name && d.meaning() == "multiplier") p.lambda = d.name;
+        if (d.mesh == p.slave.mesh && d.writer == name && d.meaning() == "active") p.active_flags = d.name;
       }
       for (const Side* s : {&p.slave, &p.master})
         if (s->position.empty() || s->force.empty())
@@ -173,6 +175,11 @@ int run_broker(const std::string& case_path, const std::vector<std::string>& ove
         part.write_data(p.slave.mesh, p.lambda, lambda);
         part.write_data(p.slave.mesh, p.slave.force, fs);
         part.write_data(p.master.mesh, p.master.force, fm);
+        if (!p.active_flags.empty()) {
+          std::vector<double> flags(p.active.size());
+          for (size_t j = 0; j < flags.size(); ++j) flags[j] = p.active[j] ? 1.0 : 0.0;
+          part.write_data(p.slave.mesh, p.active_flags, flags);
+        }
         // Monitored: total normal force, peak multiplier, active nodes and their extent.
         double force = 0, peak = 0, xmin = 1e300, xmax = -1e300;
         int active = 0;

@@ -21,6 +21,10 @@ PoroSetup poro_setup_from_case(const cfg::CaseFile& c, const YAML::Node& body) {
   m.nu = mat["nu"].as<double>();
   m.c_tilde = mat["c_tilde"].as<double>();
   m.alpha = mat["alpha"].as<int>();
+  if (m.c_tilde > 0 && m.alpha % 2 != 0)
+    c.fail(mat["alpha"], "alpha = " + std::to_string(m.alpha) + " is odd: c~ (tr C - 3)^alpha would be "
+           "negative and unbounded below in compression",
+           "use an even alpha (the paper's layers use 8), or c_tilde: 0");
   m.kappa = mat["kappa"].as<double>();
   m.eta = mat["eta"].as<double>();
   m.phi0 = mat["porosity"].as<double>();

@@ -20,7 +20,8 @@ struct PoroField::FacetRef {
   std::array<Vec2, 2> X;            // reference positions of the points
   std::vector<int> pressures;       // indices into setup.pressures
   bool no_outflow = false;          // a no-outflow boundary condition
-  std::array<int, 2> nodes{};       // mesh nodes of the face (for contact flags)
+  std::array<int, 2> nodes{};       // mesh nodes of the face
+  std::array<double, 2> contact{};  // contact flags at the face's two nodes (coupling input)
   double inv_gamma = 0;
 };
 
@@ -113,7 +114,6 @@ PoroField::PoroField(PoroSetup setup)
   const size_t n = size_t(dofs_.n_dofs());
   x_.assign(n, 0.0);
   vs_.assign(2 * size_t(setup_.mesh.n_nodes()), 0.0);
-  contact_flag_.assign(size_t(setup_.mesh.n_nodes()), 0.0);
 }
 
 PoroField::~PoroField() = default;
@@ -158,7 +158,7 @@ void PoroField::precompute() {
       faces[key] = {c, f};
       ++count[key];
     }
-  std::map<std::pair<int, int>, FacetRef*> by_cell_face;
+
   const double gp = 1 / std::sqrt(3.0);
   for (const auto& [key, cf] : faces) {
     if (count[key] != 1) continue;
@@ -180,15 +180,15 @@ void PoroField::precompute() {
     fr.inv_gamma = setup_.stabilisation.nitsche * m.viscosity * m.phi0 * length / m.K0;
     g.facets.push_back(fr);
   }
-  for (auto& g : cells_)
-    for (auto& fr : g.facets) by_cell_face[{int(&g - cells_.data()), fr.face}] = &fr;
+  for (size_t c = 0; c < cells_.size(); ++c)
+    for (size_t k = 0; k < cells_[c].facets.size(); ++k) facet_index_[{int(c), cells_[c].facets[k].face}] = int(k);
   auto facet_of = [&](const Mesh<2>::Facet& f) -> FacetRef& {
-    auto it = by_cell_face.find({f.cell, f.face});
-    if (it == by_cell_face.end())
+    auto it = facet_index_.find({f.cell, f.face});
+    if (it == facet_index_.end())
       throw UserError("layer '" + setup_.name + "': a named boundary facet of cell " +
                       std::to_string(f.cell) + " is shared by two cells (an interior line); "
                       "conditions go on the outer boundary");
-    return *it->second;
+    return cells_[size_t(f.cell)].facets[size_t(it->second)];
   };
   for (size_t k = 0; k < setup_.pressures.size(); ++k)
     for (const auto& f : mesh.boundary(setup_.pressures[k].boundary)) facet_of(f).pressures.push_back(int(k));
@@ -374,8 +374,8 @@ void PoroField::cell_parts(int c, const T* x, double t, T* rate, T* G) const {
         fc.pressure = pc.value({X.x(), X.y(), t}) * pc.curve(t);
       }
       const PointShape& ps = fr.points[size_t(k)];
-      double flag = 0;
-      for (int a = 0; a < 4; ++a) flag += ps.N[a] * contact_flag_[size_t(setup_.mesh.cells[size_t(c)][size_t(a)])];
+      // Flags interpolated along the face from its two nodes.
+      const double flag = ps.N[fr.face] * fr.contact[0] + ps.N[(fr.face + 1) % 4] * fr.contact[1];
       fc.no_outflow = fr.no_outflow ? 1.0 : std::clamp(flag, 0.0, 1.0);
       fc.inv_gamma = fr.inv_gamma;
       kernels::facet_point(setup_.material, u, g.X, fr.face, ps, fc, c, 100 + k, G);
@@ -383,14 +383,23 @@ void PoroField::cell_parts(int c, const T* x, double t, T* rate, T* G) const {
   }
 }
 
+double PoroField::row_theta(int component) const {
+  // Equations without a time derivative hold at the new time (theta = 1): mixture and fluid
+  // momentum without inertia; theta on a row without a rate would only average the constraint.
+  if (setup_.steady) return 1;
+  if (!setup_.inertia && component < 4) return 1;
+  return setup_.theta;
+}
+
 void PoroField::cell_residual(int c, std::vector<double>& R, std::vector<double>* K) const {
   std::vector<double> x = gather_x(c);
   R.assign(kLocal, 0.0);
-  const double th = setup_.theta;
+  double th[kLocal];
+  for (int i = 0; i < kLocal; ++i) th[i] = row_theta(i % 5);
   if (!K) {
     std::vector<double> rate(kLocal, 0.0), G(kLocal, 0.0);
     cell_parts<double>(c, x.data(), t_new_, rate.data(), G.data());
-    for (int i = 0; i < kLocal; ++i) R[size_t(i)] = rate[size_t(i)] + th * G[size_t(i)];
+    for (int i = 0; i < kLocal; ++i) R[size_t(i)] = rate[size_t(i)] + th[i] * G[size_t(i)];
     return;
   }
   std::vector<LocalDual> xd(kLocal), rate(kLocal), G(kLocal);
@@ -398,7 +407,7 @@ void PoroField::cell_residual(int c, std::vector<double>& R, std::vector<double>
   cell_parts<LocalDual>(c, xd.data(), t_new_, rate.data(), G.data());
   K->assign(size_t(kLocal * kLocal), 0.0);
   for (int i = 0; i < kLocal; ++i) {
-    LocalDual r = rate[size_t(i)] + th * G[size_t(i)];
+    LocalDual r = rate[size_t(i)] + th[i] * G[size_t(i)];
     R[size_t(i)] = r.v;
     for (int j = 0; j < kLocal; ++j) (*K)[size_t(i * kLocal + j)] = r.d[j];
   }
@@ -560,7 +569,6 @@ std::vector<double> PoroField::G_global(double t) const {
 void PoroField::assemble(bool with_jacobian) {
   auto t0 = std::chrono::steady_clock::now();
   const Mesh<2>& m = setup_.mesh;
-  const double th = setup_.theta;
   assembler_->begin(with_jacobian);
   std::vector<double> Re(kLocal), Ke(size_t(kLocal * kLocal));
   std::vector<double> rs(kLocal), cs(kLocal);
@@ -579,9 +587,11 @@ void PoroField::assemble(bool with_jacobian) {
   }
   // External loads at t_new (theta-weighted) and the old G (1 - theta weighted).
   std::vector<double> extra(size_t(dofs_.n_dofs()), 0.0);
-  add_external(t_new_, -th, extra);
-  if (th < 1)
-    for (size_t i = 0; i < extra.size(); ++i) extra[i] += (1 - th) * G_old_[i];
+  add_external(t_new_, -1.0, extra);
+  for (size_t i = 0; i < extra.size(); ++i) {
+    const double th = row_theta(int(i % 5));
+    extra[i] = th * extra[i] + (1 - th) * G_old_[i];
+  }
   std::vector<double> extra_free(size_t(dofs_.n_free()));
   dofs_.restrict(extra, extra_free);
   auto R = assembler_->residual_mutable();
@@ -742,20 +752,6 @@ std::vector<OutputField> PoroField::output_fields() const {
   return {disp, vel, pres, svel, por, perm, seep, jac, stress};
 }
 
-InterfaceMesh PoroField::interface_mesh(const std::string& boundary) const {
-  const Mesh<2>& m = setup_.mesh;
-  InterfaceMesh im;
-  im.nodes = m.boundary_nodes(boundary);
-  for (const auto& f : m.boundary(boundary)) {
-    auto fn = m.facet_nodes(f);
-    std::array<int, 2> seg;
-    for (int k = 0; k < 2; ++k)
-      seg[size_t(k)] = int(std::lower_bound(im.nodes.begin(), im.nodes.end(), fn[size_t(k)]) - im.nodes.begin());
-    im.segments.push_back(seg);
-  }
-  return im;
-}
-
 void PoroField::set_interface_forces(const std::string& boundary, const std::string& source, Phase phase,
                                      std::span<const double> forces) {
   size_t n = setup_.mesh.boundary_nodes(boundary).size();
@@ -770,7 +766,12 @@ void PoroField::set_contact_flags(const std::string& boundary, std::span<const d
   if (flags.size() != nodes.size())
     throw UserError("contact flags on '" + boundary + "': expected " + std::to_string(nodes.size()) +
                     " values (1 per node), got " + std::to_string(flags.size()));
-  for (size_t j = 0; j < nodes.size(); ++j) contact_flag_[size_t(nodes[j])] = std::clamp(flags[j], 0.0, 1.0);
+  std::map<int, double> of_node;
+  for (size_t j = 0; j < nodes.size(); ++j) of_node[nodes[j]] = std::clamp(flags[j], 0.0, 1.0);
+  for (const auto& f : setup_.mesh.boundary(boundary)) {
+    FacetRef& fr = cells_[size_t(f.cell)].facets[size_t(facet_index_.at({f.cell, f.face}))];
+    for (int k = 0; k < 2; ++k) fr.contact[size_t(k)] = of_node.at(fr.nodes[size_t(k)]);
+  }
 }
 
 void PoroField::set_interface_displacements(const std::string& boundary, std::span<const double> values) {

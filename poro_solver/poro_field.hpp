@@ -2,7 +2,8 @@
 // The poroelastic field: finite-deformation poroelasticity (paper eq:poroc_eq - eq:mixturem_eq,
 // weak form eq:w_poro) with skeleton displacement d, fluid velocity v and pore pressure p, all Q1,
 // stabilised for equal order (docs/poro.md). One-step-theta on every time derivative:
-//   rate(y1, y0) + theta G(y1, t1) + (1 - theta) G(y0, t0) = 0,
+//   rate(y1, y0) + theta G(y1, t1) + (1 - theta) G(y0, t0) = 0
+// on rows with a time derivative; rows without one (momentum without inertia) take theta = 1.
 //   d1 - d0 = dt (theta vs1 + (1 - theta) vs0)   (skeleton velocity vs).
 // Newton works on scaled unknowns and equations (stress, length and Darcy-velocity scales of the
 // layer) so that one tolerance means the same for every field.
@@ -15,6 +16,7 @@
 #include "fem/assembler.hpp"
 #include "fem/conditions.hpp"
 #include "fem/dof_map.hpp"
+#include "fem/interface_mesh.hpp"
 #include "fem/linear_solver.hpp"
 #include "fem/mesh.hpp"
 #include "fem/newton.hpp"
@@ -71,10 +73,6 @@ struct PoroSetup {
   LinearSolverOptions linear;
 };
 
-struct InterfaceMesh {
-  std::vector<int> nodes;                    // mesh node ids
-  std::vector<std::array<int, 2>> segments;  // indices into nodes
-};
 
 struct PoroErrors {
   double d_l2 = 0, d_h1 = 0, v_l2 = 0, p_l2 = 0, p_h1 = 0;
@@ -115,7 +113,7 @@ class PoroField final : public NonlinearProblem {
   std::vector<OutputField> output_fields() const;
 
   // Coupling interface: nodes of boundary b in mesh.boundary_nodes(b) order.
-  InterfaceMesh interface_mesh(const std::string& boundary) const;
+  InterfaceMesh interface_mesh(const std::string& boundary) const { return asperity::interface_mesh(mesh(), boundary); }
   // Nodal forces (2 per node) on the skeleton or on the fluid phase, acting at t_new; several
   // sources (fluid traction, contact) add up.
   enum class Phase { skeleton, fluid };
@@ -154,6 +152,7 @@ class PoroField final : public NonlinearProblem {
   void update_skeleton_velocity();
   kernels::CellOld cell_old(int c) const;
   kernels::StepParameters step_parameters() const;
+  double row_theta(int component) const;  // theta of the equation rows of a component
   // Rate and G parts of one cell; rate may be null. T = double or Dual<20>.
   template <class T>
   void cell_parts(int c, const T* x, double t, T* rate, T* G) const;
@@ -190,7 +189,7 @@ class PoroField final : public NonlinearProblem {
     std::vector<double> forces;
   };
   std::map<std::string, InterfaceForce> interface_forces_;
-  std::vector<double> contact_flag_;  // per node
+  std::map<std::pair<int, int>, int> facet_index_;  // (cell, face) -> index in its facet list
 
   double t_ = 0, t_new_ = 0, dt_ = 1, assemble_s_ = 0;
   std::vector<double> x_, vs_;                  // current (trial) state: 5 per node, 2 per node

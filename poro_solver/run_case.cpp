@@ -9,6 +9,7 @@
 #include "config/time_grid.hpp"
 #include "fem/log.hpp"
 #include "fem/progress.hpp"
+#include "poro_solver/coupled_layer.hpp"
 #include "poro_solver/monitors.hpp"
 #include "poro_solver/poro_case.hpp"
 #include "poro_solver/reference_check.hpp"
@@ -155,6 +156,7 @@ int poro_main(int argc, char** argv) {
   p.tag = "poro";
   p.what = "the poro layers";
   p.simulate = simulate_case;
+  p.participant = run_coupled_layer;
   return cfg::standalone_main(argc, argv, p);
 }
 

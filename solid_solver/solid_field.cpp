@@ -474,20 +474,6 @@ std::vector<OutputField> SolidField::output_fields() const {
   return {disp, vel, stress, mises, jac};
 }
 
-InterfaceMesh SolidField::interface_mesh(const std::string& boundary) const {
-  const Mesh<2>& m = setup_.mesh;
-  InterfaceMesh im;
-  im.nodes = m.boundary_nodes(boundary);
-  for (const auto& f : m.boundary(boundary)) {
-    auto fn = m.facet_nodes(f);
-    std::array<int, 2> seg;
-    for (int k = 0; k < 2; ++k)
-      seg[size_t(k)] = int(std::lower_bound(im.nodes.begin(), im.nodes.end(), fn[size_t(k)]) - im.nodes.begin());
-    im.segments.push_back(seg);
-  }
-  return im;
-}
-
 void SolidField::set_interface_forces(const std::string& boundary, std::span<const double> forces) {
   size_t n = setup_.mesh.boundary_nodes(boundary).size();
   if (forces.size() != 2 * n)

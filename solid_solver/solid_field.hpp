@@ -18,6 +18,7 @@
 #include "fem/assembler.hpp"
 #include "fem/conditions.hpp"
 #include "fem/dof_map.hpp"
+#include "fem/interface_mesh.hpp"
 #include "fem/expression.hpp"
 #include "fem/linear_solver.hpp"
 #include "fem/mesh.hpp"
@@ -55,10 +56,6 @@ struct SolidSetup {
   LinearSolverOptions linear;
 };
 
-struct InterfaceMesh {
-  std::vector<int> nodes;                     // mesh node ids
-  std::vector<std::array<int, 2>> segments;   // indices into nodes; the body lies to the left
-};
 
 struct ErrorNorms {
   double l2 = 0, h1 = 0;  // ||u_h - u||_L2 and |u_h - u|_H1
@@ -99,7 +96,7 @@ class SolidField final : public NonlinearProblem {
   std::vector<OutputField> output_fields() const;
 
   // Coupling interface.
-  InterfaceMesh interface_mesh(const std::string& boundary) const;
+  InterfaceMesh interface_mesh(const std::string& boundary) const { return asperity::interface_mesh(mesh(), boundary); }
   // Nodal forces (2 per interface node, in the order of interface_mesh().nodes) acting at t_new.
   void set_interface_forces(const std::string& boundary, std::span<const double> forces);
   std::vector<double> interface_positions(const std::string& boundary) const;

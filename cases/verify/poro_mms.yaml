@@ -9,7 +9,7 @@ bodies:
   - name: layer
     type: poro
     mesh: {rectangle: {origin: [0, 0], size: [1, 1]}, cells: [8, 8]}
-    material: {E: 10, nu: 0.3, c_tilde: 1, alpha: 3, kappa: 50, eta: 1, porosity: 0.4, permeability: 0.1}
+    material: {E: 10, nu: 0.3, c_tilde: 1, alpha: 4, kappa: 50, eta: 1, porosity: 0.4, permeability: 0.1}
     fluid: {viscosity: 1}
     manufactured:
       displacement: ["0.04*sin(pi*x)*(1 + y*y)", "0.03*x*x*sin(pi*y) - 0.02*y"]

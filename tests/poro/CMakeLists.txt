@@ -49,3 +49,16 @@ asperity_failure_test(poro_bad_reference_time 2 "reference_time_missed.yaml:[0-9
   ${poro} ${bad}/reference_time_missed.yaml --out ${ASP_RUNS}/poro_bad_reference_time)
 asperity_failure_test(poro_bad_energy_monitor 2 "energy_monitor.yaml:[0-9]+:[0-9]+: error: monitor 'e': energy monitors exist only for solids"
   ${poro} ${bad}/energy_monitor.yaml --out ${ASP_RUNS}/poro_bad_energy_monitor)
+
+# Coupling readiness: the layer glued onto a stiff solid substrate (tied interface, Dirichlet-
+# Neumann between poro_solver and solid_solver) leaks what the standalone layer leaks.
+set_tests_properties(poro_layer_squeeze PROPERTIES FIXTURES_SETUP layer_squeeze)
+add_test(NAME poro_layer_on_substrate_coupled COMMAND ${check} ${ASP_CASES}/coupling/layer_on_substrate.yaml
+  ${ASP_RUNS}/poro_layer_on_substrate --participants substrate,layer
+  --expect "summary['coupling']['converged_windows'] == 12")
+set_tests_properties(poro_layer_on_substrate_coupled PROPERTIES FIXTURES_SETUP layer_on_substrate)
+add_test(NAME poro_layer_on_substrate_equals_standalone COMMAND ${ASPERITY_PYTHON} -c
+  "import csv,json,sys; a=json.load(open('${ASP_RUNS}/poro_layer_on_substrate/summary.json'))['metrics']['layer_leak_rate']; b=[float(r['leak_rate']) for r in csv.DictReader(open('${ASP_RUNS}/poro_layer_squeeze/leak_curve.csv')) if float(r['t']) == 3][0]; d=abs(a/b-1); print('coupled vs standalone leak rate at 45 kPa:', a, b, 'relative difference', d); sys.exit(0 if d < 2e-4 else 1)")
+set_tests_properties(poro_layer_on_substrate_equals_standalone PROPERTIES FIXTURES_REQUIRED "layer_squeeze;layer_on_substrate")
+asperity_failure_test(poro_bad_odd_alpha 2 "odd_alpha.yaml:[0-9]+:[0-9]+: error: alpha = 7 is odd.*hint: use an even alpha"
+  $<TARGET_FILE:poro_solver> ${ASP_CASES}/bad/poro/odd_alpha.yaml --out ${ASP_RUNS}/poro_bad_odd_alpha)

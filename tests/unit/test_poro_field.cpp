@@ -138,3 +138,76 @@ TEST(PoroField, InitialStateIsAtRestWithTheInitialPorosity) {
   auto pr = f.projected();
   for (double phi : pr.porosity) EXPECT_NEAR(phi, 0.5, 1e-14);
 }
+
+namespace {
+// A laterally confined layer squeezed from the top (solvable steps, unlike the generic state of
+// the tangent tests).
+PoroSetup squeezed_layer() {
+  PoroSetup s = small_layer(false, false);
+  s.material.alpha = 8;  // even: the c~ term stiffens in compression too
+  s.loads[0].value = {Expression::constant(0), Expression::constant(-2e4)};
+  DirichletCondition roller;
+  roller.components = DirichletCondition::Components::x;
+  roller.value = {Expression::constant(0), Expression::constant(0)};
+  for (const char* b : {"left", "right"}) {
+    roller.boundary = b;
+    s.skeleton_dirichlet.push_back(roller);
+  }
+  return s;
+}
+}  // namespace
+
+TEST(PoroCoupling, ContactFlagsActLikeTheNoOutflowCondition) {
+  // The same squeezed layer twice: no_outflow on the top as a condition, or as contact flags.
+  auto run = [](bool flags) {
+    PoroSetup s = squeezed_layer();
+    if (flags) s.no_outflow.clear();
+    PoroField f(std::move(s));
+    f.initialize(0);
+    if (flags) f.set_contact_flags("top", std::vector<double>(4, 1.0));
+    for (int k = 1; k <= 3; ++k) {
+      NewtonReport rep = f.solve_step(0.1 * k);
+      EXPECT_TRUE(rep.converged) << rep.failure << "\n" << rep.history();
+      f.accept_step();
+    }
+    std::vector<double> out;
+    for (int n = 0; n < f.mesh().n_nodes(); ++n) {
+      out.push_back(f.nodal_pressure(n));
+      out.push_back(f.nodal_fluid_velocity(n).y());
+    }
+    return out;
+  };
+  std::vector<double> a = run(false), b = run(true);
+  double scale = 0;
+  for (double v : a) scale = std::max(scale, std::abs(v));
+  for (size_t i = 0; i < a.size(); ++i) EXPECT_NEAR(a[i], b[i], 1e-12 * scale);
+}
+
+TEST(PoroCoupling, InterfaceForcesOnTheSkeletonActLikeTheEquivalentTraction) {
+  auto make = [](bool as_forces) {
+    PoroSetup s = squeezed_layer();
+    if (as_forces) s.loads.clear();
+    return s;
+  };
+  PoroField a(make(false)), b(make(true));
+  a.initialize(0);
+  b.initialize(0);
+  // The traction (0, -2e4) on the top (length 1e-3, 3 segments) as consistent nodal forces.
+  InterfaceMesh im = b.interface_mesh("top");
+  std::vector<double> forces(2 * im.nodes.size(), 0.0);
+  for (const auto& s : im.segments) {
+    double len = (b.mesh().nodes[size_t(im.nodes[size_t(s[0])])] - b.mesh().nodes[size_t(im.nodes[size_t(s[1])])]).norm();
+    for (int end : s) {
+      forces[size_t(2 * end + 1)] += -2e4 * len / 2;
+    }
+  }
+  b.set_interface_forces("top", "contact", PoroField::Phase::skeleton, forces);
+  ASSERT_TRUE(a.solve_step(0.1).converged);
+  ASSERT_TRUE(b.solve_step(0.1).converged);
+  for (int n = 0; n < a.mesh().n_nodes(); ++n) {
+    EXPECT_NEAR(a.nodal_displacement(n).y(), b.nodal_displacement(n).y(), 1e-12);
+    EXPECT_NEAR(a.nodal_pressure(n), b.nodal_pressure(n), 1e-6);
+  }
+  EXPECT_THROW(b.set_contact_flags("top", std::vector<double>(3, 1.0)), UserError);
+  EXPECT_THROW(b.set_interface_forces("top", "x", PoroField::Phase::fluid, std::vector<double>(3, 0.0)), UserError);
+}

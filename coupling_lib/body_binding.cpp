@@ -1,0 +1,118 @@
+#include "coupling_lib/body_binding.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "fem/errors.hpp"
+#include "fem/interface_mesh.hpp"
+
+namespace asperity::coupling {
+
+std::string interface_side(const cfg::CaseFile& c, const std::string& interface, const std::string& body) {
+  for (const YAML::Node& in : c.root()["interfaces"]) {
+    if (in["name"].as<std::string>() != interface) continue;
+    for (const auto& side : in["between"]) {
+      std::string s = side.as<std::string>();
+      if (s.substr(0, s.find('.')) == body) return s.substr(s.find('.') + 1);
+    }
+    throw UserError("body '" + body + "' is not a side of interface '" + interface + "'");
+  }
+  throw UserError("no interface named '" + interface + "'");
+}
+
+std::vector<BodyBinding> body_bindings(const cfg::CaseFile& c, const CouplingConfig& config,
+                                       const std::string& body) {
+  std::vector<BodyBinding> out;
+  for (const auto& d : config.data) {
+    const bool reads = std::count(d.readers.begin(), d.readers.end(), body) > 0;
+    if (!reads && d.writer != body) continue;
+    const auto& mc = config.mesh_config(d.mesh);
+    if (mc.interface.empty())
+      throw UserError("coupling mesh '" + d.mesh + "' names no interface: a body participant needs "
+                      "'interface:' to know which of its boundaries it is");
+    out.push_back({d.name, d.mesh, interface_side(c, mc.interface, body), d.meaning(), d.components, reads, {}});
+  }
+  return out;
+}
+
+void set_owned_meshes(Participant& p, const cfg::CaseFile& c, const CouplingConfig& config,
+                      const std::string& body, const Mesh<2>& mesh) {
+  for (const auto& mc : config.meshes) {
+    if (mc.owner != body) continue;
+    InterfaceMesh im = interface_mesh(mesh, interface_side(c, mc.interface, body));
+    std::vector<double> xy;
+    for (int n : im.nodes) xy.insert(xy.end(), {mesh.nodes[size_t(n)].x(), mesh.nodes[size_t(n)].y()});
+    p.set_mesh(mc.name, xy, im.segments);
+  }
+}
+
+void match_nodes(std::vector<BodyBinding>& bindings, const Participant& p, const Mesh<2>& mesh,
+                 const std::string& body) {
+  for (auto& b : bindings) {
+    const auto& im = p.mesh(b.mesh);
+    auto nodes = mesh.boundary_nodes(b.boundary);
+    if (im.n_nodes() != int(nodes.size()))
+      throw UserError("interface mesh '" + b.mesh + "' has " + std::to_string(im.n_nodes()) +
+                      " nodes, boundary '" + b.boundary + "' of '" + body + "' has " +
+                      std::to_string(nodes.size()) + ": non-matching interfaces need a mapping, "
+                      "which does not exist yet");
+    b.to_mesh.clear();
+    for (int n : nodes) {
+      const auto& X = mesh.nodes[size_t(n)];
+      int match = -1;
+      for (int k = 0; k < im.n_nodes(); ++k)
+        if (std::hypot(im.coords[size_t(2 * k)] - X.x(), im.coords[size_t(2 * k + 1)] - X.y()) < 1e-9 * (1 + X.norm()))
+          match = k;
+      if (match < 0)
+        throw UserError("node (" + std::to_string(X.x()) + ", " + std::to_string(X.y()) + ") of '" + body +
+                        "' has no counterpart on interface mesh '" + b.mesh + "' (non-matching meshes)");
+      b.to_mesh.push_back(match);
+    }
+  }
+}
+
+std::vector<double> read_binding(const Participant& p, const BodyBinding& b) {
+  const size_t nc = size_t(b.components);
+  std::vector<double> mesh_values(nc * b.to_mesh.size()), mine(mesh_values.size());
+  p.read_data(b.mesh, b.data, mesh_values);
+  for (size_t j = 0; j < b.to_mesh.size(); ++j)
+    for (size_t i = 0; i < nc; ++i) mine[nc * j + i] = mesh_values[nc * size_t(b.to_mesh[j]) + i];
+  return mine;
+}
+
+void write_binding(Participant& p, const BodyBinding& b, const std::vector<double>& mine) {
+  const size_t nc = size_t(b.components);
+  if (mine.size() != nc * b.to_mesh.size())
+    throw UserError("data '" + b.data + "' has " + std::to_string(b.components) + " components per node, "
+                    "but '" + b.quantity + "' has " + std::to_string(mine.size() / std::max<size_t>(1, b.to_mesh.size())));
+  std::vector<double> mesh_values(mine.size());
+  for (size_t j = 0; j < b.to_mesh.size(); ++j)
+    for (size_t i = 0; i < nc; ++i) mesh_values[nc * size_t(b.to_mesh[j]) + i] = mine[nc * j + i];
+  p.write_data(b.mesh, b.data, mesh_values);
+}
+
+std::unique_ptr<XdmfWriter> run_dir_writer(const std::string& name, const Mesh<2>& mesh) {
+  const char* run = std::getenv("ASPERITY_RUN_DIR");
+  if (!run) return nullptr;
+  const std::string dir = std::string(run) + "/results";
+  std::filesystem::create_directories(dir);
+  return std::make_unique<XdmfWriter>(dir + "/" + name + ".h5", dir + "/" + name + ".xdmf", mesh, name);
+}
+
+void write_body_report(const std::string& path, const Participant& p, const std::string& name, double wall_s,
+                       const std::map<std::string, double>& extra) {
+  if (path.empty()) return;
+  const auto& r = p.report();
+  nlohmann::json j = {{"participant", name}, {"windows", r.windows}, {"iterations", r.iterations},
+                      {"iterations_total", r.iterations_total}, {"iterations_max", r.iterations_max},
+                      {"coupling_s", r.coupling_s}, {"solver_s", r.solver_s}, {"wall_s", wall_s}};
+  j["extra"] = nlohmann::json::object();
+  for (const auto& [k, v] : extra) j["extra"][k] = v;
+  std::ofstream(path) << j.dump(2) << "\n";
+}
+
+}  // namespace asperity::coupling

@@ -1,0 +1,45 @@
+#pragma once
+// The coupling loop of a field-solver body: per iteration read the bound input data, solve the
+// step, write the bound output data, advance; checkpoints as the scheme asks. Field offers
+// checkpoint() / restore(), solve_step(t) -> NewtonReport, accept_step(), time().
+#include <algorithm>
+#include <string>
+#include <vector>
+
+#include "coupling_lib/body_binding.hpp"
+#include "fem/errors.hpp"
+#include "fem/newton.hpp"
+
+namespace asperity::coupling {
+
+// read(binding, values) applies input; write(binding) returns output in boundary-node order;
+// on_window() runs after every completed window. Returns the Newton iterations done.
+template <class Field, class Read, class Write, class OnWindow>
+int couple_body(Participant& p, Field& field, const std::vector<BodyBinding>& bindings, double step,
+                const std::string& label, Read read, Write write, OnWindow on_window) {
+  typename Field::Checkpoint saved = field.checkpoint();
+  int newton = 0;
+  while (p.is_coupling_ongoing()) {
+    if (p.requires_writing_checkpoint()) saved = field.checkpoint();
+    const double dt = std::min(step, p.max_time_step_size());
+    for (const auto& b : bindings)
+      if (b.read) read(b, read_binding(p, b));
+    NewtonReport rep = field.solve_step(p.time() + dt);
+    newton += rep.iterations;
+    if (!rep.converged)
+      throw SolverError(label + ": Newton did not converge at t = " + std::to_string(p.time() + dt) + ": " +
+                        rep.failure + "\n" + rep.history());
+    for (const auto& b : bindings)
+      if (!b.read) write_binding(p, b, write(b));
+    p.advance(dt);
+    if (p.requires_reading_checkpoint()) {
+      field.restore(saved);
+    } else {
+      field.accept_step();
+      if (p.is_time_window_complete()) on_window();
+    }
+  }
+  return newton;
+}
+
+}  // namespace asperity::coupling
