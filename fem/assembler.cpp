@@ -37,18 +37,21 @@ Assembler::Assembler(const DofMap& dofs, std::vector<std::vector<int>> cell_dofs
     col_.insert(col_.end(), row.begin(), row.end());
     std::vector<int>().swap(row);
   }
-  // Precomputed CSR positions of every entry of every simple cell.
-  size_t nl2 = size_t(n_local_) * size_t(n_local_);
-  cell_pos_.assign(cell_dofs_.size() * nl2, -1);
+  // Precomputed CSR positions of every entry of every simple patch.
+  pos_offset_.assign(cell_dofs_.size() + 1, 0);
+  for (size_t c = 0; c < cell_dofs_.size(); ++c)
+    pos_offset_[c + 1] = pos_offset_[c] + cell_dofs_[c].size() * cell_dofs_[c].size();
+  cell_pos_.assign(pos_offset_.back(), -1);
   for (size_t c = 0; c < cell_dofs_.size(); ++c) {
     if (!cell_simple_[c]) continue;
     const auto& cd = cell_dofs_[c];
-    for (int i = 0; i < n_local_; ++i) {
+    const int nl = int(cd.size());
+    for (int i = 0; i < nl; ++i) {
       int r = dofs_.free_index(cd[size_t(i)]);
       if (r < 0) continue;
-      for (int j = 0; j < n_local_; ++j) {
+      for (int j = 0; j < nl; ++j) {
         int k = dofs_.free_index(cd[size_t(j)]);
-        if (k >= 0) cell_pos_[c * nl2 + size_t(i * n_local_ + j)] = position(r, k);
+        if (k >= 0) cell_pos_[pos_offset_[c] + size_t(i * nl + j)] = position(r, k);
       }
     }
   }
@@ -82,14 +85,15 @@ void Assembler::begin(bool with_matrix) {
 void Assembler::add_cell(int cell, const double* Ke, const double* Re) {
   const auto& cd = cell_dofs_[size_t(cell)];
   if (!cell_simple_[size_t(cell)]) return add_general(cd, Ke, Re);
+  const int nl = int(cd.size());
   if (Re)
-    for (int i = 0; i < n_local_; ++i) {
+    for (int i = 0; i < nl; ++i) {
       int r = dofs_.free_index(cd[size_t(i)]);
       if (r >= 0) residual_[size_t(r)] += Re[i];
     }
   if (Ke && with_matrix_) {
-    const int* pos = cell_pos_.data() + size_t(cell) * size_t(n_local_) * size_t(n_local_);
-    const int nl2 = n_local_ * n_local_;
+    const int* pos = cell_pos_.data() + pos_offset_[size_t(cell)];
+    const int nl2 = nl * nl;
     for (int k = 0; k < nl2; ++k)
       if (pos[k] >= 0) values_[pos[k]] += Ke[k];
   }

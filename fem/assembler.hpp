@@ -15,19 +15,20 @@ namespace asperity {
 
 class Assembler {
  public:
-  // cell_dofs[c] lists the physical dofs of cell c (same length for every cell).
+  // cell_dofs[c] lists the physical dofs of patch c: a cell, or any group of dofs that couple
+  // (two cells sharing a face, for face terms); patches may differ in length.
   Assembler(const DofMap& dofs, std::vector<std::vector<int>> cell_dofs);
   ~Assembler();
   Assembler(const Assembler&) = delete;
   Assembler& operator=(const Assembler&) = delete;
 
   int n_free() const { return n_free_; }
-  int n_local() const { return n_local_; }
+  int n_local() const { return n_local_; }  // length of the first patch
   const std::vector<int>& cell_dofs(int c) const { return cell_dofs_[size_t(c)]; }
 
   // Zeroes the matrix values (if with_matrix) and the residual.
   void begin(bool with_matrix);
-  // Ke is n_local x n_local row-major (may be null for residual only), Re has n_local entries.
+  // Ke is n x n row-major for the patch's n dofs (may be null for residual only), Re has n entries.
   void add_cell(int cell, const double* Ke, const double* Re);
   // Adds to arbitrary physical dofs (boundary terms); Ke is n x n row-major or null.
   void add_dofs(std::span<const int> dofs, const double* Ke, const double* Re);
@@ -47,7 +48,8 @@ class Assembler {
   std::vector<std::vector<int>> cell_dofs_;
   int n_free_, n_local_;
   std::vector<PetscInt> rowptr_, col_;
-  std::vector<int> cell_pos_;     // per simple cell: n_local^2 CSR positions (-1 = dropped)
+  std::vector<int> cell_pos_;     // per simple patch: n^2 CSR positions (-1 = dropped)
+  std::vector<size_t> pos_offset_;  // start of each patch's block in cell_pos_
   std::vector<char> cell_simple_;
   std::vector<double> residual_;
   Mat A_ = nullptr;
