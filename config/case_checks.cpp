@@ -48,6 +48,12 @@ namespace {
 
 void check_body(const CaseFile& c, const YAML::Node& body, std::map<std::string, Mesh<2>>& meshes) {
   const std::string name = body["name"].as<std::string>();
+  if (body["type"].as<std::string>() == "fluid") {
+    // The fluid's geometry (box, grid, embedded bodies) is checked by fluid_solver itself.
+    for (const YAML::Node& bc : body["boundary_conditions"])
+      if (bc["curve"]) require_curve(c, bc);
+    return;
+  }
   Mesh<2> mesh = mesh_from_case(c, body["mesh"]);
   if (body["type"].as<std::string>() == "solid") {
     for (const YAML::Node& bc : body["boundary_conditions"]) {
@@ -88,6 +94,11 @@ void check_scene_without_variants(const CaseFile& c) {
   std::set<std::string> metric_names(monitor_names);
   for (const YAML::Node& d : root["metrics"]) {
     std::string of = d["of"].as<std::string>();
+    const std::string dtype = d["type"].as<std::string>();
+    if (dtype == "spread" || dtype == "median_spread") {  // a pattern over the runs' metrics
+      metric_names.insert(d["name"].as<std::string>());
+      continue;
+    }
     if (!metric_names.count(of)) {
       std::vector<std::string> names(metric_names.begin(), metric_names.end());
       c.fail(d["of"], "metric '" + d["name"].as<std::string>() + "' is computed from '" + of +

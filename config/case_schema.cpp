@@ -1,14 +1,9 @@
 #include "config/case_schema.hpp"
 
+#include "config/schema_helpers.hpp"
+
 namespace asperity::cfg {
 namespace {
-
-const std::vector<std::string> kXY = {"x", "y"};
-const std::vector<std::string> kXYT = {"x", "y", "t"};
-
-SchemaPtr vec2(SchemaPtr component) { return list(std::move(component), 2, 2); }
-SchemaPtr positive(const std::string& unit) { return range(number(unit), 0.0, std::nullopt, true); }
-SchemaPtr nonnegative(const std::string& unit) { return range(number(unit), 0.0, std::nullopt); }
 
 SchemaPtr curve_schema() {
   auto s = object({optional("expression", expression({"t"}), "value as an expression of time t"),
@@ -242,6 +237,7 @@ SchemaPtr body_schema() {
   s->discriminator = "type";
   s->variants["solid"] = solid_body_fields();
   s->variants["poro"] = poro_body_fields();
+  s->variants["fluid"] = fluid_body_fields();
   return s;
 }
 
@@ -273,14 +269,17 @@ SchemaPtr participants_schema() {
 SchemaPtr monitor_schema() {
   return object(
       {required("name", string(), "name of the time series and of its final-value metric"),
-       required("type", choice({"point", "energy", "reaction", "leak_rate"}),
-                "point: a nodal value at the node nearest to `point`; energy: kinetic + strain "
-                "energy of the body; reaction: total reaction force on a boundary; leak_rate: "
-                "eq:leakrate through a section of a poro layer (m^2/s per unit depth)"),
+       required("type", choice({"point", "energy", "reaction", "leak_rate", "force", "pressure_difference"}),
+                "point: a nodal value at the node nearest to `point` (fluid: the value at the "
+                "point); energy: kinetic + strain energy of the body; reaction: total reaction "
+                "force on a boundary; leak_rate: eq:leakrate through a section of a poro layer "
+                "(m^2/s per unit depth); force: force of the fluid on an embedded body (`boundary` "
+                "names it); pressure_difference: fluid p(point) - p(to)"),
        required("body", string(), "the body monitored"),
        optional("point", vec2(number("m")), "reference position (type point)"),
        optional("boundary", string(), "boundary (type reaction)"),
        optional("section", string(), "section of a poro layer (type leak_rate)"),
+       optional("to", vec2(number("m")), "second point (type pressure_difference)"),
        with_default("quantity",
                     choice({"displacement", "velocity", "position", "pressure", "fluid_velocity",
                             "porosity", "seepage"}),
@@ -297,11 +296,14 @@ SchemaPtr metric_schema() {
       {required("name", string(), "metric name in summary.json"),
        required("type",
                 choice({"final", "max", "min", "amplitude", "period", "relative_drift",
-                        "relative_error"}),
+                        "relative_error", "spread", "median_spread"}),
                 "final/max/min/amplitude of a monitor; period: mean period from upward zero "
                 "crossings about the mean; relative_drift: max |m(t) - m(0)| / |m(0)|; "
-                "relative_error: |value - reference| / |reference| of a metric or monitor"),
-       required("of", string(), "monitor (or, for relative_error, metric) it is computed from"),
+                "relative_error: |value - reference| / |reference| of a metric or monitor; "
+                "spread: max / min over the metrics matching `of` (a * wildcard, e.g. "
+                "'shift*_vel_l2_error', over study variants); median_spread: the largest factor "
+                "between one of them and their median"),
+       required("of", string(), "monitor (or, for relative_error, metric; for spreads a pattern) it is computed from"),
        optional("reference", expression({}), "reference value (relative_error)")},
       "A derived metric.");
 }

@@ -57,6 +57,7 @@ void derive_case_metrics(const cfg::CaseFile& c,
   for (const YAML::Node& d : c.root()["metrics"]) {
     std::string name = d["name"].as<std::string>(), type = d["type"].as<std::string>();
     std::string of = d["of"].as<std::string>();
+    if (type == "spread" || type == "median_spread") continue;  // over runs: derive_study_metrics
     if (type == "relative_error") {
       if (!d["reference"]) c.fail(d, "a relative_error metric needs 'reference'");
       auto it = metrics.find(of);
@@ -80,6 +81,42 @@ void derive_case_metrics(const cfg::CaseFile& c,
                     : type == "amplitude" ? series_amplitude(s)
                     : type == "period"    ? series_period(s)
                                           : series_relative_drift(s);
+  }
+}
+
+namespace {
+// '*' matches any run of characters.
+bool glob_match(const std::string& pattern, const std::string& s) {
+  size_t p = 0, i = 0, star = std::string::npos, mark = 0;
+  while (i < s.size()) {
+    if (p < pattern.size() && pattern[p] == s[i]) ++p, ++i;
+    else if (p < pattern.size() && pattern[p] == '*') star = p++, mark = i;
+    else if (star != std::string::npos) p = star + 1, i = ++mark;
+    else return false;
+  }
+  while (p < pattern.size() && pattern[p] == '*') ++p;
+  return p == pattern.size();
+}
+}  // namespace
+
+void derive_study_metrics(const cfg::CaseFile& c, std::map<std::string, double>& metrics) {
+  for (const YAML::Node& d : c.root()["metrics"]) {
+    const std::string type = d["type"].as<std::string>();
+    if (type != "spread" && type != "median_spread") continue;
+    const std::string name = d["name"].as<std::string>(), of = d["of"].as<std::string>();
+    std::vector<double> v;
+    for (const auto& [k, x] : metrics)
+      if (glob_match(of, k)) v.push_back(x);
+    if (v.size() < 2)
+      c.fail(d["of"], "metric '" + name + "': pattern '" + of + "' matches " + std::to_string(v.size()) +
+                          " metric(s); a spread needs at least two", "run study variants whose metrics it matches");
+    std::sort(v.begin(), v.end());
+    if (type == "spread") {
+      metrics[name] = v.back() / v.front();
+      continue;
+    }
+    const double med = v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+    metrics[name] = std::max(v.back() / med, med / v.front());
   }
 }
 

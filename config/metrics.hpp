@@ -30,4 +30,7 @@ void derive_case_metrics(const cfg::CaseFile& c,
                          const std::vector<std::pair<std::string, const TimeSeries*>>& series,
                          std::map<std::string, double>& metrics);
 
+// Metrics over several runs of one invocation (spread, median_spread over study variants).
+void derive_study_metrics(const cfg::CaseFile& c, std::map<std::string, double>& metrics);
+
 }  // namespace asperity

@@ -115,9 +115,11 @@ int standalone_main(int argc, char** argv, const SolverProgram& program) {
       for (const YAML::Node& cells : refinement["cells"]) {
         int nx = cells[0].as<int>();
         std::vector<std::string> level = overrides;
-        for (const YAML::Node& b : c.root()["bodies"])
-          if (!b["mesh"]["file"])
-            level.push_back("bodies." + b["name"].as<std::string>() + ".mesh.cells=" + yaml_inline(cells));
+        for (const YAML::Node& b : c.root()["bodies"]) {
+          const std::string key = "bodies." + b["name"].as<std::string>();
+          if (b["type"].as<std::string>() == "fluid") level.push_back(key + ".grid.cells=" + yaml_inline(cells));
+          else if (!b["mesh"]["file"]) level.push_back(key + ".mesh.cells=" + yaml_inline(cells));
+        }
         CaseFile lc = CaseFile::load(case_path, level, case_schema());
         std::string tag = std::to_string(nx);
         base = program.simulate(lc, *dir, "n" + tag + "_");
@@ -151,6 +153,7 @@ int standalone_main(int argc, char** argv, const SolverProgram& program) {
       metrics[name + "_dofs"] = double(r.dofs);
       metrics[name + "_wall_s"] = r.wall_s;
     }
+    derive_study_metrics(c, metrics);
     summary["status"] = "ok";
     summary["wall_s"] = since(t0);
     summary["steps"] = base.steps;

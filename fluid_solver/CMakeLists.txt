@@ -1,8 +1,10 @@
 # fluid_solver: CutFEM incompressible Navier-Stokes on a cut background grid.
 find_package(Boost REQUIRED)
-add_library(asperity_fluid cut_geometry.cpp)
+add_library(asperity_fluid cut_geometry.cpp fluid_case.cpp fluid_field.cpp manufactured.cpp run_case.cpp)
 target_include_directories(asperity_fluid PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(asperity_fluid PUBLIC asperity_fem asperity_config Boost::headers)
 # Boost 1.74 rescales coordinates to integers inside Booleans by default, which loses ~1e-9 of
 # the bounding box: cut fractions below that vanish (tested). Exact floating-point overlay instead.
 target_compile_definitions(asperity_fluid PUBLIC BOOST_GEOMETRY_NO_ROBUSTNESS)
+add_executable(fluid_solver main.cpp)
+target_link_libraries(fluid_solver PRIVATE asperity_fluid)

@@ -156,6 +156,9 @@ bool CutMesh::update(const std::vector<BodyBoundary>& input) {
     for (const Vec2& p : b.vertices) poly.outer().push_back(bp(p));
     poly.outer().push_back(bp(b.vertices.front()));
     std::string why;
+    if (bg::intersects(poly))
+      throw UserError("body '" + b.name + "': its boundary crosses itself; list the vertices in order around "
+                      "the body so that no two edges cross");
     if (!bg::is_valid(poly, why))
       throw UserError("body '" + b.name + "': its boundary is not a simple closed polygon (" + why +
                       "); check the vertex order and that no edges cross");

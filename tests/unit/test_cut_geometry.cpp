@@ -183,6 +183,6 @@ TEST(CutGeometry, BadBodiesAreRefusedWithAReason) {
     mesh.update({{"bowtie", {{0.2, 0.2}, {0.8, 0.8}, {0.8, 0.2}, {0.2, 0.8}}}});
     FAIL() << "no error for a self-intersecting body";
   } catch (const UserError& e) {
-    EXPECT_NE(std::string(e.what()).find("not a simple closed polygon"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("crosses itself"), std::string::npos) << e.what();
   }
 }

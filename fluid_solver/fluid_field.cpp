@@ -1,0 +1,501 @@
+#include "fluid_solver/fluid_field.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "fem/errors.hpp"
+#include "fem/petsc.hpp"
+
+namespace asperity::fluid {
+namespace {
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+constexpr double kGauss2[2] = {-0.57735026918962576, 0.57735026918962576};
+const double kGauss3[3] = {-0.77459666924148338, 0.0, 0.77459666924148338};
+const double kGauss3w[3] = {5.0 / 9, 8.0 / 9, 5.0 / 9};
+
+// Which box side a condition names: 0 left, 1 right, 2 bottom, 3 top.
+int side_index(const std::string& s) {
+  if (s == "left") return 0;
+  if (s == "right") return 1;
+  if (s == "bottom") return 2;
+  if (s == "top") return 3;
+  throw UserError("unknown side '" + s + "' of the fluid box; use left, right, bottom or top");
+}
+
+template <int N>
+void unpack(const Dual<N>* R, int n, double* Re, double* Ke) {
+  for (int i = 0; i < n; ++i) {
+    Re[i] = R[i].v;
+    if (Ke)
+      for (int j = 0; j < n; ++j) Ke[i * n + j] = R[i].d[j];
+  }
+}
+}  // namespace
+
+std::vector<Vec2> EmbeddedBody::vertices_at(double t) const {
+  const double a = angle(t);
+  const Eigen::Rotation2Dd R(a);
+  std::vector<Vec2> v;
+  for (const Vec2& X : vertices) v.push_back(centre + offset(t) + R * (X - centre));
+  return v;
+}
+
+Vec2 EmbeddedBody::velocity_at(const Vec2& x, double t) const {
+  if (velocity) return velocity(x, t);
+  const double dt = 1e-7;  // rigid velocity by central differences of the prescribed motion
+  const Vec2 c_dot = (offset(t + dt) - offset(t - dt)) / (2 * dt);
+  const double w = (angle(t + dt) - angle(t - dt)) / (2 * dt);
+  const Vec2 r = x - (centre + offset(t));
+  return c_dot + w * Vec2(-r.y(), r.x());
+}
+
+FluidField::FluidField(FluidSetup setup)
+    : setup_(std::move(setup)), cut_(setup_.grid, setup_.cut), solver_(setup_.linear), log_("fluid") {
+  const cut::BackgroundGrid& g = setup_.grid;
+  if (g.nx() < 1 || g.ny() < 1) throw UserError("the fluid grid needs at least one cell in each direction");
+  for (int n = 0; n < g.n_nodes(); ++n) mesh_.nodes.push_back(g.node_point(n));
+  for (int c = 0; c < g.n_cells(); ++c) mesh_.cells.push_back(g.cell_nodes(c));
+  mesh_.cell_subdomain.assign(size_t(g.n_cells()), 0);
+  mesh_.subdomain_names = {"fluid"};
+  for (int i = 0; i < g.nx(); ++i) {
+    mesh_.boundaries["bottom"].push_back({g.cell(i, 0), 0});
+    mesh_.boundaries["top"].push_back({g.cell(i, g.ny() - 1), 2});
+  }
+  for (int j = 0; j < g.ny(); ++j) {
+    mesh_.boundaries["right"].push_back({g.cell(g.nx() - 1, j), 1});
+    mesh_.boundaries["left"].push_back({g.cell(0, j), 3});
+  }
+  for (const SideCondition& s : setup_.sides) side_index(s.side);
+  x_.assign(size_t(3 * g.n_nodes()), 0.0);
+  x_old_ = x_;
+}
+
+FluidField::~FluidField() = default;
+
+kernels::StepParameters FluidField::step_parameters() const {
+  return {setup_.steady, dt_};
+}
+
+void FluidField::initialize(double t0) {
+  t_ = t_new_ = t0;
+  dt_ = 1;
+  std::fill(x_.begin(), x_.end(), 0.0);
+  update_geometry(t0);
+  set_dirichlet_values(t0);
+  x_old_ = x_;
+}
+
+void FluidField::update_geometry(double t) {
+  auto t0 = Clock::now();
+  std::vector<cut::BodyBoundary> bodies;
+  for (const EmbeddedBody& b : setup_.bodies) bodies.push_back({b.name, b.vertices_at(t)});
+  const bool recut = cut_.update(bodies);
+  if (recut || !dofs_) rebuild_topology();
+  geometry_s_ += since(t0);
+}
+
+void FluidField::rebuild_topology() {
+  const cut::BackgroundGrid& g = setup_.grid;
+  std::vector<char> active_node(size_t(g.n_nodes()), 0);
+  for (int c = 0; c < g.n_cells(); ++c)
+    if (cut_.active(c))
+      for (int n : g.cell_nodes(c)) active_node[size_t(n)] = 1;
+  dofs_ = std::make_unique<DofMap>(g.n_nodes(), 3);
+  for (int n = 0; n < g.n_nodes(); ++n)
+    if (!active_node[size_t(n)])
+      for (int k = 0; k < 3; ++k) dofs_->constrain_component(n, k, 0);
+  constraints_.clear();
+  auto side_nodes = [&](int side) {
+    std::vector<int> nodes;
+    if (side < 2)
+      for (int j = 0; j <= g.ny(); ++j) nodes.push_back(g.node(side == 0 ? 0 : g.nx(), j));
+    else
+      for (int i = 0; i <= g.nx(); ++i) nodes.push_back(g.node(i, side == 2 ? 0 : g.ny()));
+    return nodes;
+  };
+  std::vector<char> neumann_side(4, 0);
+  for (size_t s = 0; s < setup_.sides.size(); ++s) {
+    const SideCondition& sc = setup_.sides[s];
+    const int side = side_index(sc.side);
+    if (sc.type != SideCondition::Type::velocity) {
+      neumann_side[size_t(side)] = 1;
+      continue;
+    }
+    for (int n : side_nodes(side))
+      if (active_node[size_t(n)])
+        for (int k = 0; k < 2; ++k) constraints_.push_back({int(s), n, k, dofs_->constrain_component(n, k, 0)});
+  }
+  // Each fluid region without an outflow side gets its pressure pinned at one node.
+  pressure_pin_ = -1;
+  std::vector<char> region_open(size_t(cut_.statistics().regions), 0);
+  for (int c = 0; c < g.n_cells(); ++c) {
+    if (!cut_.active(c)) continue;
+    const int i = c % g.nx(), j = c / g.nx(), r = cut_.cell(c).region;
+    if ((i == 0 && neumann_side[0]) || (i == g.nx() - 1 && neumann_side[1]) || (j == 0 && neumann_side[2]) ||
+        (j == g.ny() - 1 && neumann_side[3]))
+      region_open[size_t(r)] = 1;
+  }
+  for (int c = 0; c < g.n_cells(); ++c) {
+    if (!cut_.active(c)) continue;
+    const int r = cut_.cell(c).region;
+    if (region_open[size_t(r)]) continue;
+    region_open[size_t(r)] = 1;
+    const int n = g.cell_nodes(c)[0];
+    const int id = dofs_->constrain_component(n, 2, 0);
+    constraints_.push_back({-1, n, 2, id});
+    pressure_pin_ = id;
+  }
+  dofs_->finalize();
+  std::vector<std::vector<int>> patches;
+  patch_of_cell_.assign(size_t(g.n_cells()), -1);
+  patch_of_face_.assign(cut_.faces().size(), -1);
+  for (int c = 0; c < g.n_cells(); ++c) {
+    if (!cut_.active(c)) continue;
+    std::vector<int> d;
+    for (int n : g.cell_nodes(c))
+      for (int k = 0; k < 3; ++k) d.push_back(3 * n + k);
+    patch_of_cell_[size_t(c)] = int(patches.size());
+    patches.push_back(std::move(d));
+  }
+  for (int f : cut_.active_faces()) {
+    const cut::GridFace& gf = cut_.faces()[size_t(f)];
+    std::vector<int> d = patches[size_t(patch_of_cell_[size_t(gf.first)])];
+    const auto& d2 = patches[size_t(patch_of_cell_[size_t(gf.second)])];
+    d.insert(d.end(), d2.begin(), d2.end());
+    patch_of_face_[size_t(f)] = int(patches.size());
+    patches.push_back(std::move(d));
+  }
+  ghost_face_.assign(cut_.faces().size(), 0);
+  for (int f : cut_.ghost_faces()) ghost_face_[size_t(f)] = 1;
+  assembler_ = std::make_unique<Assembler>(*dofs_, std::move(patches));
+}
+
+void FluidField::set_dirichlet_values(double t) {
+  const cut::BackgroundGrid& g = setup_.grid;
+  for (const ConstraintRef& c : constraints_) {
+    const Vec2 x = g.node_point(c.node);
+    double v = 0;
+    if (c.side >= 0) v = setup_.sides[size_t(c.side)].value(x, t)[c.component];
+    else if (setup_.exact) v = setup_.exact->p(x);  // pinned pressure
+    dofs_->set_value(c.id, v);
+  }
+  dofs_->apply_constraints(x_);
+}
+
+std::vector<double> FluidField::gather(int c) const {
+  std::vector<double> x;
+  for (int n : setup_.grid.cell_nodes(c))
+    for (int k = 0; k < 3; ++k) x.push_back(x_[size_t(3 * n + k)]);
+  return x;
+}
+
+Vec2 FluidField::boundary_velocity(const cut::InterfacePiece& piece, const Vec2& x) const {
+  if (setup_.exact) return setup_.exact->u(x);
+  return setup_.bodies[size_t(piece.body)].velocity_at(x, t_new_);
+}
+
+template <class T>
+void FluidField::cell_terms(int c, const T* x, T* R) const {
+  const cut::BackgroundGrid& g = setup_.grid;
+  const cut::CellCut& cc = cut_.cell(c);
+  const Vec2 lo = g.lower(c), hi = g.upper(c);
+  const double h = g.h(c);
+  const kernels::StepParameters sp = step_parameters();
+  double u_old[8];
+  const auto nodes = g.cell_nodes(c);
+  for (int a = 0; a < 4; ++a)
+    for (int i = 0; i < 2; ++i) u_old[2 * a + i] = x_old_[size_t(3 * nodes[size_t(a)] + i)];
+  auto volume = [&](const Vec2& p, double w) {
+    double f[2] = {0, 0};
+    if (setup_.exact) {
+      const Vec2 fv = setup_.exact->force(p);
+      f[0] = fv.x(), f[1] = fv.y();
+    }
+    kernels::volume_point(setup_.flow, sp, x, u_old, kernels::q1_shape(lo, hi, p), w, f, R);
+  };
+  if (cc.kind == cut::CellKind::fluid) {
+    const Vec2 mid = 0.5 * (lo + hi), half = 0.5 * (hi - lo);
+    for (double a : kGauss2)
+      for (double b : kGauss2) volume(mid + Vec2(half.x() * a, half.y() * b), half.prod());
+  } else {
+    for (const cut::QuadraturePoint& q : cc.points) volume(q.x, q.w);
+    for (const cut::InterfacePiece& piece : cc.interface) {
+      const double L = piece.length();
+      for (double s : kGauss2) {
+        const Vec2 p = piece.a + 0.5 * (1 + s) * (piece.b - piece.a);
+        const Vec2 gv = boundary_velocity(piece, p);
+        const double gd[2] = {gv.x(), gv.y()};
+        kernels::nitsche_point(setup_.flow, setup_.stabilisation, sp, x, kernels::q1_shape(lo, hi, p), piece.normal,
+                               gd, h, 0.5 * L, R);
+      }
+    }
+  }
+  // Outflow / traction sides of the box.
+  const int i = c % g.nx(), j = c / g.nx();
+  for (const SideCondition& sc : setup_.sides) {
+    if (sc.type == SideCondition::Type::velocity) continue;
+    const int side = side_index(sc.side);
+    Vec2 a, b, n;
+    if (side == 0 && i == 0) a = lo, b = Vec2(lo.x(), hi.y()), n = Vec2(-1, 0);
+    else if (side == 1 && i == g.nx() - 1) a = Vec2(hi.x(), lo.y()), b = hi, n = Vec2(1, 0);
+    else if (side == 2 && j == 0) a = lo, b = Vec2(hi.x(), lo.y()), n = Vec2(0, -1);
+    else if (side == 3 && j == g.ny() - 1) a = Vec2(lo.x(), hi.y()), b = hi, n = Vec2(0, 1);
+    else continue;
+    const double L = (b - a).norm();
+    for (double s : kGauss2) {
+      const Vec2 p = a + 0.5 * (1 + s) * (b - a);
+      // Parts of the side covered by a body are not fluid (checked point by point).
+      if (cc.kind == cut::CellKind::cut) {
+        bool covered = false;
+        for (const cut::InterfacePiece& piece : cc.interface)
+          if ((p - piece.a).dot(piece.normal) > 0 && (p - piece.b).dot(piece.normal) > 0) covered = true;
+        if (covered) continue;
+      }
+      double t[2] = {0, 0};
+      if (sc.type == SideCondition::Type::traction) {
+        const Vec2 tv = sc.value(p, t_new_);
+        t[0] = tv.x(), t[1] = tv.y();
+      }
+      kernels::outer_point(setup_.flow, x, kernels::q1_shape(lo, hi, p), n, t,
+                           sc.type == SideCondition::Type::do_nothing, 0.5 * L, R);
+    }
+  }
+}
+
+template <class T>
+void FluidField::face_terms(int f, const T* x1, const T* x2, T* R) const {
+  const cut::BackgroundGrid& g = setup_.grid;
+  const cut::GridFace& gf = cut_.faces()[size_t(f)];
+  const Vec2 lo1 = g.lower(gf.first), hi1 = g.upper(gf.first), lo2 = g.lower(gf.second), hi2 = g.upper(gf.second);
+  Vec2 a, b, n;
+  double h;
+  if (gf.vertical) {
+    a = Vec2(hi1.x(), lo1.y()), b = hi1, n = Vec2(1, 0);
+    h = 0.5 * ((hi1 - lo1).x() + (hi2 - lo2).x());
+  } else {
+    a = Vec2(lo1.x(), hi1.y()), b = hi1, n = Vec2(0, 1);
+    h = 0.5 * ((hi1 - lo1).y() + (hi2 - lo2).y());
+  }
+  const bool ghost = ghost_face_[size_t(f)] != 0;
+  const double L = (b - a).norm();
+  for (double s : kGauss2) {
+    const Vec2 p = a + 0.5 * (1 + s) * (b - a);
+    kernels::face_point(setup_.flow, setup_.stabilisation, step_parameters(), x1, x2, kernels::q1_shape(lo1, hi1, p),
+                        kernels::q1_shape(lo2, hi2, p), n, h, 0.5 * L, ghost, R);
+  }
+}
+
+void FluidField::cell_residual(int c, std::vector<double>& Re, std::vector<double>* Ke) const {
+  const std::vector<double> x = gather(c);
+  Re.assign(12, 0.0);
+  if (!Ke) {
+    cell_terms(c, x.data(), Re.data());
+    return;
+  }
+  using D = Dual<12>;
+  D xd[12], R[12];
+  for (int k = 0; k < 12; ++k) xd[k] = D::variable(x[size_t(k)], k);
+  cell_terms(c, xd, R);
+  Ke->assign(144, 0.0);
+  unpack(R, 12, Re.data(), Ke->data());
+}
+
+void FluidField::face_residual(int f, std::vector<double>& Re, std::vector<double>* Ke) const {
+  const cut::GridFace& gf = cut_.faces()[size_t(f)];
+  std::vector<double> x = gather(gf.first), x2 = gather(gf.second);
+  x.insert(x.end(), x2.begin(), x2.end());
+  Re.assign(24, 0.0);
+  if (!Ke) {
+    face_terms(f, x.data(), x.data() + 12, Re.data());
+    return;
+  }
+  using D = Dual<24>;
+  D xd[24], R[24];
+  for (int k = 0; k < 24; ++k) xd[k] = D::variable(x[size_t(k)], k);
+  face_terms(f, xd, xd + 12, R);
+  Ke->assign(576, 0.0);
+  unpack(R, 24, Re.data(), Ke->data());
+}
+
+void FluidField::assemble(bool with_jacobian) {
+  assembler_->begin(with_jacobian);
+  std::vector<double> Re, Ke;
+  const cut::BackgroundGrid& g = setup_.grid;
+  for (int c = 0; c < g.n_cells(); ++c) {
+    if (patch_of_cell_[size_t(c)] < 0) continue;
+    cell_residual(c, Re, with_jacobian ? &Ke : nullptr);
+    assembler_->add_cell(patch_of_cell_[size_t(c)], with_jacobian ? Ke.data() : nullptr, Re.data());
+  }
+  for (int f : cut_.active_faces()) {
+    face_residual(f, Re, with_jacobian ? &Ke : nullptr);
+    assembler_->add_cell(patch_of_face_[size_t(f)], with_jacobian ? Ke.data() : nullptr, Re.data());
+  }
+  assembler_->end();
+}
+
+void FluidField::update(std::span<const double> delta, double alpha) { dofs_->add_free(x_, delta, alpha); }
+
+double FluidField::state_norm() const {
+  double s = 0;
+  for (double v : x_) s += v * v;
+  return std::sqrt(s);
+}
+
+void FluidField::check_body_motion(double t_new) const {
+  // A boundary may cross at most one cell per step: otherwise cells change from outside to
+  // fluid without ever being cut, and their nodes have no history to start from.
+  double h_min = std::numeric_limits<double>::infinity();
+  for (int c = 0; c < setup_.grid.n_cells(); ++c) h_min = std::min(h_min, setup_.grid.h(c));
+  for (const EmbeddedBody& b : setup_.bodies) {
+    const std::vector<Vec2> a = b.vertices_at(t_), z = b.vertices_at(t_new);
+    double move = 0;
+    for (size_t k = 0; k < a.size(); ++k) move = std::max(move, (z[k] - a[k]).norm());
+    if (move > h_min) {
+      char buf[320];
+      std::snprintf(buf, sizeof buf,
+                    "embedded body '%s' moves %.4g m in the step from t = %.6g to %.6g, more than one cell "
+                    "(the smallest is %.4g m); reduce time.step below %.4g s",
+                    b.name.c_str(), move, t_, t_new, h_min, (t_new - t_) * h_min / move);
+      throw UserError(buf);
+    }
+  }
+}
+
+NewtonReport FluidField::solve_step(double t_new) {
+  check_body_motion(t_new);
+  t_new_ = t_new;
+  dt_ = t_new - t_;
+  x_ = x_old_;
+  update_geometry(t_new);
+  set_dirichlet_values(t_new);
+  return solve_newton(*this, solver_, setup_.newton, log_);
+}
+
+void FluidField::accept_step() {
+  t_ = t_new_;
+  x_old_ = x_;
+}
+
+Vec2 FluidField::velocity(const Vec2& p) const {
+  const int c = setup_.grid.locate(p);
+  const std::vector<double> x = gather(c);
+  const auto F = kernels::fields(x.data(), kernels::q1_shape(setup_.grid.lower(c), setup_.grid.upper(c), p));
+  return {F.u[0], F.u[1]};
+}
+
+double FluidField::pressure(const Vec2& p) const {
+  const int c = setup_.grid.locate(p);
+  const std::vector<double> x = gather(c);
+  return kernels::fields(x.data(), kernels::q1_shape(setup_.grid.lower(c), setup_.grid.upper(c), p)).p;
+}
+
+Vec2 FluidField::body_force(int b) const {
+  const cut::BackgroundGrid& g = setup_.grid;
+  Vec2 F = Vec2::Zero();
+  for (int c = 0; c < g.n_cells(); ++c) {
+    const cut::CellCut& cc = cut_.cell(c);
+    if (cc.kind != cut::CellKind::cut) continue;
+    const std::vector<double> x = gather(c);
+    for (const cut::InterfacePiece& piece : cc.interface) {
+      if (piece.body != b) continue;
+      for (double s : kGauss2) {
+        const Vec2 p = piece.a + 0.5 * (1 + s) * (piece.b - piece.a);
+        const Vec2 gv = boundary_velocity(piece, p);
+        const double gd[2] = {gv.x(), gv.y()};
+        F += 0.5 * piece.length() *
+             kernels::body_traction(setup_.flow, setup_.stabilisation, step_parameters(), x.data(),
+                                    kernels::q1_shape(g.lower(c), g.upper(c), p), piece.normal, gd, g.h(c));
+      }
+    }
+  }
+  return F;
+}
+
+FlowErrors FluidField::errors() const {
+  FlowErrors e;
+  if (!setup_.exact) return e;
+  const cut::BackgroundGrid& g = setup_.grid;
+  // Pressure is compared up to a constant when it was pinned (no outflow side).
+  struct Sample {
+    Vec2 x;
+    double w;
+    int c;
+  };
+  std::vector<Sample> samples;
+  for (int c = 0; c < g.n_cells(); ++c) {
+    const cut::CellCut& cc = cut_.cell(c);
+    if (cc.kind == cut::CellKind::outside) continue;
+    if (cc.kind == cut::CellKind::cut) {
+      for (const cut::QuadraturePoint& q : cc.points) samples.push_back({q.x, q.w, c});
+      continue;
+    }
+    const Vec2 mid = 0.5 * (g.lower(c) + g.upper(c)), half = 0.5 * (g.upper(c) - g.lower(c));
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b)
+        samples.push_back({mid + Vec2(half.x() * kGauss3[a], half.y() * kGauss3[b]),
+                           kGauss3w[a] * kGauss3w[b] * half.prod(), c});
+  }
+  double p_shift = 0, area = 0;
+  std::vector<double> xc;
+  int last = -1;
+  auto eval = [&](const Sample& s) {
+    if (s.c != last) xc = gather(s.c), last = s.c;
+    return kernels::fields(xc.data(), kernels::q1_shape(g.lower(s.c), g.upper(s.c), s.x));
+  };
+  if (pressure_pin_ >= 0) {
+    for (const Sample& s : samples) {
+      p_shift += s.w * (eval(s).p - setup_.exact->p(s.x));
+      area += s.w;
+    }
+    p_shift /= area;
+  }
+  for (const Sample& s : samples) {
+    const auto F = eval(s);
+    const Vec2 u = setup_.exact->u(s.x);
+    const Eigen::Matrix2d G = setup_.exact->grad_u(s.x);
+    for (int i = 0; i < 2; ++i) {
+      e.vel_l2 += s.w * std::pow(F.u[i] - u[i], 2);
+      for (int j = 0; j < 2; ++j) e.vel_h1 += s.w * std::pow(F.g[i][j] - G(i, j), 2);
+    }
+    e.p_l2 += s.w * std::pow(F.p - p_shift - setup_.exact->p(s.x), 2);
+  }
+  e.vel_l2 = std::sqrt(e.vel_l2), e.vel_h1 = std::sqrt(e.vel_h1), e.p_l2 = std::sqrt(e.p_l2);
+  return e;
+}
+
+std::vector<OutputField> FluidField::output_fields() const {
+  const int nn = setup_.grid.n_nodes(), nc = setup_.grid.n_cells();
+  OutputField u{"velocity", OutputField::Center::node, 3, std::vector<double>(size_t(3 * nn), 0.0)};
+  OutputField p{"pressure", OutputField::Center::node, 1, std::vector<double>(size_t(nn), 0.0)};
+  OutputField frac{"fluid_fraction", OutputField::Center::cell, 1, std::vector<double>(size_t(nc), 0.0)};
+  for (int n = 0; n < nn; ++n) {
+    u.values[size_t(3 * n)] = x_[size_t(3 * n)];
+    u.values[size_t(3 * n + 1)] = x_[size_t(3 * n + 1)];
+    p.values[size_t(n)] = x_[size_t(3 * n + 2)];
+  }
+  for (int c = 0; c < nc; ++c) frac.values[size_t(c)] = cut_.active(c) ? cut_.cell(c).fluid_fraction : 0.0;
+  return {u, p, frac};
+}
+
+double FluidField::condition_number() {
+  const int n = n_free_dofs();
+  if (n > 6000) throw UserError("condition_estimate: " + std::to_string(n) + " unknowns is too many for a dense SVD (limit 6000)");
+  assemble(true);
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(n, n);
+  for (PetscInt r = 0; r < n; ++r) {
+    PetscInt nc;
+    const PetscInt* cols;
+    const PetscScalar* vals;
+    ASP_PETSC(MatGetRow(jacobian(), r, &nc, &cols, &vals));
+    for (PetscInt k = 0; k < nc; ++k) A(r, cols[k]) = vals[k];
+    ASP_PETSC(MatRestoreRow(jacobian(), r, &nc, &cols, &vals));
+  }
+  const Eigen::VectorXd sv = Eigen::BDCSVD<Eigen::MatrixXd>(A).singularValues();
+  return sv(0) / sv(sv.size() - 1);
+}
+
+}  // namespace asperity::fluid

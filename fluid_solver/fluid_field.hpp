@@ -1,0 +1,143 @@
+#pragma once
+// The CutFEM fluid field: a structured background grid, cut each step by the embedded bodies
+// (cut_geometry), Q1-Q1 velocity-pressure on the active cells only, assembled from the point
+// kernels (kernels.hpp) with exact AD tangents, solved by Newton with MUMPS. Elements entirely
+// outside the fluid carry no unknowns and are not integrated; re-cuts are skipped when no body
+// moved. Forces on each embedded body are the variationally consistent Nitsche tractions.
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "fem/assembler.hpp"
+#include "fem/dof_map.hpp"
+#include "fem/linear_solver.hpp"
+#include "fem/log.hpp"
+#include "fem/mesh.hpp"
+#include "fem/newton.hpp"
+#include "fem/xdmf_writer.hpp"
+#include "fluid_solver/cut_geometry.hpp"
+#include "fluid_solver/kernels.hpp"
+
+namespace asperity::fluid {
+
+using Vec2 = Eigen::Vector2d;
+using VectorField = std::function<Vec2(const Vec2& x, double t)>;
+
+// A condition on one side of the box (left, right, bottom, top).
+struct SideCondition {
+  enum class Type { velocity, traction, do_nothing };
+  std::string side;
+  Type type = Type::velocity;
+  VectorField value;  // velocity or traction
+};
+
+// A rigid embedded body: reference boundary polygon moved by a translation and a rotation about
+// its reference centre; its velocity is the rigid velocity (Nitsche data).
+struct EmbeddedBody {
+  std::string name;
+  std::vector<Vec2> vertices;  // reference configuration
+  Vec2 centre = Vec2::Zero();
+  std::function<Vec2(double)> offset = [](double) { return Vec2(0, 0); };
+  std::function<double(double)> angle = [](double) { return 0.0; };
+  // Boundary velocity at a boundary point; empty: the rigid velocity from offset and angle.
+  VectorField velocity;
+  std::vector<Vec2> vertices_at(double t) const;
+  Vec2 velocity_at(const Vec2& x, double t) const;
+};
+
+// An exact solution for manufactured-solution runs (forcing and boundary data follow from it).
+struct ExactFlow {
+  std::function<Vec2(const Vec2&)> u;
+  std::function<Eigen::Matrix2d(const Vec2&)> grad_u;  // (i, j) = d u_i / d x_j
+  std::function<double(const Vec2&)> p;
+  std::function<Vec2(const Vec2&)> force;  // rho u.grad u - mu lap u + grad p
+};
+
+struct FluidSetup {
+  std::string name = "fluid";
+  cut::BackgroundGrid grid;
+  cut::CutOptions cut;
+  kernels::Flow flow;
+  kernels::Stabilisation stabilisation;
+  std::vector<SideCondition> sides;
+  std::vector<EmbeddedBody> bodies;
+  std::shared_ptr<const ExactFlow> exact;  // manufactured: forcing, and errors against it
+  bool steady = true;
+  NewtonOptions newton;
+  LinearSolverOptions linear;
+};
+
+struct FlowErrors {
+  double vel_l2 = 0, vel_h1 = 0, p_l2 = 0;
+};
+
+class FluidField final : public NonlinearProblem {
+ public:
+  explicit FluidField(FluidSetup setup);
+  ~FluidField() override;
+
+  void initialize(double t0);
+  NewtonReport solve_step(double t_new);
+  void accept_step();
+  double time() const { return t_; }
+
+  const FluidSetup& setup() const { return setup_; }
+  const cut::CutMesh& cut_mesh() const { return cut_; }
+  int n_free_dofs() const { return dofs_ ? dofs_->n_free() : 0; }
+  const Mesh<2>& mesh() const { return mesh_; }
+
+  Vec2 velocity(const Vec2& x) const;  // at any point of an active cell
+  double pressure(const Vec2& x) const;
+  // Force of the fluid on body b (per unit depth), variationally consistent.
+  Vec2 body_force(int b) const;
+  FlowErrors errors() const;  // against setup.exact
+  std::vector<OutputField> output_fields() const;
+  double geometry_s() const { return geometry_s_; }
+  // 2-norm condition number of the Jacobian at the current state (dense SVD; small grids).
+  double condition_number();
+
+  // NonlinearProblem
+  void assemble(bool with_jacobian) override;
+  std::span<const double> residual() const override { return assembler_->residual(); }
+  Mat jacobian() const override { return assembler_->matrix(); }
+  void update(std::span<const double> delta, double alpha) override;
+  double state_norm() const override;
+
+  // Local residual (and tangent) of one active cell or face patch, for tangent tests.
+  void cell_residual(int cell, std::vector<double>& R, std::vector<double>* K) const;
+  void face_residual(int face, std::vector<double>& R, std::vector<double>* K) const;
+  std::vector<double>& state() { return x_; }
+
+ private:
+  void check_body_motion(double t_new) const;
+  void update_geometry(double t);
+  void rebuild_topology();
+  void set_dirichlet_values(double t);
+  template <class T>
+  void cell_terms(int c, const T* x, T* R) const;
+  template <class T>
+  void face_terms(int f, const T* x1, const T* x2, T* R) const;
+  std::vector<double> gather(int c) const;
+  kernels::StepParameters step_parameters() const;
+  Vec2 boundary_velocity(const cut::InterfacePiece& piece, const Vec2& x) const;
+
+  FluidSetup setup_;
+  cut::CutMesh cut_;
+  Mesh<2> mesh_;  // the background grid as a mesh (output)
+  std::unique_ptr<DofMap> dofs_;
+  std::unique_ptr<Assembler> assembler_;
+  LinearSolver solver_;
+  Logger log_;
+  std::vector<int> patch_of_cell_, patch_of_face_;  // assembler patch index, -1 if inactive
+  std::vector<char> ghost_face_;                     // per grid face: gets the ghost penalty
+  struct ConstraintRef {
+    int side, node, component, id;
+  };
+  std::vector<ConstraintRef> constraints_;
+  int pressure_pin_ = -1;  // constraint id of a pinned pressure (no outflow anywhere), or -1
+  double t_ = 0, t_new_ = 0, dt_ = 1, geometry_s_ = 0;
+  std::vector<double> x_, x_old_;  // 3 per background node
+};
+
+}  // namespace asperity::fluid

@@ -1,0 +1,208 @@
+#pragma once
+// Point kernels of the CutFEM Navier-Stokes fluid (eq:w_fluid, the face-oriented stabilisation
+// and ghost penalty of eq:w_ghostpenalty, Nitsche's method eq:w_fsi), written once for a scalar
+// type T: T = double gives residuals, T = Dual<N> residuals and the exact tangent.
+// Unknowns of a cell, node-major: x[3a + 0, 1] velocity, x[3a + 2] pressure. Nodes counter-
+// clockwise from the lower left of the (axis-aligned) cell. docs/fluid.md states every term.
+#include <Eigen/Dense>
+#include <cmath>
+
+#include "fem/dual.hpp"
+
+namespace asperity::fluid::kernels {
+
+using Vec2 = Eigen::Vector2d;
+constexpr int kNodes = 4, kComponents = 3, kLocal = 12;
+
+struct Flow {
+  double rho = 1, mu = 1;
+};
+
+// Stabilisation parameters (dimensionless), docs/fluid.md.
+struct Stabilisation {
+  double convective = 0.01;    // gamma_beta: streamline CIP, rho |u.n| h^2 [d_n u][d_n v]
+  double divergence = 0.05;    // gamma_div: rho |u| h^2 [div u][div v]
+  double pressure = 0.2;       // gamma_p: h^2 / (mu/h + rho |u| + rho h/dt) [d_n p][d_n q]
+  double ghost_viscous = 0.05; // gamma_nu: (mu h + rho h^3/dt) [d_n u][d_n v] on ghost faces
+  double nitsche = 10;         // 1/gamma of eq:w_fsi
+};
+
+struct StepParameters {
+  bool steady = true;
+  double dt = 1;
+};
+
+// Q1 values and physical gradients at a point of the rectangle [lo, hi].
+struct Shape {
+  double N[4];
+  double dN[4][2];
+};
+
+inline Shape q1_shape(const Vec2& lo, const Vec2& hi, const Vec2& x) {
+  const Vec2 d = hi - lo;
+  const double s = (x.x() - lo.x()) / d.x(), t = (x.y() - lo.y()) / d.y();
+  Shape sh;
+  const double Ns[4] = {1 - s, s, s, 1 - s}, Nt[4] = {1 - t, 1 - t, t, t};
+  const double dNs[4] = {-1, 1, 1, -1}, dNt[4] = {-1, -1, 1, 1};
+  for (int a = 0; a < 4; ++a) {
+    sh.N[a] = Ns[a] * Nt[a];
+    sh.dN[a][0] = dNs[a] * Nt[a] / d.x();
+    sh.dN[a][1] = Ns[a] * dNt[a] / d.y();
+  }
+  return sh;
+}
+
+template <class T>
+struct Fields {
+  T u[2], g[2][2], p, gp[2];  // g[i][j] = d u_i / d x_j
+};
+
+template <class T>
+Fields<T> fields(const T* x, const Shape& s) {
+  Fields<T> f;
+  for (int i = 0; i < 2; ++i) {
+    f.u[i] = T(0.0), f.gp[i] = T(0.0);
+    for (int j = 0; j < 2; ++j) f.g[i][j] = T(0.0);
+  }
+  f.p = T(0.0);
+  for (int a = 0; a < 4; ++a) {
+    for (int i = 0; i < 2; ++i) {
+      f.u[i] += s.N[a] * x[3 * a + i];
+      for (int j = 0; j < 2; ++j) f.g[i][j] += s.dN[a][j] * x[3 * a + i];
+      f.gp[i] += s.dN[a][i] * x[3 * a + 2];
+    }
+    f.p += s.N[a] * x[3 * a + 2];
+  }
+  return f;
+}
+
+template <class T>
+T speed(const T* u) {
+  using std::sqrt;
+  // Smoothed |u|: differentiable at rest (the stabilisation scales with it).
+  return sqrt(u[0] * u[0] + u[1] * u[1] + 1e-30);
+}
+
+// Volume terms at one point of weight w: momentum rho (u - u_old)/dt + rho u.grad u
+// - div(2 mu eps(u)) + grad p = f and continuity div u = 0 (tested with +q).
+template <class T>
+void volume_point(const Flow& fl, const StepParameters& sp, const T* x, const double* u_old, const Shape& s,
+                  double w, const double* f, T* R) {
+  const Fields<T> F = fields(x, s);
+  T conv[2], eps[2][2];
+  for (int i = 0; i < 2; ++i) {
+    conv[i] = F.u[0] * F.g[i][0] + F.u[1] * F.g[i][1];
+    for (int j = 0; j < 2; ++j) eps[i][j] = 0.5 * (F.g[i][j] + F.g[j][i]);
+  }
+  T rate[2] = {T(0.0), T(0.0)};
+  if (!sp.steady) {
+    double uo[2] = {0, 0};
+    for (int a = 0; a < 4; ++a)
+      for (int i = 0; i < 2; ++i) uo[i] += s.N[a] * u_old[2 * a + i];
+    for (int i = 0; i < 2; ++i) rate[i] = (F.u[i] - uo[i]) * (fl.rho / sp.dt);
+  }
+  const T div = F.g[0][0] + F.g[1][1];
+  for (int a = 0; a < 4; ++a) {
+    for (int i = 0; i < 2; ++i) {
+      T r = s.N[a] * (rate[i] + fl.rho * conv[i] - f[i]) - F.p * s.dN[a][i];
+      for (int j = 0; j < 2; ++j) r += (2 * fl.mu) * eps[i][j] * s.dN[a][j];
+      R[3 * a + i] += w * r;
+    }
+    R[3 * a + 2] += (w * s.N[a]) * div;
+  }
+}
+
+// Face terms at one point of an interior face with unit normal n (from cell 1 to cell 2), face
+// size h (the cells' extent across the face) and weight w. x1, x2: the two cells' unknowns; R
+// has 24 entries (cell 1's 12, then cell 2's). Ghost faces add the viscous ghost penalty.
+template <class T>
+void face_point(const Flow& fl, const Stabilisation& st, const StepParameters& sp, const T* x1, const T* x2,
+                const Shape& s1, const Shape& s2, const Vec2& n, double h, double w, bool ghost, T* R) {
+  const Fields<T> A = fields(x1, s1), B = fields(x2, s2);
+  T jump_u[2], jump_p = T(0.0), u_mean[2];
+  for (int i = 0; i < 2; ++i) {
+    jump_u[i] = (A.g[i][0] - B.g[i][0]) * n.x() + (A.g[i][1] - B.g[i][1]) * n.y();
+    jump_p += (A.gp[i] - B.gp[i]) * n[i];
+    u_mean[i] = 0.5 * (A.u[i] + B.u[i]);
+  }
+  const T jump_div = (A.g[0][0] + A.g[1][1]) - (B.g[0][0] + B.g[1][1]);
+  using std::sqrt;
+  const T un = u_mean[0] * n.x() + u_mean[1] * n.y();
+  const T abs_un = sqrt(un * un + 1e-30);
+  const T U = speed(u_mean);
+  const double sigma = sp.steady ? 0.0 : fl.rho / sp.dt;
+  const T c_u = st.convective * fl.rho * abs_un * (h * h) +
+                (ghost ? T(st.ghost_viscous * (fl.mu * h + sigma * h * h * h)) : T(0.0));
+  const T c_div = st.divergence * fl.rho * U * (h * h);
+  const T c_p = st.pressure * (h * h) / (fl.mu / h + fl.rho * U + sigma * h);
+  for (int side = 0; side < 2; ++side) {
+    const Shape& s = side == 0 ? s1 : s2;
+    const double sign = side == 0 ? 1.0 : -1.0;
+    T* Rs = R + 12 * side;
+    for (int a = 0; a < 4; ++a) {
+      const double dn = sign * (s.dN[a][0] * n.x() + s.dN[a][1] * n.y());  // [d_n N_a]
+      for (int i = 0; i < 2; ++i)
+        Rs[3 * a + i] += w * (c_u * jump_u[i] * dn + c_div * jump_div * (sign * s.dN[a][i]));
+      Rs[3 * a + 2] += w * c_p * jump_p * dn;
+    }
+  }
+}
+
+// Nitsche terms of eq:w_fsi at one point of an embedded boundary with unit normal n (out of the
+// fluid), prescribed velocity g, cell size h, weight w:
+//   -<v, sigma n> - <q n - 2 mu eps(v) n, u - g> + phi/(gamma h) <v, u - g>,
+//   phi = mu + rho |u| h / 6 + rho h^2 / (12 dt).
+template <class T>
+void nitsche_point(const Flow& fl, const Stabilisation& st, const StepParameters& sp, const T* x, const Shape& s,
+                   const Vec2& n, const double* g, double h, double w, T* R) {
+  const Fields<T> F = fields(x, s);
+  T sn[2], du[2];
+  for (int i = 0; i < 2; ++i) {
+    sn[i] = -F.p * n[i];
+    for (int j = 0; j < 2; ++j) sn[i] += fl.mu * (F.g[i][j] + F.g[j][i]) * n[j];
+    du[i] = F.u[i] - g[i];
+  }
+  const double sigma = sp.steady ? 0.0 : fl.rho / sp.dt;
+  const T phi = fl.mu + fl.rho * speed(F.u) * (h / 6) + sigma * h * h / 12;
+  const T pen = phi * (st.nitsche / h);
+  const T du_n = du[0] * n.x() + du[1] * n.y();
+  for (int a = 0; a < 4; ++a) {
+    const double dNn = s.dN[a][0] * n.x() + s.dN[a][1] * n.y();
+    const T dN_du = s.dN[a][0] * du[0] + s.dN[a][1] * du[1];
+    for (int k = 0; k < 2; ++k)
+      R[3 * a + k] += w * (-s.N[a] * sn[k] + fl.mu * (dNn * du[k] + n[k] * dN_du) + pen * s.N[a] * du[k]);
+    R[3 * a + 2] -= (w * s.N[a]) * du_n;
+  }
+}
+
+// The traction the fluid exerts on the body at a Nitsche point (per unit length): the
+// variationally consistent -sigma n + phi/(gamma h) (u - g) (n out of the fluid).
+inline Vec2 body_traction(const Flow& fl, const Stabilisation& st, const StepParameters& sp, const double* x,
+                          const Shape& s, const Vec2& n, const double* g, double h) {
+  const Fields<double> F = fields(x, s);
+  const double sigma = sp.steady ? 0.0 : fl.rho / sp.dt;
+  const double phi = fl.mu + fl.rho * speed(F.u) * (h / 6) + sigma * h * h / 12;
+  Vec2 t;
+  for (int i = 0; i < 2; ++i) {
+    double sn = -F.p * n[i];
+    for (int j = 0; j < 2; ++j) sn += fl.mu * (F.g[i][j] + F.g[j][i]) * n[j];
+    t[i] = -sn + phi * (st.nitsche / h) * (F.u[i] - g[i]);
+  }
+  return t;
+}
+
+// Outer boundary point with unit outward normal n: prescribed traction t (-<v, t>), or the
+// "do nothing" condition mu grad(u) n - p n = 0 of the gradient form (-<v, mu grad(u)^T n>).
+template <class T>
+void outer_point(const Flow& fl, const T* x, const Shape& s, const Vec2& n, const double* t, bool do_nothing,
+                 double w, T* R) {
+  const Fields<T> F = fields(x, s);
+  for (int a = 0; a < 4; ++a)
+    for (int i = 0; i < 2; ++i) {
+      T r = T(-t[i]);
+      if (do_nothing) r -= fl.mu * (F.g[0][i] * n.x() + F.g[1][i] * n.y());
+      R[3 * a + i] += (w * s.N[a]) * r;
+    }
+}
+
+}  // namespace asperity::fluid::kernels

@@ -1,0 +1,192 @@
+#include "fluid_solver/run_case.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <memory>
+
+#include "config/metrics.hpp"
+#include "config/time_grid.hpp"
+#include "fem/errors.hpp"
+#include "fem/log.hpp"
+#include "fem/progress.hpp"
+#include "fem/text.hpp"
+#include "fluid_solver/fluid_case.hpp"
+
+namespace asperity::fluid {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+struct FluidMonitor {
+  std::string name, type, component;
+  int body = -1;  // embedded body (force)
+  Vec2 point = Vec2::Zero(), to = Vec2::Zero();
+  std::string quantity;
+  double scale = 1;
+  TimeSeries series;
+};
+
+std::vector<FluidMonitor> read_monitors(const cfg::CaseFile& c, const FluidField& f) {
+  std::vector<FluidMonitor> out;
+  for (const YAML::Node& m : c.root()["monitors"]) {
+    if (m["body"].as<std::string>() != f.setup().name) continue;
+    FluidMonitor fm;
+    fm.name = m["name"].as<std::string>();
+    fm.type = m["type"].as<std::string>();
+    fm.component = m["component"].as<std::string>();
+    fm.quantity = m["quantity"].as<std::string>();
+    fm.scale = c.number(m["scale"]);
+    if (fm.type == "force") {
+      if (!m["boundary"]) c.fail(m, "a force monitor names the embedded body in 'boundary'");
+      const std::string b = m["boundary"].as<std::string>();
+      std::vector<std::string> names;
+      for (size_t k = 0; k < f.setup().bodies.size(); ++k) {
+        names.push_back(f.setup().bodies[k].name);
+        if (names.back() == b) fm.body = int(k);
+      }
+      if (fm.body < 0) c.fail(m["boundary"], "no embedded body '" + b + "'" + did_you_mean(b, names));
+    } else if (fm.type == "point" || fm.type == "pressure_difference") {
+      if (!m["point"]) c.fail(m, "a " + fm.type + " monitor needs 'point'");
+      fm.point = {c.number(m["point"][0]), c.number(m["point"][1])};
+      if (fm.type == "pressure_difference") {
+        if (!m["to"]) c.fail(m, "a pressure_difference monitor needs 'to'");
+        fm.to = {c.number(m["to"][0]), c.number(m["to"][1])};
+      } else if (fm.quantity != "pressure" && fm.quantity != "velocity") {
+        c.fail(m["quantity"], "a fluid point monitor takes quantity pressure or velocity");
+      }
+    } else {
+      c.fail(m["type"], "monitor type '" + fm.type + "' does not apply to the fluid",
+             "use force, point or pressure_difference");
+    }
+    out.push_back(fm);
+  }
+  return out;
+}
+
+double component(const Vec2& v, const std::string& c) {
+  return c == "x" ? v.x() : c == "y" ? v.y() : v.norm();
+}
+
+double monitor_value(const FluidMonitor& m, const FluidField& f) {
+  if (m.type == "force") return m.scale * component(f.body_force(m.body), m.component);
+  if (m.type == "pressure_difference") return m.scale * (f.pressure(m.point) - f.pressure(m.to));
+  if (m.quantity == "pressure") return m.scale * f.pressure(m.point);
+  return m.scale * component(f.velocity(m.point), m.component);
+}
+
+}  // namespace
+
+cfg::RunResult simulate_case(const cfg::CaseFile& c, const RunDirectory& dir, const std::string& prefix) {
+  Logger log("fluid");
+  auto t_start = Clock::now();
+  YAML::Node body;
+  bool found = false;
+  for (const YAML::Node& b : c.root()["bodies"])
+    if (b["type"].as<std::string>() == "fluid") {
+      if (found) c.fail(b, "the case has two fluid bodies; fluid_solver runs one");
+      body = b;
+      found = true;
+    }
+  if (!found) c.fail(c.root()["bodies"], "the case has no fluid body for fluid_solver", "add a body of type fluid");
+  std::unique_ptr<FluidField> field;
+  try {
+    field = std::make_unique<FluidField>(fluid_setup_from_case(c, body));
+    field->initialize(0.0);
+  } catch (const InputError&) {
+    throw;
+  } catch (const UserError& e) {
+    c.fail(body, e.what());
+  }
+  FluidField& f = *field;
+  std::vector<FluidMonitor> monitors = read_monitors(c, f);
+  const YAML::Node time = c.root()["time"];
+  const std::vector<double> times = cfg::time_grid(cfg::time_grid_spec(time));
+  const int n_steps = int(times.size());
+  const int every = c.root()["output"]["every"].as<int>();
+  const std::string base = dir.path("results/" + prefix + f.setup().name);
+  XdmfWriter writer(base + ".h5", base + ".xdmf", f.mesh(), f.setup().name);
+  std::vector<std::string> columns{"t"};
+  for (const FluidMonitor& m : monitors) columns.push_back(m.name);
+  TimeSeriesWriter csv(dir.path(prefix + "monitors.csv"), columns);
+  cfg::RunResult res;
+  const cut::CutStatistics& st0 = f.cut_mesh().statistics();
+  log.info(prefix + "start: " + std::to_string(f.setup().grid.nx()) + " x " + std::to_string(f.setup().grid.ny()) +
+           " grid, " + std::to_string(st0.cut) + " cut cells, " + std::to_string(st0.outside) +
+           " outside (not integrated), " + std::to_string(f.n_free_dofs()) + " unknowns, " +
+           std::to_string(n_steps) + " step" + (n_steps > 1 ? "s" : ""));
+  auto last_report = Clock::now();
+  double assemble_s = 0, solve_s = 0;
+  for (int s = 1; s <= n_steps; ++s) {
+    const double t = times[size_t(s - 1)];
+    NewtonReport rep = f.solve_step(t);
+    if (!rep.converged) {
+      char head[160];
+      std::snprintf(head, sizeof head, "fluid '%s': Newton did not converge in step %d (t = %.6g): ",
+                    f.setup().name.c_str(), s, t);
+      throw UserError(std::string(head) + rep.failure + "\n" + rep.history() +
+                      "  hint: reduce time.step, refine the grid where the flow is steep, or check "
+                      "the boundary data and units");
+    }
+    f.accept_step();
+    res.newton_iterations += rep.iterations;
+    assemble_s += rep.assemble_s, solve_s += rep.solve_s;
+    std::vector<double> row{t};
+    for (FluidMonitor& m : monitors) {
+      const double v = monitor_value(m, f);
+      m.series.t.push_back(t);
+      m.series.v.push_back(v);
+      row.push_back(v);
+    }
+    csv.row(row);
+    if (prefix.empty()) {
+      char line[200];
+      std::snprintf(line, sizeof line,
+                    "{\"kind\": \"step\", \"step\": %d, \"steps\": %d, \"t\": %.9g, \"end\": %.9g, \"newton\": %d}", s,
+                    n_steps, t, times.back(), rep.iterations);
+      Progress::write(line);
+    }
+    if ((every > 0 && s % every == 0) || s == n_steps) writer.write_step(t, f.output_fields());
+    if (s == n_steps || since(last_report) > 2.0) {
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "%sstep %d/%d  t = %.4g  newton %d  (%.0f%%, %.1f s)", prefix.c_str(), s, n_steps,
+                    t, rep.iterations, 100.0 * s / n_steps, since(t_start));
+      log.info(buf);
+      last_report = Clock::now();
+    }
+  }
+  std::vector<std::pair<std::string, const TimeSeries*>> series;
+  for (const FluidMonitor& m : monitors) series.emplace_back(m.name, &m.series);
+  derive_case_metrics(c, series, res.metrics);
+  if (f.setup().exact) {
+    const FlowErrors e = f.errors();
+    res.metrics["vel_l2_error"] = e.vel_l2;
+    res.metrics["vel_h1_error"] = e.vel_h1;
+    res.metrics["p_l2_error"] = e.p_l2;
+  }
+  const cut::CutStatistics& st = f.cut_mesh().statistics();
+  res.metrics["cut_cells"] = st.cut;
+  res.metrics["outside_cells"] = st.outside;
+  res.metrics["smallest_cut_fraction"] = st.smallest_fraction;
+  res.metrics["dropped_islands"] = st.dropped_islands;
+  res.metrics["geometry_s"] = f.geometry_s();
+  if (body["condition_estimate"].as<bool>()) res.metrics["condition_number"] = f.condition_number();
+  res.metrics["newton_iterations_mean"] = double(res.newton_iterations) / std::max(1, n_steps);
+  res.steps = n_steps;
+  res.dofs = f.n_free_dofs();
+  res.assemble_s = assemble_s;
+  res.solve_s = solve_s;
+  res.wall_s = since(t_start);
+  return res;
+}
+
+int fluid_main(int argc, char** argv) {
+  cfg::SolverProgram p;
+  p.name = "fluid_solver";
+  p.tag = "fluid";
+  p.what = "the fluid";
+  p.simulate = simulate_case;
+  return cfg::standalone_main(argc, argv, p);
+}
+
+}  // namespace asperity::fluid

@@ -1,0 +1,38 @@
+# Verification of the CutFEM fluid solver (issue 4). Bounds are the acceptance criteria; every
+# run goes through the orchestrator so that the run directory (plots included) is checked too.
+set(orch $<TARGET_FILE:orchestrator>)
+set(check ${ASPERITY_PYTHON} ${ASP_TOOLS}/check_run.py ${orch})
+add_test(NAME fluid_mms_fitted COMMAND ${check} ${ASP_CASES}/verify/fluid_mms_fitted.yaml ${ASP_RUNS}/fluid_mms_fitted
+  --participants fluid_solver --plots convergence.png
+  --expect "summary['metrics']['vel_l2_rate'] >= 1.9" --expect "summary['metrics']['vel_h1_rate'] >= 0.95"
+  --expect "summary['metrics']['p_l2_rate'] >= 1.4")
+add_test(NAME fluid_mms_cut COMMAND ${check} ${ASP_CASES}/verify/fluid_mms_cut.yaml ${ASP_RUNS}/fluid_mms_cut
+  --participants fluid_solver --plots convergence.png
+  --expect "summary['metrics']['vel_l2_rate'] >= 1.9" --expect "summary['metrics']['vel_h1_rate'] >= 0.95"
+  --expect "summary['metrics']['p_l2_rate'] >= 1.4"
+  --expect "summary['metrics']['shift9_smallest_cut_fraction'] <= 1.1e-8"
+  --expect "summary['metrics']['cut_error_spread'] < 2"
+  --expect "summary['metrics']['cond_spread'] < 10")
+add_test(NAME fluid_schaefer_turek_2d1 COMMAND ${check} ${ASP_CASES}/verify/schaefer_turek_2d1.yaml
+  ${ASP_RUNS}/fluid_schaefer_turek_2d1 --participants fluid_solver
+  --expect "summary['metrics']['drag_rel_error'] <= 0.005"
+  --expect "summary['metrics']['lift_rel_error'] <= 0.05"
+  --expect "summary['metrics']['dp_rel_error'] <= 0.005")
+
+# Bad input: a clear message (file and line for case problems) and a non-zero exit.
+set(bad ${ASP_CASES}/bad/fluid)
+set(fluid $<TARGET_FILE:fluid_solver>)
+asperity_failure_test(fluid_bad_body_outside 2 "body_outside.yaml:[0-9]+:[0-9]+: error: body 'cylinder' leaves the fluid box.*enlarge the box or move the body"
+  ${fluid} ${bad}/body_outside.yaml --out ${ASP_RUNS}/fluid_bad_body_outside)
+asperity_failure_test(fluid_bad_self_intersecting 2 "self_intersecting.yaml:[0-9]+:[0-9]+: error: body 'bowtie': its boundary crosses itself"
+  ${fluid} ${bad}/self_intersecting.yaml --out ${ASP_RUNS}/fluid_bad_self_intersecting)
+asperity_failure_test(fluid_bad_zero_viscosity 2 "zero_viscosity.yaml:[0-9]+:[0-9]+: error: .*fluid.viscosity = 0 is out of range \\(must be > 0\\)"
+  ${fluid} ${bad}/zero_viscosity.yaml --out ${ASP_RUNS}/fluid_bad_zero_viscosity)
+asperity_failure_test(fluid_bad_too_fast 1 "embedded body 'plate' moves 0.05 m in the step from t = 0 to 0.1, more than one cell.*reduce time.step below 0.05 s"
+  ${fluid} ${bad}/too_fast.yaml --out ${ASP_RUNS}/fluid_bad_too_fast)
+asperity_failure_test(fluid_bad_not_solenoidal 2 "not_solenoidal.yaml:[0-9]+:[0-9]+: error: the manufactured velocity is not divergence-free.*stream function"
+  ${fluid} ${bad}/not_solenoidal.yaml --out ${ASP_RUNS}/fluid_bad_not_solenoidal)
+asperity_failure_test(fluid_bad_segments 2 "segments_short.yaml:[0-9]+:[0-9]+: error: the x segments end at 0.9.*make the last segment's 'to' the box edge"
+  ${fluid} ${bad}/segments_short.yaml --out ${ASP_RUNS}/fluid_bad_segments)
+asperity_failure_test(fluid_bad_unknown_embedded 2 "unknown_embedded.yaml:[0-9]+:[0-9]+: error: no embedded body 'cylindre'. did you mean 'cylinder'"
+  ${fluid} ${bad}/unknown_embedded.yaml --out ${ASP_RUNS}/fluid_bad_unknown_embedded)
