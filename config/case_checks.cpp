@@ -95,7 +95,8 @@ void check_scene_without_variants(const CaseFile& c) {
   for (const YAML::Node& d : root["metrics"]) {
     std::string of = d["of"].as<std::string>();
     const std::string dtype = d["type"].as<std::string>();
-    if (dtype == "spread" || dtype == "median_spread") {  // a pattern over the runs' metrics
+    if (dtype == "spread" || dtype == "median_spread" || dtype == "max_of" || dtype == "expression") {
+      // a pattern or an expression over metrics: checked when the metrics exist
       metric_names.insert(d["name"].as<std::string>());
       continue;
     }

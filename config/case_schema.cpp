@@ -296,15 +296,21 @@ SchemaPtr metric_schema() {
       {required("name", string(), "metric name in summary.json"),
        required("type",
                 choice({"final", "max", "min", "amplitude", "period", "relative_drift",
-                        "relative_error", "spread", "median_spread"}),
+                        "relative_error", "at_time", "max_of", "expression", "roughness", "spread",
+                        "median_spread"}),
                 "final/max/min/amplitude of a monitor; period: mean period from upward zero "
                 "crossings about the mean; relative_drift: max |m(t) - m(0)| / |m(0)|; "
                 "relative_error: |value - reference| / |reference| of a metric or monitor; "
+                "at_time: a monitor's value at `time` (linear interpolation); max_of: the largest "
+                "of this run's metrics matching the pattern `of` (a * wildcard); expression: `of` is "
+                "an expression of the metrics defined before it and the parameters; roughness: the "
+                "largest second difference of a monitor over its range (spikes in a smooth history); "
                 "spread: max / min over the metrics matching `of` (a * wildcard, e.g. "
                 "'shift*_vel_l2_error', over study variants); median_spread: the largest factor "
                 "between one of them and their median"),
        required("of", string(), "monitor (or, for relative_error, metric; for spreads a pattern) it is computed from"),
-       optional("reference", expression({}), "reference value (relative_error)")},
+       optional("reference", expression({}), "reference value (relative_error)"),
+       optional("time", number("s"), "time of an at_time metric")},
       "A derived metric.");
 }
 

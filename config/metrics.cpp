@@ -1,6 +1,7 @@
 #include "config/metrics.hpp"
 
 #include "config/case_file.hpp"
+#include "fem/expression.hpp"
 #include "fem/text.hpp"
 
 #include <algorithm>
@@ -45,6 +46,9 @@ double observed_rate(double h_coarse, double e_coarse, double h_fine, double e_f
 }  // namespace asperity
 
 namespace asperity {
+namespace {
+bool glob_match(const std::string& pattern, const std::string& s);
+}  // namespace
 
 void derive_case_metrics(const cfg::CaseFile& c,
                          const std::vector<std::pair<std::string, const TimeSeries*>>& series,
@@ -58,6 +62,30 @@ void derive_case_metrics(const cfg::CaseFile& c,
     std::string name = d["name"].as<std::string>(), type = d["type"].as<std::string>();
     std::string of = d["of"].as<std::string>();
     if (type == "spread" || type == "median_spread") continue;  // over runs: derive_study_metrics
+    if (type == "expression") {
+      // `of` is an expression of the metrics defined so far (and the case parameters).
+      std::vector<std::string> vars;
+      std::vector<double> vals;
+      for (const auto& [k, x] : metrics) vars.push_back(k), vals.push_back(x);
+      for (const auto& [k, x] : c.parameters()) vars.push_back(k), vals.push_back(x);
+      Expression e;
+      try {
+        e = Expression::parse(of, vars);
+      } catch (const ExpressionError& err) {
+        c.fail(d["of"], "metric '" + name + "': " + err.what(), "use metrics defined before it and parameters");
+      }
+      metrics[name] = e(std::span<const double>(vals));
+      continue;
+    }
+    if (type == "max_of") {
+      double m = -std::numeric_limits<double>::infinity();
+      int n = 0;
+      for (const auto& [k, x] : metrics)
+        if (glob_match(of, k) && k != name) m = std::max(m, x), ++n;
+      if (n == 0) c.fail(d["of"], "metric '" + name + "': pattern '" + of + "' matches no metric defined before it");
+      metrics[name] = m;
+      continue;
+    }
     if (type == "relative_error") {
       if (!d["reference"]) c.fail(d, "a relative_error metric needs 'reference'");
       auto it = metrics.find(of);
@@ -75,6 +103,25 @@ void derive_case_metrics(const cfg::CaseFile& c,
       c.fail(d["of"], "metric '" + name + "' refers to monitor '" + of + "', which does not exist" +
                           did_you_mean(of, names), "monitors: " + join(names));
     const TimeSeries& s = *mon;
+    if (type == "at_time") {
+      if (!d["time"]) c.fail(d, "an at_time metric needs 'time'");
+      const double t = c.number(d["time"]);
+      if (s.t.empty() || t < s.t.front() - 1e-12 || t > s.t.back() + 1e-12)
+        c.fail(d["time"], "metric '" + name + "': time " + std::to_string(t) + " is outside the run");
+      size_t k = 1;
+      while (k + 1 < s.t.size() && s.t[k] < t) ++k;
+      const double a = s.t.size() > 1 ? (t - s.t[k - 1]) / (s.t[k] - s.t[k - 1]) : 0;
+      metrics[name] = s.t.size() > 1 ? (1 - a) * s.v[k - 1] + a * s.v[k] : s.v[0];
+      continue;
+    }
+    if (type == "roughness") {
+      // Largest second difference relative to the range: spikes stand out against a smooth signal.
+      double r = 0;
+      for (size_t k = 1; k + 1 < s.v.size(); ++k) r = std::max(r, std::abs(s.v[k + 1] - 2 * s.v[k] + s.v[k - 1]));
+      const double range = series_max(s) - series_min(s);
+      metrics[name] = range > 0 ? r / range : 0.0;
+      continue;
+    }
     metrics[name] = type == "final"       ? series_final(s)
                     : type == "max"       ? series_max(s)
                     : type == "min"       ? series_min(s)

@@ -33,6 +33,10 @@ LinearSolver::~LinearSolver() {
 
 void LinearSolver::solve(Mat A, std::span<const double> b, std::span<double> x) {
   int n = int(b.size());
+  if (n != n_ && n_ >= 0) {
+    // A system of another size (a CutFEM re-cut changed the unknowns): forget the old factors.
+    ASP_PETSC(KSPReset(ksp_));
+  }
   if (n != n_) {
     if (b_) VecDestroy(&b_);
     if (x_) VecDestroy(&x_);

@@ -77,6 +77,20 @@ std::vector<Vec2> ring_points(const BPolygon::ring_type& r) {
   return v;
 }
 
+void snap_to_grid(const BackgroundGrid& g, Vec2& p) {
+  const std::vector<double>* axes[2] = {&g.xs, &g.ys};
+  for (int k = 0; k < 2; ++k) {
+    const std::vector<double>& v = *axes[k];
+    auto it = std::lower_bound(v.begin(), v.end(), p[k]);
+    for (auto j : {it, it == v.begin() ? it : it - 1}) {
+      if (j == v.end()) continue;
+      const size_t i = size_t(j - v.begin());
+      const double h = i + 1 < v.size() ? v[i + 1] - v[i] : v[i] - v[i - 1];
+      if (std::abs(p[k] - *j) <= 1e-10 * h) p[k] = *j;
+    }
+  }
+}
+
 struct Dsu {
   std::vector<int> parent;
   explicit Dsu(int n) : parent(size_t(n)) { std::iota(parent.begin(), parent.end(), 0); }
@@ -152,6 +166,9 @@ bool CutMesh::update(const std::vector<BodyBoundary>& input) {
                         std::to_string(p.y()) + ") is outside [" + std::to_string(box_lo.x()) + ", " +
                         std::to_string(box_hi.x()) + "] x [" + std::to_string(box_lo.y()) + ", " +
                         std::to_string(box_hi.y()) + "]; enlarge the box or move the body");
+    // Vertices within 1e-10 of a cell size from a grid line are put on it: round-off in the
+    // coordinates must not leave an edge a hair off a grid line, between two cells.
+    for (Vec2& p : b.vertices) snap_to_grid(grid_, p);
     BPolygon poly;
     for (const Vec2& p : b.vertices) poly.outer().push_back(bp(p));
     poly.outer().push_back(bp(b.vertices.front()));
@@ -219,7 +236,7 @@ bool CutMesh::update(const std::vector<BodyBoundary>& input) {
             parts = kept;
             break;  // a segment rarely meets two other bodies; the fluid-side test below catches the rest
           }
-          const double h = grid_.h(c), eps = 1e-10 * h, tol = 1e-14 * h;
+          const double h = grid_.h(c), eps = 1e-8 * h, tol = 1e-14 * h;
           for (auto [u0, u1] : parts) {
             if ((u1 - u0) * (e - a).norm() <= 1e-14 * h) continue;
             const Vec2 pa = a + u0 * (e - a), pb = a + u1 * (e - a), fluid_side = 0.5 * (pa + pb) - eps * n;

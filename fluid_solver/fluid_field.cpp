@@ -98,12 +98,49 @@ void FluidField::update_geometry(double t) {
   geometry_s_ += since(t0);
 }
 
+void FluidField::extend_to_exposed_nodes(const std::vector<char>& was_active_cell,
+                                         const std::vector<char>& active_node) {
+  // Nodes that join the computation take their old value from the old solution extended: the
+  // bilinear field of the nearest cell that was active, evaluated (extrapolated) at the node.
+  // Ghost penalty made that field smooth across the old cut cells, so this is its extension.
+  const cut::BackgroundGrid& g = setup_.grid;
+  const std::vector<double> old = x_old_;
+  for (int n = 0; n < g.n_nodes(); ++n) {
+    if (!active_node[size_t(n)] || active_node_[size_t(n)]) continue;
+    const int i = n % (g.nx() + 1), j = n / (g.nx() + 1);
+    const Vec2 p = g.node_point(n);
+    double best = std::numeric_limits<double>::infinity(), value[3] = {0, 0, 0};
+    int count = 0;
+    for (int cj = std::max(j - 2, 0); cj <= std::min(j + 1, g.ny() - 1); ++cj)
+      for (int ci = std::max(i - 2, 0); ci <= std::min(i + 1, g.nx() - 1); ++ci) {
+        const int c = g.cell(ci, cj);
+        if (!was_active_cell[size_t(c)]) continue;
+        const double d = (0.5 * (g.lower(c) + g.upper(c)) - p).norm();
+        if (d > best * (1 + 1e-9)) continue;
+        if (d < best * (1 - 1e-9)) best = d, count = 0, value[0] = value[1] = value[2] = 0;
+        const kernels::Shape sh = kernels::q1_shape(g.lower(c), g.upper(c), p);
+        const auto nodes = g.cell_nodes(c);
+        for (int a = 0; a < 4; ++a)
+          for (int k = 0; k < 3; ++k) value[k] += sh.N[a] * old[size_t(3 * nodes[size_t(a)] + k)];
+        ++count;
+      }
+    if (count == 0) continue;  // nothing nearby was fluid: keep what the node had
+    for (int k = 0; k < 3; ++k) x_old_[size_t(3 * n + k)] = x_[size_t(3 * n + k)] = value[k] / count;
+    ++exposed_nodes_;
+  }
+}
+
 void FluidField::rebuild_topology() {
   const cut::BackgroundGrid& g = setup_.grid;
-  std::vector<char> active_node(size_t(g.n_nodes()), 0);
+  std::vector<char> active_node(size_t(g.n_nodes()), 0), active_cell(size_t(g.n_cells()), 0);
   for (int c = 0; c < g.n_cells(); ++c)
-    if (cut_.active(c))
+    if (cut_.active(c)) {
+      active_cell[size_t(c)] = 1;
       for (int n : g.cell_nodes(c)) active_node[size_t(n)] = 1;
+    }
+  if (!active_node_.empty() && !setup_.steady) extend_to_exposed_nodes(active_cell_, active_node);
+  active_node_ = active_node;
+  active_cell_ = active_cell;
   dofs_ = std::make_unique<DofMap>(g.n_nodes(), 3);
   for (int n = 0; n < g.n_nodes(); ++n)
     if (!active_node[size_t(n)])
@@ -354,7 +391,7 @@ void FluidField::check_body_motion(double t_new) const {
     const std::vector<Vec2> a = b.vertices_at(t_), z = b.vertices_at(t_new);
     double move = 0;
     for (size_t k = 0; k < a.size(); ++k) move = std::max(move, (z[k] - a[k]).norm());
-    if (move > h_min) {
+    if (move > h_min * (1 + 1e-9)) {
       char buf[320];
       std::snprintf(buf, sizeof buf,
                     "embedded body '%s' moves %.4g m in the step from t = %.6g to %.6g, more than one cell "

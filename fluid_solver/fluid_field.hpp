@@ -94,6 +94,7 @@ class FluidField final : public NonlinearProblem {
   FlowErrors errors() const;  // against setup.exact
   std::vector<OutputField> output_fields() const;
   double geometry_s() const { return geometry_s_; }
+  int exposed_nodes() const { return exposed_nodes_; }
   // 2-norm condition number of the Jacobian at the current state (dense SVD; small grids).
   double condition_number();
 
@@ -113,6 +114,7 @@ class FluidField final : public NonlinearProblem {
   void check_body_motion(double t_new) const;
   void update_geometry(double t);
   void rebuild_topology();
+  void extend_to_exposed_nodes(const std::vector<char>& was_active_cell, const std::vector<char>& active_node);
   void set_dirichlet_values(double t);
   template <class T>
   void cell_terms(int c, const T* x, T* R) const;
@@ -138,6 +140,8 @@ class FluidField final : public NonlinearProblem {
   int pressure_pin_ = -1;  // constraint id of a pinned pressure (no outflow anywhere), or -1
   double t_ = 0, t_new_ = 0, dt_ = 1, geometry_s_ = 0;
   std::vector<double> x_, x_old_;  // 3 per background node
+  std::vector<char> active_node_, active_cell_;  // of the current topology
+  int exposed_nodes_ = 0;                        // nodes that joined the fluid so far
 };
 
 }  // namespace asperity::fluid

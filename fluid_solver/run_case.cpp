@@ -117,6 +117,7 @@ cfg::RunResult simulate_case(const cfg::CaseFile& c, const RunDirectory& dir, co
            std::to_string(n_steps) + " step" + (n_steps > 1 ? "s" : ""));
   auto last_report = Clock::now();
   double assemble_s = 0, solve_s = 0;
+  int max_dropped = 0;  // fluid islands dropped (a gap closed) at some step
   for (int s = 1; s <= n_steps; ++s) {
     const double t = times[size_t(s - 1)];
     NewtonReport rep = f.solve_step(t);
@@ -129,6 +130,7 @@ cfg::RunResult simulate_case(const cfg::CaseFile& c, const RunDirectory& dir, co
                       "the boundary data and units");
     }
     f.accept_step();
+    max_dropped = std::max(max_dropped, f.cut_mesh().statistics().dropped_islands);
     res.newton_iterations += rep.iterations;
     assemble_s += rep.assemble_s, solve_s += rep.solve_s;
     std::vector<double> row{t};
@@ -169,7 +171,10 @@ cfg::RunResult simulate_case(const cfg::CaseFile& c, const RunDirectory& dir, co
   res.metrics["outside_cells"] = st.outside;
   res.metrics["smallest_cut_fraction"] = st.smallest_fraction;
   res.metrics["dropped_islands"] = st.dropped_islands;
+  res.metrics["dropped_islands_max"] = max_dropped;
+  res.metrics["reached_contact"] = max_dropped > 0 ? 1 : 0;
   res.metrics["geometry_s"] = f.geometry_s();
+  res.metrics["exposed_nodes"] = f.exposed_nodes();
   if (body["condition_estimate"].as<bool>()) res.metrics["condition_number"] = f.condition_number();
   res.metrics["newton_iterations_mean"] = double(res.newton_iterations) / std::max(1, n_steps);
   res.steps = n_steps;

@@ -36,3 +36,18 @@ asperity_failure_test(fluid_bad_segments 2 "segments_short.yaml:[0-9]+:[0-9]+: e
   ${fluid} ${bad}/segments_short.yaml --out ${ASP_RUNS}/fluid_bad_segments)
 asperity_failure_test(fluid_bad_unknown_embedded 2 "unknown_embedded.yaml:[0-9]+:[0-9]+: error: no embedded body 'cylindre'. did you mean 'cylinder'"
   ${fluid} ${bad}/unknown_embedded.yaml --out ${ASP_RUNS}/fluid_bad_unknown_embedded)
+# Squeeze film: the lubrication limit, the O(h/L) end correction halving with h, and the gap
+# closing (the film becomes an island, is dropped, the run reaches its end).
+add_test(NAME fluid_squeeze_film COMMAND ${check} ${ASP_CASES}/verify/squeeze_film.yaml ${ASP_RUNS}/fluid_squeeze_film
+  --participants fluid_solver --plots force.png
+  --expect "summary['metrics']['lubrication_limit_error'] <= 0.05"
+  --expect "0.4 <= summary['metrics']['squeeze_force_error_h0025'] / summary['metrics']['squeeze_force_error_h005'] <= 0.7"
+  --expect "summary['metrics']['reached_contact'] == 1"
+  --expect "summary['metrics']['dropped_islands'] == 1")
+# A moving body: cells switch between outside, cut and fluid, nodes are exposed; the force
+# history stays smooth (largest second difference below 5 % of the force range).
+add_test(NAME fluid_oscillating_cylinder COMMAND ${check} ${ASP_CASES}/verify/oscillating_cylinder.yaml
+  ${ASP_RUNS}/fluid_oscillating_cylinder --participants fluid_solver --plots drag.png
+  --expect "summary['metrics']['exposed_nodes'] > 0"
+  --expect "summary['metrics']['force_roughness'] <= 0.05"
+  --expect "summary['metrics']['drag_amplitude'] > 0.1")
