@@ -33,7 +33,10 @@ SchemaPtr linear_solver_schema() {
                               "direct = MUMPS LU; gmres/cg = preconditioned Krylov"),
                  with_default("preconditioner", choice({"gamg", "hypre", "ilu", "jacobi"}), "gamg",
                               "preconditioner for Krylov methods"),
-                 with_default("rtol", positive(""), "1e-10", "Krylov relative tolerance")},
+                 with_default("rtol", positive(""), "1e-10", "Krylov relative tolerance"),
+                 with_default("ilu_levels", range(integer(), 0, 10), "0",
+                              "fill levels of the ILU preconditioner (the fluid's saddle point needs about 3)"),
+                 with_default("restart", range(integer(), 5, 2000), "30", "GMRES restart length")},
                 "Linear solver of each Newton iteration.");
 }
 
@@ -310,7 +313,8 @@ SchemaPtr metric_schema() {
                 "between one of them and their median"),
        required("of", string(), "monitor (or, for relative_error, metric; for spreads a pattern) it is computed from"),
        optional("reference", expression({}), "reference value (relative_error)"),
-       optional("time", number("s"), "time of an at_time metric")},
+       optional("time", number("s"), "time of an at_time metric"),
+       optional("from", number("s"), "monitor metrics: use only the history from this time on")},
       "A derived metric.");
 }
 

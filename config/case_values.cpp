@@ -81,6 +81,8 @@ LinearSolverOptions linear_solver_options(const YAML::Node& time) {
   o.method = ls["method"].as<std::string>();
   o.preconditioner = ls["preconditioner"].as<std::string>();
   o.rtol = ls["rtol"].as<double>();
+  o.ilu_levels = ls["ilu_levels"].as<int>();
+  o.restart = ls["restart"].as<int>();
   return o;
 }
 

@@ -96,6 +96,8 @@ std::vector<Field> fluid_body_fields() {
       with_default("embedded", list(embedded_schema()), "[]", "rigid bodies cutting the grid"),
       with_default("stabilisation", fluid_stabilisation_schema(), "{}", "stabilisation parameters"),
       with_default("cut", cut_options_schema(), "{}", "geometry engine options"),
+      with_default("time_scheme", choice({"bdf2", "backward_euler"}), "bdf2",
+                   "time integration of dynamic runs (BDF2 starts with one backward Euler step)"),
       with_default("condition_estimate", boolean(), "false",
                    "report condition_number: the 2-norm condition number of the final Jacobian "
                    "(dense SVD: small grids only)"),

@@ -102,6 +102,14 @@ void derive_case_metrics(const cfg::CaseFile& c,
     if (!mon)
       c.fail(d["of"], "metric '" + name + "' refers to monitor '" + of + "', which does not exist" +
                           did_you_mean(of, names), "monitors: " + join(names));
+    TimeSeries windowed;
+    if (d["from"]) {  // only the part of the history after `from` (e.g. the periodic state)
+      const double from = c.number(d["from"]);
+      for (size_t k = 0; k < mon->t.size(); ++k)
+        if (mon->t[k] >= from - 1e-12) windowed.t.push_back(mon->t[k]), windowed.v.push_back(mon->v[k]);
+      if (windowed.t.size() < 2) c.fail(d["from"], "metric '" + name + "': fewer than two samples after 'from'");
+      mon = &windowed;
+    }
     const TimeSeries& s = *mon;
     if (type == "at_time") {
       if (!d["time"]) c.fail(d, "an at_time metric needs 'time'");

@@ -20,6 +20,8 @@ LinearSolver::LinearSolver(LinearSolverOptions options) : options_(std::move(opt
     ASP_PETSC(PCSetType(pc, options_.preconditioner.c_str()));
     ASP_PETSC(KSPSetTolerances(ksp_, options_.rtol, 1e-300, PETSC_DEFAULT,
                                options_.max_iterations));
+    if (options_.method == "gmres") ASP_PETSC(KSPGMRESSetRestart(ksp_, options_.restart));
+    if (options_.preconditioner == "ilu") ASP_PETSC(PCFactorSetLevels(pc, options_.ilu_levels));
   }
   ASP_PETSC(KSPSetErrorIfNotConverged(ksp_, PETSC_FALSE));
   ASP_PETSC(KSPSetFromOptions(ksp_));  // PETSC_OPTIONS may tune the solver (e.g. -mat_mumps_icntl_7 5)

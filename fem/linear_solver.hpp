@@ -13,6 +13,8 @@ struct LinearSolverOptions {
   std::string preconditioner = "gamg";  // for Krylov methods: gamg | ilu | jacobi | hypre
   double rtol = 1e-10;
   int max_iterations = 2000;
+  int ilu_levels = 0;  // ILU(k) fill levels
+  int restart = 30;    // GMRES restart
 };
 
 class LinearSolver {

@@ -107,6 +107,7 @@ FluidSetup fluid_setup_from_case(const cfg::CaseFile& c, const YAML::Node& body)
   s.cut.recut_tolerance = co["recut_tolerance"].as<double>();
   const YAML::Node time = c.root()["time"];
   s.steady = time["mode"].as<std::string>() != "dynamic";
+  s.bdf2 = body["time_scheme"].as<std::string>() == "bdf2";
   if (const YAML::Node man = body["manufactured"]) {
     if (time["mode"].as<std::string>() == "dynamic")
       c.fail(man, "the manufactured solution is stationary: it needs time.mode: steady or static");

@@ -71,13 +71,19 @@ FluidField::FluidField(FluidSetup setup)
   }
   for (const SideCondition& s : setup_.sides) side_index(s.side);
   x_.assign(size_t(3 * g.n_nodes()), 0.0);
-  x_old_ = x_;
+  x_old_ = x_older_ = x_;
 }
 
 FluidField::~FluidField() = default;
 
 kernels::StepParameters FluidField::step_parameters() const {
-  return {setup_.steady, dt_};
+  kernels::StepParameters sp{setup_.steady, dt_};
+  if (setup_.bdf2 && have_older_) {
+    // BDF2 on possibly varying steps: omega = dt / dt_old.
+    const double w = dt_ / dt_old_;
+    sp.c0 = (1 + 2 * w) / (1 + w), sp.c1 = -(1 + w), sp.c2 = w * w / (1 + w);
+  }
+  return sp;
 }
 
 void FluidField::initialize(double t0) {
@@ -87,6 +93,8 @@ void FluidField::initialize(double t0) {
   update_geometry(t0);
   set_dirichlet_values(t0);
   x_old_ = x_;
+  x_older_ = x_;
+  have_older_ = false;
 }
 
 void FluidField::update_geometry(double t) {
@@ -125,7 +133,8 @@ void FluidField::extend_to_exposed_nodes(const std::vector<char>& was_active_cel
         ++count;
       }
     if (count == 0) continue;  // nothing nearby was fluid: keep what the node had
-    for (int k = 0; k < 3; ++k) x_old_[size_t(3 * n + k)] = x_[size_t(3 * n + k)] = value[k] / count;
+    for (int k = 0; k < 3; ++k)
+      x_older_[size_t(3 * n + k)] = x_old_[size_t(3 * n + k)] = x_[size_t(3 * n + k)] = value[k] / count;
     ++exposed_nodes_;
   }
 }
@@ -242,17 +251,20 @@ void FluidField::cell_terms(int c, const T* x, T* R) const {
   const Vec2 lo = g.lower(c), hi = g.upper(c);
   const double h = g.h(c);
   const kernels::StepParameters sp = step_parameters();
-  double u_old[8];
+  double u_old[8], u_older[8];
   const auto nodes = g.cell_nodes(c);
   for (int a = 0; a < 4; ++a)
-    for (int i = 0; i < 2; ++i) u_old[2 * a + i] = x_old_[size_t(3 * nodes[size_t(a)] + i)];
+    for (int i = 0; i < 2; ++i) {
+      u_old[2 * a + i] = x_old_[size_t(3 * nodes[size_t(a)] + i)];
+      u_older[2 * a + i] = x_older_[size_t(3 * nodes[size_t(a)] + i)];
+    }
   auto volume = [&](const Vec2& p, double w) {
     double f[2] = {0, 0};
     if (setup_.exact) {
       const Vec2 fv = setup_.exact->force(p);
       f[0] = fv.x(), f[1] = fv.y();
     }
-    kernels::volume_point(setup_.flow, sp, x, u_old, kernels::q1_shape(lo, hi, p), w, f, R);
+    kernels::volume_point(setup_.flow, sp, x, u_old, u_older, kernels::q1_shape(lo, hi, p), w, f, R);
   };
   if (cc.kind == cut::CellKind::fluid) {
     const Vec2 mid = 0.5 * (lo + hi), half = 0.5 * (hi - lo);
@@ -413,7 +425,10 @@ NewtonReport FluidField::solve_step(double t_new) {
 }
 
 void FluidField::accept_step() {
+  have_older_ = t_new_ > t_;  // a real step: the old state becomes history for BDF2
+  dt_old_ = dt_;
   t_ = t_new_;
+  x_older_ = x_old_;
   x_old_ = x_;
 }
 

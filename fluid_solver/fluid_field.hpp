@@ -64,6 +64,7 @@ struct FluidSetup {
   std::vector<EmbeddedBody> bodies;
   std::shared_ptr<const ExactFlow> exact;  // manufactured: forcing, and errors against it
   bool steady = true;
+  bool bdf2 = true;  // dynamic runs: BDF2 (backward Euler for the first step), else backward Euler
   NewtonOptions newton;
   LinearSolverOptions linear;
 };
@@ -139,7 +140,9 @@ class FluidField final : public NonlinearProblem {
   std::vector<ConstraintRef> constraints_;
   int pressure_pin_ = -1;  // constraint id of a pinned pressure (no outflow anywhere), or -1
   double t_ = 0, t_new_ = 0, dt_ = 1, geometry_s_ = 0;
-  std::vector<double> x_, x_old_;  // 3 per background node
+  std::vector<double> x_, x_old_, x_older_;  // 3 per background node; x_older_ for BDF2
+  bool have_older_ = false;
+  double dt_old_ = 1;
   std::vector<char> active_node_, active_cell_;  // of the current topology
   int exposed_nodes_ = 0;                        // nodes that joined the fluid so far
 };

@@ -27,9 +27,13 @@ struct Stabilisation {
   double nitsche = 10;         // 1/gamma of eq:w_fsi
 };
 
+// Time derivative du/dt ~ (c0 u + c1 u_old + c2 u_older) / dt: backward Euler (1, -1, 0) or
+// BDF2 (3/2, -2, 1/2).
 struct StepParameters {
   bool steady = true;
   double dt = 1;
+  double c0 = 1, c1 = -1, c2 = 0;
+  double sigma(double rho) const { return steady ? 0.0 : rho * c0 / dt; }  // reaction scale
 };
 
 // Q1 values and physical gradients at a point of the rectangle [lo, hi].
@@ -86,8 +90,8 @@ T speed(const T* u) {
 // Volume terms at one point of weight w: momentum rho (u - u_old)/dt + rho u.grad u
 // - div(2 mu eps(u)) + grad p = f and continuity div u = 0 (tested with +q).
 template <class T>
-void volume_point(const Flow& fl, const StepParameters& sp, const T* x, const double* u_old, const Shape& s,
-                  double w, const double* f, T* R) {
+void volume_point(const Flow& fl, const StepParameters& sp, const T* x, const double* u_old,
+                  const double* u_older, const Shape& s, double w, const double* f, T* R) {
   const Fields<T> F = fields(x, s);
   T conv[2], eps[2][2];
   for (int i = 0; i < 2; ++i) {
@@ -96,10 +100,10 @@ void volume_point(const Flow& fl, const StepParameters& sp, const T* x, const do
   }
   T rate[2] = {T(0.0), T(0.0)};
   if (!sp.steady) {
-    double uo[2] = {0, 0};
+    double hist[2] = {0, 0};  // c1 u_old + c2 u_older
     for (int a = 0; a < 4; ++a)
-      for (int i = 0; i < 2; ++i) uo[i] += s.N[a] * u_old[2 * a + i];
-    for (int i = 0; i < 2; ++i) rate[i] = (F.u[i] - uo[i]) * (fl.rho / sp.dt);
+      for (int i = 0; i < 2; ++i) hist[i] += s.N[a] * (sp.c1 * u_old[2 * a + i] + sp.c2 * u_older[2 * a + i]);
+    for (int i = 0; i < 2; ++i) rate[i] = (sp.c0 * F.u[i] + hist[i]) * (fl.rho / sp.dt);
   }
   const T div = F.g[0][0] + F.g[1][1];
   for (int a = 0; a < 4; ++a) {
@@ -130,7 +134,7 @@ void face_point(const Flow& fl, const Stabilisation& st, const StepParameters& s
   const T un = u_mean[0] * n.x() + u_mean[1] * n.y();
   const T abs_un = sqrt(un * un + 1e-30);
   const T U = speed(u_mean);
-  const double sigma = sp.steady ? 0.0 : fl.rho / sp.dt;
+  const double sigma = sp.sigma(fl.rho);
   const T c_u = st.convective * fl.rho * abs_un * (h * h) +
                 (ghost ? T(st.ghost_viscous * (fl.mu * h + sigma * h * h * h)) : T(0.0));
   const T c_div = st.divergence * fl.rho * U * (h * h);
@@ -162,7 +166,7 @@ void nitsche_point(const Flow& fl, const Stabilisation& st, const StepParameters
     for (int j = 0; j < 2; ++j) sn[i] += fl.mu * (F.g[i][j] + F.g[j][i]) * n[j];
     du[i] = F.u[i] - g[i];
   }
-  const double sigma = sp.steady ? 0.0 : fl.rho / sp.dt;
+  const double sigma = sp.sigma(fl.rho);
   const T phi = fl.mu + fl.rho * speed(F.u) * (h / 6) + sigma * h * h / 12;
   const T pen = phi * (st.nitsche / h);
   const T du_n = du[0] * n.x() + du[1] * n.y();
@@ -180,7 +184,7 @@ void nitsche_point(const Flow& fl, const Stabilisation& st, const StepParameters
 inline Vec2 body_traction(const Flow& fl, const Stabilisation& st, const StepParameters& sp, const double* x,
                           const Shape& s, const Vec2& n, const double* g, double h) {
   const Fields<double> F = fields(x, s);
-  const double sigma = sp.steady ? 0.0 : fl.rho / sp.dt;
+  const double sigma = sp.sigma(fl.rho);
   const double phi = fl.mu + fl.rho * speed(F.u) * (h / 6) + sigma * h * h / 12;
   Vec2 t;
   for (int i = 0; i < 2; ++i) {

@@ -22,6 +22,6 @@ monitors:
   - {name: drag, type: force, body: fluid, boundary: cylinder, component: x}
   - {name: lift, type: force, body: fluid, boundary: cylinder, component: y}
 metrics:
-  - {name: force_roughness, type: roughness, of: drag}
+  - {name: force_roughness, type: roughness, of: drag, from: 0.1}  # after the start-up steps
   - {name: drag_amplitude, type: amplitude, of: drag}
 output: {every: 5}
