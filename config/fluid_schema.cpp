@@ -32,6 +32,9 @@ SchemaPtr side_condition_schema() {
        required("type", choice({"velocity", "traction", "do_nothing"}),
                 "velocity: Dirichlet (strong); traction: prescribed (2 mu eps(u) - p I) n; "
                 "do_nothing: mu grad(u) n - p n = 0 (the usual outflow condition)"),
+       with_default("components", choice({"all", "normal", "tangential"}), "all",
+                    "velocity sides: prescribe all components, only u.n (normal: with zero value a "
+                    "slip wall) or only the tangential one (the normal traction is then free)"),
        optional("value", vec2(expression(kXYT, "m/s or Pa")),
                 "[vx, vy] or [tx, ty]; expressions of x, y, t (not for do_nothing; default: zero)"),
        optional("curve", string(), "time curve multiplying the value")},

@@ -302,9 +302,10 @@ void CutMesh::cut_cell(int c, const std::vector<int>& candidates) {
   }
   cc.kind = CellKind::cut;
   for (const BPolygon& poly : fluid) {
-    divergence_rule(ring_points(poly.outer()), lo.x(), options_.order, cc.points);
-    for (const auto& inner : poly.inners()) divergence_rule(ring_points(inner), lo.x(), options_.order, cc.points);
+    cc.polygons.push_back(ring_points(poly.outer()));
+    for (const auto& inner : poly.inners()) cc.polygons.push_back(ring_points(inner));
   }
+  for (const std::vector<Vec2>& ring : cc.polygons) divergence_rule(ring, lo.x(), options_.order, cc.points);
 }
 
 void CutMesh::find_regions() {
@@ -351,7 +352,7 @@ void CutMesh::find_regions() {
     if (area[size_t(root)] < options_.island_fraction * total) {
       if (region_id[size_t(root)] != -2) ++stats_.dropped_islands;
       region_id[size_t(root)] = -2;
-      cells_[size_t(c)] = CellCut{CellKind::outside, 0, {}, {}, -1};
+      cells_[size_t(c)] = CellCut{CellKind::outside, 0, {}, {}, {}, -1};
       continue;
     }
     if (region_id[size_t(root)] < 0) {

@@ -62,6 +62,7 @@ struct CellCut {
   CellKind kind = CellKind::fluid;
   double fluid_fraction = 1;                 // fluid area / cell area
   std::vector<QuadraturePoint> points;       // cut cells only (uncut cells use Gauss rules)
+  std::vector<std::vector<Vec2>> polygons;   // cut cells: the fluid part (rings, outer ones ccw)
   std::vector<InterfacePiece> interface;     // cut cells only
   int region = -1;                           // connected fluid region; -1 outside
 };

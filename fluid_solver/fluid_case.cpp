@@ -126,6 +126,12 @@ FluidSetup fluid_setup_from_case(const cfg::CaseFile& c, const YAML::Node& body)
               : type == "traction" ? SideCondition::Type::traction
                                    : SideCondition::Type::do_nothing;
     if (type == "do_nothing" && bc["value"]) c.fail(bc["value"], "a do_nothing side takes no value", "remove 'value'");
+    const std::string comps = bc["components"].as<std::string>();
+    if (comps != "all" && type != "velocity")
+      c.fail(bc["components"], "'components: " + comps + "' applies to velocity sides only");
+    sc.components = comps == "normal" ? SideCondition::Components::normal
+                    : comps == "tangential" ? SideCondition::Components::tangential
+                                            : SideCondition::Components::all;
     if (s.exact && sc.type != SideCondition::Type::do_nothing) {
       // Manufactured: the data follow from the exact solution.
       auto ex = s.exact;

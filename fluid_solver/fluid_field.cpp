@@ -97,6 +97,15 @@ void FluidField::initialize(double t0) {
   have_older_ = false;
 }
 
+void FluidField::set_initial_velocity(const VectorField& u0) {
+  for (int n = 0; n < setup_.grid.n_nodes(); ++n) {
+    const Vec2 v = u0(setup_.grid.node_point(n), t_);
+    x_[size_t(3 * n)] = v.x(), x_[size_t(3 * n + 1)] = v.y();
+  }
+  set_dirichlet_values(t_);
+  x_old_ = x_older_ = x_;
+}
+
 void FluidField::update_geometry(double t) {
   auto t0 = Clock::now();
   std::vector<cut::BodyBoundary> bodies;
@@ -147,6 +156,14 @@ void FluidField::rebuild_topology() {
       active_cell[size_t(c)] = 1;
       for (int n : g.cell_nodes(c)) active_node[size_t(n)] = 1;
     }
+  if (assembler_ && active_cell == active_cell_) {
+    // The same cells are active: unknowns, constraints and the sparsity pattern stay; only which
+    // faces get the ghost penalty may have changed.
+    ghost_face_.assign(cut_.faces().size(), 0);
+    for (int f : cut_.ghost_faces()) ghost_face_[size_t(f)] = 1;
+    return;
+  }
+  ++topology_rebuilds_;
   if (!active_node_.empty() && !setup_.steady) extend_to_exposed_nodes(active_cell_, active_node);
   active_node_ = active_node;
   active_cell_ = active_cell;
@@ -171,9 +188,15 @@ void FluidField::rebuild_topology() {
       neumann_side[size_t(side)] = 1;
       continue;
     }
+    const int normal_k = side < 2 ? 0 : 1;  // the box is axis-aligned
+    if (sc.components == SideCondition::Components::tangential) neumann_side[size_t(side)] = 1;  // u.n free
     for (int n : side_nodes(side))
       if (active_node[size_t(n)])
-        for (int k = 0; k < 2; ++k) constraints_.push_back({int(s), n, k, dofs_->constrain_component(n, k, 0)});
+        for (int k = 0; k < 2; ++k) {
+          if (sc.components == SideCondition::Components::normal && k != normal_k) continue;
+          if (sc.components == SideCondition::Components::tangential && k == normal_k) continue;
+          constraints_.push_back({int(s), n, k, dofs_->constrain_component(n, k, 0)});
+        }
   }
   // Each fluid region without an outflow side gets its pressure pinned at one node.
   pressure_pin_ = -1;
@@ -461,6 +484,33 @@ Vec2 FluidField::body_force(int b) const {
         F += 0.5 * piece.length() *
              kernels::body_traction(setup_.flow, setup_.stabilisation, step_parameters(), x.data(),
                                     kernels::q1_shape(g.lower(c), g.upper(c), p), piece.normal, gd, g.h(c));
+      }
+    }
+  }
+  return F;
+}
+
+std::vector<Vec2> FluidField::body_nodal_forces(int b) const {
+  const cut::BackgroundGrid& g = setup_.grid;
+  const size_t nv = setup_.bodies[size_t(b)].vertices.size();
+  std::vector<Vec2> F(nv, Vec2::Zero());
+  for (int c = 0; c < g.n_cells(); ++c) {
+    const cut::CellCut& cc = cut_.cell(c);
+    if (cc.kind != cut::CellKind::cut) continue;
+    const std::vector<double> x = gather(c);
+    for (const cut::InterfacePiece& piece : cc.interface) {
+      if (piece.body != b) continue;
+      for (double s : kGauss2) {
+        const double u = 0.5 * (1 + s);
+        const Vec2 p = piece.a + u * (piece.b - piece.a);
+        const Vec2 gv = boundary_velocity(piece, p);
+        const double gd[2] = {gv.x(), gv.y()};
+        const Vec2 t = 0.5 * piece.length() *
+                       kernels::body_traction(setup_.flow, setup_.stabilisation, step_parameters(), x.data(),
+                                              kernels::q1_shape(g.lower(c), g.upper(c), p), piece.normal, gd, g.h(c));
+        const double along = piece.s0 + u * (piece.s1 - piece.s0);  // position on the body segment
+        F[size_t(piece.segment)] += (1 - along) * t;
+        F[(size_t(piece.segment) + 1) % nv] += along * t;
       }
     }
   }

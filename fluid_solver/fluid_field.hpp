@@ -30,6 +30,10 @@ struct SideCondition {
   std::string side;
   Type type = Type::velocity;
   VectorField value;  // velocity or traction
+  // Velocity sides: which components are prescribed. normal: u.n only (a slip wall when zero;
+  // the tangential traction is free); tangential: u.t only (the normal traction is free).
+  enum class Components { all, normal, tangential };
+  Components components = Components::all;
 };
 
 // A rigid embedded body: reference boundary polygon moved by a translation and a rotation about
@@ -79,6 +83,9 @@ class FluidField final : public NonlinearProblem {
   ~FluidField() override;
 
   void initialize(double t0);
+  // Initial velocity (after initialize): nodal values of u0 at t0 on every node, then the
+  // boundary data; the pressure starts at zero.
+  void set_initial_velocity(const VectorField& u0);
   NewtonReport solve_step(double t_new);
   void accept_step();
   double time() const { return t_; }
@@ -92,10 +99,14 @@ class FluidField final : public NonlinearProblem {
   double pressure(const Vec2& x) const;
   // Force of the fluid on body b (per unit depth), variationally consistent.
   Vec2 body_force(int b) const;
+  // The same traction as consistent nodal forces on the body's boundary vertices (linear hat
+  // functions along each boundary segment): what a coupled solid receives. Sums to body_force.
+  std::vector<Vec2> body_nodal_forces(int b) const;
   FlowErrors errors() const;  // against setup.exact
   std::vector<OutputField> output_fields() const;
   double geometry_s() const { return geometry_s_; }
   int exposed_nodes() const { return exposed_nodes_; }
+  int topology_rebuilds() const { return topology_rebuilds_; }
   // 2-norm condition number of the Jacobian at the current state (dense SVD; small grids).
   double condition_number();
 
@@ -145,6 +156,7 @@ class FluidField final : public NonlinearProblem {
   double dt_old_ = 1;
   std::vector<char> active_node_, active_cell_;  // of the current topology
   int exposed_nodes_ = 0;                        // nodes that joined the fluid so far
+  int topology_rebuilds_ = 0;                    // dof map and pattern rebuilt (active set changed)
 };
 
 }  // namespace asperity::fluid

@@ -109,6 +109,12 @@ cfg::RunResult simulate_case(const cfg::CaseFile& c, const RunDirectory& dir, co
   std::vector<std::string> columns{"t"};
   for (const FluidMonitor& m : monitors) columns.push_back(m.name);
   TimeSeriesWriter csv(dir.path(prefix + "monitors.csv"), columns);
+  // Consistent nodal forces on each embedded body's boundary vertices (the coupling data).
+  std::vector<std::unique_ptr<TimeSeriesWriter>> nodal_csv;
+  for (const EmbeddedBody& b : f.setup().bodies)
+    nodal_csv.push_back(std::make_unique<TimeSeriesWriter>(
+        dir.path("results/" + prefix + b.name + "_nodal_forces.csv"),
+        std::vector<std::string>{"t", "vertex", "x", "y", "fx", "fy"}));
   cfg::RunResult res;
   const cut::CutStatistics& st0 = f.cut_mesh().statistics();
   log.info(prefix + "start: " + std::to_string(f.setup().grid.nx()) + " x " + std::to_string(f.setup().grid.ny()) +
@@ -148,7 +154,15 @@ cfg::RunResult simulate_case(const cfg::CaseFile& c, const RunDirectory& dir, co
                     n_steps, t, times.back(), rep.iterations);
       Progress::write(line);
     }
-    if ((every > 0 && s % every == 0) || s == n_steps) writer.write_step(t, f.output_fields());
+    if ((every > 0 && s % every == 0) || s == n_steps) {
+      writer.write_step(t, f.output_fields());
+      for (size_t b = 0; b < f.setup().bodies.size(); ++b) {
+        const std::vector<Vec2> F = f.body_nodal_forces(int(b));
+        const std::vector<Vec2> X = f.setup().bodies[b].vertices_at(t);
+        for (size_t k = 0; k < F.size(); ++k)
+          nodal_csv[b]->row({t, double(k), X[k].x(), X[k].y(), F[k].x(), F[k].y()});
+      }
+    }
     if (s == n_steps || since(last_report) > 2.0) {
       char buf[160];
       std::snprintf(buf, sizeof buf, "%sstep %d/%d  t = %.4g  newton %d  (%.0f%%, %.1f s)", prefix.c_str(), s, n_steps,
@@ -175,6 +189,8 @@ cfg::RunResult simulate_case(const cfg::CaseFile& c, const RunDirectory& dir, co
   res.metrics["reached_contact"] = max_dropped > 0 ? 1 : 0;
   res.metrics["geometry_s"] = f.geometry_s();
   res.metrics["exposed_nodes"] = f.exposed_nodes();
+  res.metrics["topology_rebuilds"] = f.topology_rebuilds();
+  res.metrics["recuts"] = f.cut_mesh().n_cuts();
   if (body["condition_estimate"].as<bool>()) res.metrics["condition_number"] = f.condition_number();
   res.metrics["newton_iterations_mean"] = double(res.newton_iterations) / std::max(1, n_steps);
   res.steps = n_steps;

@@ -51,3 +51,10 @@ add_test(NAME fluid_oscillating_cylinder COMMAND ${check} ${ASP_CASES}/verify/os
   --expect "summary['metrics']['exposed_nodes'] > 0"
   --expect "summary['metrics']['force_roughness'] <= 0.05"
   --expect "summary['metrics']['drag_amplitude'] > 0.1")
+# The consistent nodal forces on the cylinder's vertices (the coupling data) add up to the drag.
+set_tests_properties(fluid_schaefer_turek_2d1 PROPERTIES FIXTURES_SETUP st2d1)
+add_test(NAME fluid_nodal_forces_sum_to_drag COMMAND ${ASPERITY_PYTHON} -c
+  "import csv,json,sys; d='${ASP_RUNS}/fluid_schaefer_turek_2d1'; m=json.load(open(d+'/summary.json'))['metrics']; rows=list(csv.DictReader(open(d+'/results/cylinder_nodal_forces.csv'))); fx=sum(float(r['fx']) for r in rows)*2/(0.2**2*0.1); fy=sum(float(r['fy']) for r in rows)*2/(0.2**2*0.1); print('vertices', len(rows), 'sum fx', fx, 'drag', m['drag'], 'sum fy', fy, 'lift', m['lift']); sys.exit(0 if len(rows) == 512 and abs(fx-m['drag']) < 1e-9*abs(m['drag']) and abs(fy-m['lift']) < 1e-7 else 1)")
+set_tests_properties(fluid_nodal_forces_sum_to_drag PROPERTIES FIXTURES_REQUIRED st2d1)
+asperity_failure_test(fluid_bad_components 2 "components_on_traction.yaml:[0-9]+:[0-9]+: error: 'components: normal' applies to velocity sides only"
+  ${fluid} ${bad}/components_on_traction.yaml --out ${ASP_RUNS}/fluid_bad_components)

@@ -65,6 +65,16 @@ TEST(CutGeometry, CircleMomentsAreExactAndInterfaceCloses) {
   const auto body = polygon_moments(circle);
   const auto fluid = fluid_moments(mesh);
   for (int k = 0; k < 5; ++k) EXPECT_NEAR(fluid[size_t(k)], box[size_t(k)] - body[size_t(k)], 1e-13) << "moment " << k;
+  // The fluid polygons of the cut cells carry the same area.
+  double poly_area = 0;
+  for (int c = 0; c < mesh.grid().n_cells(); ++c)
+    if (mesh.cell(c).kind == CellKind::cut) {
+      double a = 0;
+      for (const auto& ring : mesh.cell(c).polygons) a += polygon_area(ring);
+      EXPECT_NEAR(a, mesh.cell(c).fluid_fraction * (mesh.grid().upper(c) - mesh.grid().lower(c)).prod(), 1e-15);
+      poly_area += a;
+    }
+  EXPECT_GT(poly_area, 0);
   // Interface: total length is the perimeter, pieces close up, and the fluid-outward normal
   // points into the body: the integral of x n_x over it is minus the body's area.
   double length = 0, x_nx = 0;

@@ -122,3 +122,94 @@ TEST(FluidMMS, FittedAndCutMeshesConvergeAtTheExpectedRates) {
   }
 }
 
+
+TEST(FluidForces, NodalForcesSumToTheBodyForce) {
+  FluidSetup s = mms_setup(16, true);
+  FluidField f(s);
+  f.initialize(0);
+  ASSERT_TRUE(f.solve_step(0).converged);
+  Vec2 sum = Vec2::Zero();
+  for (const Vec2& F : f.body_nodal_forces(0)) sum += F;
+  const Vec2 total = f.body_force(0);
+  EXPECT_GT(total.norm(), 1e-3);
+  EXPECT_NEAR((sum - total).norm(), 0, 1e-12 * total.norm());
+}
+
+TEST(FluidTime, DecayingVortexConvergesAtSecondOrderWithBdf2) {
+  // Taylor-Green-type decaying vortex, an exact Navier-Stokes solution without forcing:
+  // u = (sin kx cos ky, -cos kx sin ky) F, p = rho/4 (cos 2kx + cos 2ky) F^2, F = exp(-2 nu k^2 t).
+  const double k = M_PI, rho = 1, mu = 0.2, T = 0.5;  // decay rate 2 mu k^2 / rho = 3.9
+  auto F = [=](double t) { return std::exp(-2 * mu / rho * k * k * t); };
+  auto u = [=](const Vec2& x, double t) -> Vec2 {
+    return Vec2(std::sin(k * x.x()) * std::cos(k * x.y()), -std::cos(k * x.x()) * std::sin(k * x.y())) * F(t);
+  };
+  // Self-convergence in time on one grid: differences of successive halvings of dt remove the
+  // spatial error, which would otherwise floor the comparison with the exact solution.
+  std::vector<double> err;
+  std::vector<std::vector<double>> states;
+  for (double dt : {0.1, 0.05, 0.025, 0.0125}) {
+    FluidSetup s;
+    s.grid = grid(32);
+    s.flow = {rho, mu};
+    s.steady = false;
+    s.bdf2 = true;
+    for (const char* side : {"left", "right", "bottom", "top"}) s.sides.push_back({side, SideCondition::Type::velocity, u});
+    auto ex = std::make_shared<ExactFlow>();  // the solution at T, for the error; no forcing
+    ex->u = [=](const Vec2& x) { return Vec2(u(x, T)); };
+    ex->grad_u = [=](const Vec2& x) {
+      Eigen::Matrix2d G;
+      G << k * std::cos(k * x.x()) * std::cos(k * x.y()), -k * std::sin(k * x.x()) * std::sin(k * x.y()),
+          k * std::sin(k * x.x()) * std::sin(k * x.y()), -k * std::cos(k * x.x()) * std::cos(k * x.y());
+      return Eigen::Matrix2d(G * F(T));
+    };
+    ex->p = [=](const Vec2& x) { return rho / 4 * (std::cos(2 * k * x.x()) + std::cos(2 * k * x.y())) * F(T) * F(T); };
+    ex->force = [](const Vec2&) { return Vec2(0, 0); };
+    s.exact = ex;
+    FluidField f(s);
+    f.initialize(0);
+    f.set_initial_velocity(u);
+    for (int n = 1; n <= int(std::lround(T / dt)); ++n) {
+      ASSERT_TRUE(f.solve_step(n * dt).converged);
+      f.accept_step();
+    }
+    err.push_back(f.errors().vel_l2);
+    states.push_back(f.state());
+  }
+  auto diff = [&](size_t a, size_t b) {
+    double d = 0;
+    for (size_t i = 0; i < states[a].size(); ++i) d += std::pow(states[a][i] - states[b][i], 2) * (i % 3 != 2);
+    return std::sqrt(d);
+  };
+  const double r1 = std::log2(diff(0, 1) / diff(1, 2)), r2 = std::log2(diff(1, 2) / diff(2, 3));
+  std::printf("decaying vortex, BDF2: vel_l2 against exact %.3e %.3e %.3e %.3e; temporal self-convergence rates %.2f %.2f\n",
+              err[0], err[1], err[2], err[3], r1, r2);
+  EXPECT_GT(r1, 1.8);
+  EXPECT_GT(r2, 1.8);
+}
+
+TEST(FluidSides, SlipWallsCarryAUniformStream) {
+  // Uniform inflow between slip walls (only u.n = 0 prescribed): the exact solution is the
+  // uniform stream at constant pressure; with no-slip walls it would not be.
+  for (bool slip : {true, false}) {
+    FluidSetup s;
+    s.grid = grid(12);
+    s.flow = {1.0, 0.01};
+    VectorField U = [](const Vec2&, double) { return Vec2(0.7, 0); };
+    VectorField zero = [](const Vec2&, double) { return Vec2(0, 0); };
+    s.sides.push_back({"left", SideCondition::Type::velocity, U});
+    s.sides.push_back({"right", SideCondition::Type::do_nothing, {}});
+    for (const char* w : {"bottom", "top"}) {
+      SideCondition sc{w, SideCondition::Type::velocity, zero};
+      if (slip) sc.components = SideCondition::Components::normal;
+      s.sides.push_back(sc);
+    }
+    FluidField f(s);
+    f.initialize(0);
+    ASSERT_TRUE(f.solve_step(0).converged);
+    double dev = 0;
+    for (double x : {0.3, 0.6, 0.9})
+      for (double y : {0.0, 0.25, 0.5, 1.0}) dev = std::max(dev, (f.velocity({x, y}) - Vec2(0.7, 0)).norm());
+    if (slip) EXPECT_LT(dev, 1e-9);
+    else EXPECT_GT(dev, 0.1);
+  }
+}
