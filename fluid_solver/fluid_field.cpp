@@ -1,5 +1,6 @@
 #include "fluid_solver/fluid_field.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -37,6 +38,7 @@ void unpack(const Dual<N>* R, int n, double* Re, double* Ke) {
 }  // namespace
 
 std::vector<Vec2> EmbeddedBody::vertices_at(double t) const {
+  if (driven) return vertices;
   const double a = angle(t);
   const Eigen::Rotation2Dd R(a);
   std::vector<Vec2> v;
@@ -264,7 +266,24 @@ std::vector<double> FluidField::gather(int c) const {
 
 Vec2 FluidField::boundary_velocity(const cut::InterfacePiece& piece, const Vec2& x) const {
   if (setup_.exact) return setup_.exact->u(x);
-  return setup_.bodies[size_t(piece.body)].velocity_at(x, t_new_);
+  const EmbeddedBody& b = setup_.bodies[size_t(piece.body)];
+  if (b.driven) {
+    const size_t k = size_t(piece.segment), k1 = (k + 1) % b.vertices.size();
+    const Vec2 d = b.vertices[k1] - b.vertices[k];
+    const double s = std::clamp((x - b.vertices[k]).dot(d) / d.squaredNorm(), 0.0, 1.0);
+    return (1 - s) * b.driven_velocities[k] + s * b.driven_velocities[k1];
+  }
+  return b.velocity_at(x, t_new_);
+}
+
+void FluidField::drive_body(int b, std::vector<Vec2> vertices, std::vector<Vec2> velocities) {
+  EmbeddedBody& body = setup_.bodies[size_t(b)];
+  if (vertices.size() != velocities.size() || vertices.size() < 3)
+    throw UserError("body '" + body.name + "': a driven boundary needs at least 3 vertices with one velocity each");
+  if (!body.driven) body.accepted_vertices = body.vertices_at(t_);
+  body.driven = true;
+  body.vertices = std::move(vertices);
+  body.driven_velocities = std::move(velocities);
 }
 
 template <class T>
@@ -423,7 +442,8 @@ void FluidField::check_body_motion(double t_new) const {
   double h_min = std::numeric_limits<double>::infinity();
   for (int c = 0; c < setup_.grid.n_cells(); ++c) h_min = std::min(h_min, setup_.grid.h(c));
   for (const EmbeddedBody& b : setup_.bodies) {
-    const std::vector<Vec2> a = b.vertices_at(t_), z = b.vertices_at(t_new);
+    const std::vector<Vec2> a = b.driven ? b.accepted_vertices : b.vertices_at(t_), z = b.vertices_at(t_new);
+    if (a.size() != z.size()) continue;  // a driven body's first step: no motion to compare
     double move = 0;
     for (size_t k = 0; k < a.size(); ++k) move = std::max(move, (z[k] - a[k]).norm());
     if (move > h_min * (1 + 1e-9)) {
@@ -448,6 +468,8 @@ NewtonReport FluidField::solve_step(double t_new) {
 }
 
 void FluidField::accept_step() {
+  for (EmbeddedBody& b : setup_.bodies)
+    if (b.driven) b.accepted_vertices = b.vertices;
   have_older_ = t_new_ > t_;  // a real step: the old state becomes history for BDF2
   dt_old_ = dt_;
   t_ = t_new_;

@@ -46,6 +46,10 @@ struct EmbeddedBody {
   std::function<double(double)> angle = [](double) { return 0.0; };
   // Boundary velocity at a boundary point; empty: the rigid velocity from offset and angle.
   VectorField velocity;
+  // A driven body (a coupled solid's boundary): vertex positions and velocities set from
+  // outside each step; they replace the motion above. Velocities interpolate along segments.
+  bool driven = false;
+  std::vector<Vec2> driven_velocities, accepted_vertices;
   std::vector<Vec2> vertices_at(double t) const;
   Vec2 velocity_at(const Vec2& x, double t) const;
 };
@@ -98,6 +102,9 @@ class FluidField final : public NonlinearProblem {
   Vec2 velocity(const Vec2& x) const;  // at any point of an active cell
   double pressure(const Vec2& x) const;
   // Force of the fluid on body b (per unit depth), variationally consistent.
+  // Drives body b by a coupled solid: its boundary vertices (closed loop, in order) and their
+  // velocities at the new time. The next solve_step cuts with them.
+  void drive_body(int b, std::vector<Vec2> vertices, std::vector<Vec2> velocities);
   Vec2 body_force(int b) const;
   // The same traction as consistent nodal forces on the body's boundary vertices (linear hat
   // functions along each boundary segment): what a coupled solid receives. Sums to body_force.

@@ -213,3 +213,37 @@ TEST(FluidSides, SlipWallsCarryAUniformStream) {
     else EXPECT_GT(dev, 0.1);
   }
 }
+
+TEST(FluidDriven, DrivenBoundaryEqualsPrescribedMotion) {
+  // A square translating at constant velocity: once with prescribed motion, once driven vertex by
+  // vertex (as a coupled solid would), over three quasi-static steps: same forces.
+  auto setup = [] {
+    FluidSetup s;
+    s.grid = grid(24);
+    s.flow = {1.0, 0.05};
+    s.steady = true;
+    s.sides.push_back({"top", SideCondition::Type::do_nothing, {}});
+    for (const char* w : {"left", "right", "bottom"})
+      s.sides.push_back({w, SideCondition::Type::velocity, [](const Vec2&, double) { return Vec2(0, 0); }});
+    EmbeddedBody b;
+    b.name = "square";
+    b.vertices = {{0.3, 0.3}, {0.6, 0.32}, {0.58, 0.6}, {0.31, 0.57}};
+    b.centre = {0.45, 0.45};
+    b.offset = [](double t) { return Vec2(0.02 * t, -0.01 * t); };
+    s.bodies.push_back(b);
+    return s;
+  };
+  FluidField a(setup()), d(setup());
+  a.initialize(0), d.initialize(0);
+  for (int n = 1; n <= 3; ++n) {
+    const double t = n * 1.0;
+    std::vector<Vec2> v = a.setup().bodies[0].vertices_at(t), vel(v.size(), Vec2(0.02, -0.01));
+    d.drive_body(0, v, vel);
+    ASSERT_TRUE(a.solve_step(t).converged);
+    ASSERT_TRUE(d.solve_step(t).converged);
+    a.accept_step(), d.accept_step();
+    const Vec2 fa = a.body_force(0), fd = d.body_force(0);
+    EXPECT_GT(fa.norm(), 1e-3);
+    EXPECT_NEAR((fa - fd).norm(), 0, 1e-6 * fa.norm()) << "step " << n;
+  }
+}
