@@ -123,6 +123,7 @@ void check_scene_without_variants(const CaseFile& c) {
         c.fail(side, "interface '" + i["name"].as<std::string>() + "' names body '" + s.substr(0, dot) +
                          "', which does not exist" + did_you_mean(s.substr(0, dot), names),
                "bodies: " + join(names));
+      if (!meshes.count(s.substr(0, dot))) continue;  // a fluid side names the embedded body it creates
       const Mesh<2>& mesh = meshes.at(s.substr(0, dot));
       if (!mesh.has_boundary(s.substr(dot + 1)))
         c.fail(side, "body '" + s.substr(0, dot) + "' has no boundary '" + s.substr(dot + 1) + "'" +

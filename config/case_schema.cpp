@@ -78,7 +78,7 @@ SchemaPtr mesh_schema() {
        with_default("grading", vec2(positive("")), "[1, 1]",
                     "ratio of last to first cell size along x and y (generated meshes)")},
       "The body's mesh: a file or a generated structured mesh (boundaries bottom, right, top, "
-      "left; corner points bottom_left, bottom_right, top_right, top_left).");
+      "left, and outline = all four; corner points bottom_left, bottom_right, top_right, top_left).");
   s->one_of = {"file", "rectangle", "quadrilateral"};
   s->one_of_required = true;
   return s;
@@ -247,9 +247,11 @@ SchemaPtr body_schema() {
 SchemaPtr interface_schema() {
   return object(
       {required("name", string(), "interface name"),
-       required("type", choice({"contact", "tied"}),
+       required("type", choice({"contact", "tied", "fsi"}),
                 "contact: frictionless contact resolved by the contact broker; tied: matching "
-                "nodes glued (poro layer on its solid)"),
+                "nodes glued (poro layer on its solid); fsi: a solid boundary wetted by the fluid "
+                "(between: [fluid.NAME, solid.boundary]; NAME becomes an embedded body of the fluid "
+                "driven by the solid)"),
        required("between", list(string(), 2, 2),
                 "the two sides as body.boundary (e.g. [layer.top, stamp.bottom]); for contact the "
                 "first is the slave side, where the Lagrange multiplier lives"),

@@ -67,6 +67,12 @@ Mesh<2> make_structured_quad_mesh(const StructuredQuadSpec& spec) {
     right.push_back({cell(nx - 1, j), 1});
     left.push_back({cell(0, j), 3});
   }
+  // The whole outline, counter-clockwise (a body immersed in a fluid is wetted all round).
+  auto& outline = m.boundaries["outline"];
+  outline = bottom;
+  outline.insert(outline.end(), right.begin(), right.end());
+  outline.insert(outline.end(), top.rbegin(), top.rend());
+  outline.insert(outline.end(), left.rbegin(), left.rend());
   m.node_sets["bottom_left"] = {node(0, 0)};
   m.node_sets["bottom_right"] = {node(nx, 0)};
   m.node_sets["top_right"] = {node(nx, ny)};

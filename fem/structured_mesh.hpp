@@ -1,7 +1,8 @@
 #pragma once
 // Structured quadrilateral meshes: a logical nx x ny grid mapped bilinearly onto any convex
 // quadrilateral (a rectangle is the common case), optionally graded. Boundaries are named
-// bottom, right, top, left (in logical orientation); the corners are node sets bottom_left,
+// bottom, right, top, left (in logical orientation), and outline (all four); the corners are
+// node sets bottom_left,
 // bottom_right, top_right, top_left.
 #include <array>
 

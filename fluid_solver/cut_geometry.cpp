@@ -155,11 +155,16 @@ bool CutMesh::update(const std::vector<BodyBoundary>& input) {
   // Normalise: counter-clockwise, checked.
   std::vector<BodyBoundary> bodies = input;
   const Vec2 box_lo(grid_.xs.front(), grid_.ys.front()), box_hi(grid_.xs.back(), grid_.ys.back());
-  for (BodyBoundary& b : bodies) {
+  std::vector<char> reversed(bodies.size(), 0);
+  for (size_t bi = 0; bi < bodies.size(); ++bi) {
+    BodyBoundary& b = bodies[bi];
     if (b.vertices.size() < 3)
       throw UserError("body '" + b.name + "' has a boundary of " + std::to_string(b.vertices.size()) +
                       " vertices; a closed boundary needs at least 3");
-    if (polygon_area(b.vertices) < 0) std::reverse(b.vertices.begin(), b.vertices.end());
+    if (polygon_area(b.vertices) < 0) {
+      std::reverse(b.vertices.begin(), b.vertices.end());
+      reversed[bi] = 1;
+    }
     for (const Vec2& p : b.vertices)
       if (p.x() < box_lo.x() || p.x() > box_hi.x() || p.y() < box_lo.y() || p.y() > box_hi.y())
         throw UserError("body '" + b.name + "' leaves the fluid box: vertex (" + std::to_string(p.x()) + ", " +
@@ -193,6 +198,7 @@ bool CutMesh::update(const std::vector<BodyBoundary>& input) {
     if (same) return false;
   }
   bodies_ = std::move(bodies);
+  reversed_ = std::move(reversed);
   ++n_cuts_;
   for (CellCut& c : cells_) c = CellCut{};
 
@@ -251,7 +257,15 @@ bool CutMesh::update(const std::vector<BodyBoundary>& input) {
             for (size_t o = 0; o < bodies_.size() && !in_other; ++o)
               if (o != b && bg::covered_by(bp(fluid_side), polys[o])) in_other = true;
             if (in_other) continue;
-            cells_[size_t(c)].interface.push_back({int(b), int(k), u0, u1, pa, pb, n});
+            // Segment and parameters in the caller's vertex order (we may have reversed it).
+            int seg = int(k);
+            double s_a = u0, s_b = u1;
+            if (reversed_[b]) {
+              const int nv = int(V.size());
+              seg = ((nv - 2 - int(k)) % nv + nv) % nv;
+              s_a = 1 - u1, s_b = 1 - u0;
+            }
+            cells_[size_t(c)].interface.push_back({int(b), seg, s_a, s_b, pa, pb, n});
             has_piece[size_t(c)] = 1;
           }
         }

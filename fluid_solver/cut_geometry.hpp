@@ -49,7 +49,8 @@ struct QuadraturePoint {
 };
 
 // A piece of a body boundary inside one cell. The body segment index and the parameters along
-// it (0 at vertex `segment`, 1 at the next vertex) let the caller interpolate body data.
+// it (0 at vertex `segment`, 1 at the next vertex, in the vertex order the caller gave) let the
+// caller interpolate body data.
 struct InterfacePiece {
   int body = 0, segment = 0;
   double s0 = 0, s1 = 1;
@@ -114,7 +115,8 @@ class CutMesh {
 
   BackgroundGrid grid_;
   CutOptions options_;
-  std::vector<BodyBoundary> bodies_;
+  std::vector<BodyBoundary> bodies_;   // counter-clockwise copies
+  std::vector<char> reversed_;         // body given clockwise (pieces refer to the given order)
   std::vector<CellCut> cells_;
   std::vector<GridFace> faces_;
   std::vector<int> ghost_faces_, active_faces_;

@@ -186,6 +186,20 @@ FluidSetup fluid_setup_from_case(const cfg::CaseFile& c, const YAML::Node& body)
     }
     s.bodies.push_back(std::move(b));
   }
+  // Solid boundaries wetted by this fluid (fsi interfaces): embedded bodies driven by the solid.
+  for (const YAML::Node& in : c.root()["interfaces"]) {
+    if (in["type"].as<std::string>() != "fsi") continue;
+    for (const YAML::Node& side : in["between"]) {
+      const std::string sd = side.as<std::string>();
+      if (sd.substr(0, sd.find('.')) != s.name) continue;
+      EmbeddedBody b;
+      b.name = sd.substr(sd.find('.') + 1);
+      for (const EmbeddedBody& o : s.bodies)
+        if (o.name == b.name) c.fail(side, "the fluid already has an embedded body '" + b.name + "'", "name the fsi side differently");
+      b.driven = true;  // vertices and velocities come from the solid
+      s.bodies.push_back(std::move(b));
+    }
+  }
   s.newton = cfg::newton_options(time);
   s.linear = cfg::linear_solver_options(time);
   return s;

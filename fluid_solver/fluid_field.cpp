@@ -97,6 +97,8 @@ void FluidField::initialize(double t0) {
   x_old_ = x_;
   x_older_ = x_;
   have_older_ = false;
+  accepted_active_node_ = active_node_;
+  accepted_active_cell_ = active_cell_;
 }
 
 void FluidField::set_initial_velocity(const VectorField& u0) {
@@ -112,20 +114,21 @@ void FluidField::update_geometry(double t) {
   auto t0 = Clock::now();
   std::vector<cut::BodyBoundary> bodies;
   for (const EmbeddedBody& b : setup_.bodies) bodies.push_back({b.name, b.vertices_at(t)});
+  cut_body_vertices_.clear();
+  for (const cut::BodyBoundary& b : bodies) cut_body_vertices_.push_back(b.vertices);
   const bool recut = cut_.update(bodies);
   if (recut || !dofs_) rebuild_topology();
   geometry_s_ += since(t0);
 }
 
-void FluidField::extend_to_exposed_nodes(const std::vector<char>& was_active_cell,
-                                         const std::vector<char>& active_node) {
-  // Nodes that join the computation take their old value from the old solution extended: the
-  // bilinear field of the nearest cell that was active, evaluated (extrapolated) at the node.
-  // Ghost penalty made that field smooth across the old cut cells, so this is its extension.
+void FluidField::extend_to_exposed_nodes() {
+  // Nodes active now but not in the accepted state take their old values from the old solution
+  // extended: the bilinear field of the nearest cell active in the accepted state, evaluated
+  // (extrapolated) at the node. Ghost penalty made that field smooth across the old cut cells, so
+  // this is its extension. Relative to the accepted state, so repeated coupling iterations agree.
   const cut::BackgroundGrid& g = setup_.grid;
-  const std::vector<double> old = x_old_;
   for (int n = 0; n < g.n_nodes(); ++n) {
-    if (!active_node[size_t(n)] || active_node_[size_t(n)]) continue;
+    if (!active_node_[size_t(n)] || accepted_active_node_[size_t(n)]) continue;
     const int i = n % (g.nx() + 1), j = n / (g.nx() + 1);
     const Vec2 p = g.node_point(n);
     double best = std::numeric_limits<double>::infinity(), value[3] = {0, 0, 0};
@@ -133,20 +136,19 @@ void FluidField::extend_to_exposed_nodes(const std::vector<char>& was_active_cel
     for (int cj = std::max(j - 2, 0); cj <= std::min(j + 1, g.ny() - 1); ++cj)
       for (int ci = std::max(i - 2, 0); ci <= std::min(i + 1, g.nx() - 1); ++ci) {
         const int c = g.cell(ci, cj);
-        if (!was_active_cell[size_t(c)]) continue;
+        if (!accepted_active_cell_[size_t(c)]) continue;
         const double d = (0.5 * (g.lower(c) + g.upper(c)) - p).norm();
         if (d > best * (1 + 1e-9)) continue;
         if (d < best * (1 - 1e-9)) best = d, count = 0, value[0] = value[1] = value[2] = 0;
         const kernels::Shape sh = kernels::q1_shape(g.lower(c), g.upper(c), p);
         const auto nodes = g.cell_nodes(c);
         for (int a = 0; a < 4; ++a)
-          for (int k = 0; k < 3; ++k) value[k] += sh.N[a] * old[size_t(3 * nodes[size_t(a)] + k)];
+          for (int k = 0; k < 3; ++k) value[k] += sh.N[a] * x_old_[size_t(3 * nodes[size_t(a)] + k)];
         ++count;
       }
     if (count == 0) continue;  // nothing nearby was fluid: keep what the node had
     for (int k = 0; k < 3; ++k)
       x_older_[size_t(3 * n + k)] = x_old_[size_t(3 * n + k)] = x_[size_t(3 * n + k)] = value[k] / count;
-    ++exposed_nodes_;
   }
 }
 
@@ -166,7 +168,6 @@ void FluidField::rebuild_topology() {
     return;
   }
   ++topology_rebuilds_;
-  if (!active_node_.empty() && !setup_.steady) extend_to_exposed_nodes(active_cell_, active_node);
   active_node_ = active_node;
   active_cell_ = active_cell;
   dofs_ = std::make_unique<DofMap>(g.n_nodes(), 3);
@@ -463,6 +464,7 @@ NewtonReport FluidField::solve_step(double t_new) {
   dt_ = t_new - t_;
   x_ = x_old_;
   update_geometry(t_new);
+  if (!setup_.steady) extend_to_exposed_nodes();
   set_dirichlet_values(t_new);
   return solve_newton(*this, solver_, setup_.newton, log_);
 }
@@ -470,11 +472,33 @@ NewtonReport FluidField::solve_step(double t_new) {
 void FluidField::accept_step() {
   for (EmbeddedBody& b : setup_.bodies)
     if (b.driven) b.accepted_vertices = b.vertices;
+  for (size_t n = 0; n < active_node_.size(); ++n)
+    if (active_node_[n] && !accepted_active_node_[n]) ++exposed_nodes_;
+  accepted_active_node_ = active_node_;
+  accepted_active_cell_ = active_cell_;
   have_older_ = t_new_ > t_;  // a real step: the old state becomes history for BDF2
   dt_old_ = dt_;
   t_ = t_new_;
   x_older_ = x_old_;
   x_old_ = x_;
+}
+
+FluidField::Checkpoint FluidField::checkpoint() const {
+  Checkpoint c{t_, dt_old_, have_older_, x_old_, x_older_, {}, accepted_active_node_, accepted_active_cell_};
+  for (const EmbeddedBody& b : setup_.bodies) c.accepted_vertices.push_back(b.accepted_vertices);
+  return c;
+}
+
+void FluidField::restore(const Checkpoint& c) {
+  t_ = t_new_ = c.t;
+  dt_old_ = c.dt_old;
+  have_older_ = c.have_older;
+  x_old_ = c.x_old;
+  x_older_ = c.x_older;
+  x_ = x_old_;
+  for (size_t b = 0; b < setup_.bodies.size(); ++b) setup_.bodies[b].accepted_vertices = c.accepted_vertices[b];
+  accepted_active_node_ = c.active_node;
+  accepted_active_cell_ = c.active_cell;
 }
 
 Vec2 FluidField::velocity(const Vec2& p) const {
@@ -530,7 +554,10 @@ std::vector<Vec2> FluidField::body_nodal_forces(int b) const {
         const Vec2 t = 0.5 * piece.length() *
                        kernels::body_traction(setup_.flow, setup_.stabilisation, step_parameters(), x.data(),
                                               kernels::q1_shape(g.lower(c), g.upper(c), p), piece.normal, gd, g.h(c));
-        const double along = piece.s0 + u * (piece.s1 - piece.s0);  // position on the body segment
+        // Position on the body segment, from the point itself (robust to the piece's direction).
+        const std::vector<Vec2>& V = cut_body_vertices_[size_t(b)];
+        const Vec2 A = V[size_t(piece.segment)], d = V[(size_t(piece.segment) + 1) % nv] - A;
+        const double along = std::clamp((p - A).dot(d) / d.squaredNorm(), 0.0, 1.0);
         F[size_t(piece.segment)] += (1 - along) * t;
         F[(size_t(piece.segment) + 1) % nv] += along * t;
       }

@@ -117,6 +117,17 @@ class FluidField final : public NonlinearProblem {
   // 2-norm condition number of the Jacobian at the current state (dense SVD; small grids).
   double condition_number();
 
+  // Coupling: the accepted state, to go back to when an implicit window iterates again.
+  struct Checkpoint {
+    double t, dt_old;
+    bool have_older;
+    std::vector<double> x_old, x_older;
+    std::vector<std::vector<Vec2>> accepted_vertices;
+    std::vector<char> active_node, active_cell;
+  };
+  Checkpoint checkpoint() const;
+  void restore(const Checkpoint& c);
+
   // NonlinearProblem
   void assemble(bool with_jacobian) override;
   std::span<const double> residual() const override { return assembler_->residual(); }
@@ -133,7 +144,7 @@ class FluidField final : public NonlinearProblem {
   void check_body_motion(double t_new) const;
   void update_geometry(double t);
   void rebuild_topology();
-  void extend_to_exposed_nodes(const std::vector<char>& was_active_cell, const std::vector<char>& active_node);
+  void extend_to_exposed_nodes();
   void set_dirichlet_values(double t);
   template <class T>
   void cell_terms(int c, const T* x, T* R) const;
@@ -162,6 +173,8 @@ class FluidField final : public NonlinearProblem {
   bool have_older_ = false;
   double dt_old_ = 1;
   std::vector<char> active_node_, active_cell_;  // of the current topology
+  std::vector<char> accepted_active_node_, accepted_active_cell_;  // of the accepted state
+  std::vector<std::vector<Vec2>> cut_body_vertices_;  // body vertices of the current cut
   int exposed_nodes_ = 0;                        // nodes that joined the fluid so far
   int topology_rebuilds_ = 0;                    // dof map and pattern rebuilt (active set changed)
 };

@@ -10,6 +10,7 @@
 #include "fem/log.hpp"
 #include "fem/progress.hpp"
 #include "fem/text.hpp"
+#include "fluid_solver/coupled_fluid.hpp"
 #include "fluid_solver/fluid_case.hpp"
 
 namespace asperity::fluid {
@@ -91,7 +92,12 @@ cfg::RunResult simulate_case(const cfg::CaseFile& c, const RunDirectory& dir, co
   if (!found) c.fail(c.root()["bodies"], "the case has no fluid body for fluid_solver", "add a body of type fluid");
   std::unique_ptr<FluidField> field;
   try {
-    field = std::make_unique<FluidField>(fluid_setup_from_case(c, body));
+    FluidSetup setup = fluid_setup_from_case(c, body);
+    for (const EmbeddedBody& b : setup.bodies)
+      if (b.driven)
+        c.fail(body, "embedded body '" + b.name + "' is the wetted boundary of a solid (fsi interface): "
+                     "the scene is coupled", "run it with the orchestrator: orchestrator run CASE");
+    field = std::make_unique<FluidField>(std::move(setup));
     field->initialize(0.0);
   } catch (const InputError&) {
     throw;
@@ -207,6 +213,7 @@ int fluid_main(int argc, char** argv) {
   p.tag = "fluid";
   p.what = "the fluid";
   p.simulate = simulate_case;
+  p.participant = run_coupled_fluid;
   return cfg::standalone_main(argc, argv, p);
 }
 

@@ -58,3 +58,17 @@ add_test(NAME fluid_nodal_forces_sum_to_drag COMMAND ${ASPERITY_PYTHON} -c
 set_tests_properties(fluid_nodal_forces_sum_to_drag PROPERTIES FIXTURES_REQUIRED st2d1)
 asperity_failure_test(fluid_bad_components 2 "components_on_traction.yaml:[0-9]+:[0-9]+: error: 'components: normal' applies to velocity sides only"
   ${fluid} ${bad}/components_on_traction.yaml --out ${ASP_RUNS}/fluid_bad_components)
+
+# Partitioned FSI groundwork (issue 7): fluid_solver and solid_solver as two processes, the
+# fluid cut by the block's outline; a very stiff block must give the rigid block's forces.
+add_test(NAME fluid_fsi_rigid_block COMMAND ${check} ${ASP_CASES}/coupling/fsi_rigid_block.yaml
+  ${ASP_RUNS}/fluid_fsi_rigid_block --participants fluid_solver)
+set_tests_properties(fluid_fsi_rigid_block PROPERTIES FIXTURES_SETUP fsi_rigid)
+add_test(NAME fluid_fsi_stiff_block COMMAND ${check} ${ASP_CASES}/coupling/fsi_stiff_block.yaml
+  ${ASP_RUNS}/fluid_fsi_stiff_block --participants fluid,block
+  --expect "summary['coupling']['converged_windows'] == 2"
+  --expect "summary['coupling']['iterations_mean'] <= 4")
+set_tests_properties(fluid_fsi_stiff_block PROPERTIES FIXTURES_SETUP fsi_stiff)
+add_test(NAME fluid_fsi_stiff_equals_rigid COMMAND ${ASPERITY_PYTHON} -c
+  "import json,sys; a=json.load(open('${ASP_RUNS}/fluid_fsi_stiff_block/summary.json'))['metrics']; b=json.load(open('${ASP_RUNS}/fluid_fsi_rigid_block/summary.json'))['metrics']; dx=abs(a['fluid_block_fx']/b['block_fx']-1); dy=abs(a['fluid_block_fy']-b['block_fy'])/abs(b['block_fx']); print('coupled', a['fluid_block_fx'], a['fluid_block_fy'], 'rigid', b['block_fx'], b['block_fy'], 'relative', dx, dy); sys.exit(0 if dx < 1e-5 and dy < 1e-5 else 1)")
+set_tests_properties(fluid_fsi_stiff_equals_rigid PROPERTIES FIXTURES_REQUIRED "fsi_rigid;fsi_stiff")

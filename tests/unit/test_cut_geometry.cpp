@@ -196,3 +196,23 @@ TEST(CutGeometry, BadBodiesAreRefusedWithAReason) {
     EXPECT_NE(std::string(e.what()).find("crosses itself"), std::string::npos) << e.what();
   }
 }
+
+TEST(CutGeometry, PiecesReferToTheGivenVertexOrder) {
+  // The same square given counter-clockwise and clockwise: every piece's (segment, s0, s1) must
+  // reproduce its end points from the vertices as given.
+  const std::vector<Vec2> ccw = {{0.3, 0.3}, {0.7, 0.32}, {0.68, 0.71}, {0.31, 0.69}};
+  std::vector<Vec2> cw(ccw.rbegin(), ccw.rend());
+  for (const auto& v : {ccw, cw}) {
+    CutMesh mesh(uniform_grid(0, 1, 7, 0, 1, 7));
+    mesh.update({{"square", v}});
+    int pieces = 0;
+    for (int c = 0; c < mesh.grid().n_cells(); ++c)
+      for (const InterfacePiece& p : mesh.cell(c).interface) {
+        const Vec2 A = v[size_t(p.segment)], B = v[(size_t(p.segment) + 1) % v.size()];
+        const Vec2 pa = A + p.s0 * (B - A), pb = A + p.s1 * (B - A);
+        EXPECT_LT(std::min((pa - p.a).norm() + (pb - p.b).norm(), (pa - p.b).norm() + (pb - p.a).norm()), 1e-12);
+        ++pieces;
+      }
+    EXPECT_GT(pieces, 8);
+  }
+}
