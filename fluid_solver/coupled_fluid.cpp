@@ -134,9 +134,9 @@ int run_coupled_fluid(const std::string& case_path, const std::vector<std::strin
     };
     std::map<std::string, TimeSeries> forces;
     auto on_window = [&] {
-      for (const auto& [b, d] : driven) {
-        const Vec2 F = field.body_force(b);
-        const std::string bn = field.setup().bodies[size_t(b)].name;
+      for (size_t b = 0; b < field.setup().bodies.size(); ++b) {  // rigid and driven bodies
+        const Vec2 F = field.body_force(int(b));
+        const std::string bn = field.setup().bodies[b].name;
         forces[bn + "_fx"].t.push_back(field.time()), forces[bn + "_fx"].v.push_back(F.x());
         forces[bn + "_fy"].t.push_back(field.time()), forces[bn + "_fy"].v.push_back(F.y());
       }

@@ -72,3 +72,15 @@ set_tests_properties(fluid_fsi_stiff_block PROPERTIES FIXTURES_SETUP fsi_stiff)
 add_test(NAME fluid_fsi_stiff_equals_rigid COMMAND ${ASPERITY_PYTHON} -c
   "import json,sys; a=json.load(open('${ASP_RUNS}/fluid_fsi_stiff_block/summary.json'))['metrics']; b=json.load(open('${ASP_RUNS}/fluid_fsi_rigid_block/summary.json'))['metrics']; dx=abs(a['fluid_block_fx']/b['block_fx']-1); dy=abs(a['fluid_block_fy']-b['block_fy'])/abs(b['block_fx']); print('coupled', a['fluid_block_fx'], a['fluid_block_fy'], 'rigid', b['block_fx'], b['block_fy'], 'relative', dx, dy); sys.exit(0 if dx < 1e-5 and dy < 1e-5 else 1)")
 set_tests_properties(fluid_fsi_stiff_equals_rigid PROPERTIES FIXTURES_REQUIRED "fsi_rigid;fsi_stiff")
+
+# Turek-Hron FSI1 (issue 7 groundwork), coarse: fluid D/h = 16 around the cylinder (28k
+# unknowns), flag 140 x 8 SVK cells; 8 IQN-ILS iterations. Measured: ux_A 2.257e-5 (0.6 %),
+# uy_A 7.924e-4 (3.5 %), drag 14.339 (0.3 %), lift 0.769 (0.7 %). Bounds (coarse): ux_A 3 %,
+# uy_A 6 %, drag 2 %, lift 5 %.
+add_test(NAME fsi_turek_hron_fsi1_coarse COMMAND ${check} ${ASP_CASES}/verify/turek_hron_fsi1.yaml
+  ${ASP_RUNS}/fsi_turek_hron_fsi1 --participants fluid,flag
+  --expect "summary['coupling']['converged_windows'] == 1"
+  --expect "abs(summary['metrics']['flag_ux_A'] / 2.27e-5 - 1) <= 0.03"
+  --expect "abs(summary['metrics']['flag_uy_A'] / 8.209e-4 - 1) <= 0.06"
+  --expect "abs((summary['metrics']['fluid_cylinder_fx'] + summary['metrics']['fluid_flag_fx']) / 14.295 - 1) <= 0.02"
+  --expect "abs((summary['metrics']['fluid_cylinder_fy'] + summary['metrics']['fluid_flag_fy']) / 0.7638 - 1) <= 0.05")
