@@ -84,3 +84,5 @@ add_test(NAME fsi_turek_hron_fsi1_coarse COMMAND ${check} ${ASP_CASES}/verify/tu
   --expect "abs(summary['metrics']['flag_uy_A'] / 8.209e-4 - 1) <= 0.06"
   --expect "abs((summary['metrics']['fluid_cylinder_fx'] + summary['metrics']['fluid_flag_fx']) / 14.295 - 1) <= 0.02"
   --expect "abs((summary['metrics']['fluid_cylinder_fy'] + summary['metrics']['fluid_flag_fy']) / 0.7638 - 1) <= 0.05")
+asperity_failure_test(fluid_bad_standalone_fsi 2 "fsi_stiff_block.yaml:[0-9]+:[0-9]+: error: embedded body 'block' is the wetted boundary of a solid \\(fsi interface\\): the scene is coupled.*orchestrator run"
+  ${fluid} ${ASP_CASES}/coupling/fsi_stiff_block.yaml --out ${ASP_RUNS}/fluid_bad_standalone_fsi)
