@@ -9,17 +9,17 @@ time: {mode: dynamic, end: 8, step: 0.005}
 bodies:
   - name: fluid
     type: fluid
-    grid:
+    grid:  # D/h = 24 around the cylinder (37.5k unknowns): 46 min on one core
       origin: [0, 0]
       size: [2.2, H]
       x:
-        - {to: 0.1, cells: 10, grading: 0.25}
-        - {to: 0.35, cells: 40}
-        - {to: 2.2, cells: 80, grading: 8}
+        - {to: 0.1, cells: 15, grading: 0.25}
+        - {to: 0.35, cells: 60}
+        - {to: 2.2, cells: 90, grading: 12}
       y:
-        - {to: 0.1, cells: 10, grading: 0.25}
-        - {to: 0.3, cells: 32}
-        - {to: H, cells: 10, grading: 4}
+        - {to: 0.1, cells: 15, grading: 0.25}
+        - {to: 0.3, cells: 48}
+        - {to: H, cells: 15, grading: 4}
     fluid: {viscosity: 1.0e-3, density: 1}
     embedded:
       - {name: cylinder, circle: {centre: [0.2, 0.2], radius: 0.05, segments: 512}}
