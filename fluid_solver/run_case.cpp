@@ -5,10 +5,10 @@
 #include <memory>
 
 #include "config/metrics.hpp"
+#include "config/step_report.hpp"
 #include "config/time_grid.hpp"
 #include "fem/errors.hpp"
 #include "fem/log.hpp"
-#include "fem/progress.hpp"
 #include "fem/text.hpp"
 #include "fluid_solver/coupled_fluid.hpp"
 #include "fluid_solver/fluid_case.hpp"
@@ -127,7 +127,7 @@ cfg::RunResult simulate_case(const cfg::CaseFile& c, const RunDirectory& dir, co
            " grid, " + std::to_string(st0.cut) + " cut cells, " + std::to_string(st0.outside) +
            " outside (not integrated), " + std::to_string(f.n_free_dofs()) + " unknowns, " +
            std::to_string(n_steps) + " step" + (n_steps > 1 ? "s" : ""));
-  auto last_report = Clock::now();
+  cfg::StepReporter reporter(log, prefix, n_steps, times.back());
   double assemble_s = 0, solve_s = 0;
   int max_dropped = 0;  // fluid islands dropped (a gap closed) at some step
   for (int s = 1; s <= n_steps; ++s) {
@@ -153,13 +153,7 @@ cfg::RunResult simulate_case(const cfg::CaseFile& c, const RunDirectory& dir, co
       row.push_back(v);
     }
     csv.row(row);
-    if (prefix.empty()) {
-      char line[200];
-      std::snprintf(line, sizeof line,
-                    "{\"kind\": \"step\", \"step\": %d, \"steps\": %d, \"t\": %.9g, \"end\": %.9g, \"newton\": %d}", s,
-                    n_steps, t, times.back(), rep.iterations);
-      Progress::write(line);
-    }
+    reporter.step(s, t, rep.iterations);
     if ((every > 0 && s % every == 0) || s == n_steps) {
       writer.write_step(t, f.output_fields());
       for (size_t b = 0; b < f.setup().bodies.size(); ++b) {
@@ -168,13 +162,6 @@ cfg::RunResult simulate_case(const cfg::CaseFile& c, const RunDirectory& dir, co
         for (size_t k = 0; k < F.size(); ++k)
           nodal_csv[b]->row({t, double(k), X[k].x(), X[k].y(), F[k].x(), F[k].y()});
       }
-    }
-    if (s == n_steps || since(last_report) > 2.0) {
-      char buf[160];
-      std::snprintf(buf, sizeof buf, "%sstep %d/%d  t = %.4g  newton %d  (%.0f%%, %.1f s)", prefix.c_str(), s, n_steps,
-                    t, rep.iterations, 100.0 * s / n_steps, since(t_start));
-      log.info(buf);
-      last_report = Clock::now();
     }
   }
   std::vector<std::pair<std::string, const TimeSeries*>> series;

@@ -5,10 +5,10 @@
 #include <memory>
 
 #include "config/metrics.hpp"
+#include "config/step_report.hpp"
 #include "config/stepping.hpp"
 #include "config/time_grid.hpp"
 #include "fem/log.hpp"
-#include "fem/progress.hpp"
 #include "poro_solver/coupled_layer.hpp"
 #include "poro_solver/monitors.hpp"
 #include "poro_solver/poro_case.hpp"
@@ -92,7 +92,7 @@ cfg::RunResult simulate_case(const cfg::CaseFile& c, const RunDirectory& dir, co
   log.info(prefix + "start: " + std::to_string(fields.size()) + " layer" + (fields.size() > 1 ? "s" : "") +
            ", " + std::to_string(res.dofs) + " unknowns, " + std::to_string(n_steps) + " step" +
            (n_steps > 1 ? "s" : ""));
-  auto last_report = Clock::now();
+  cfg::StepReporter reporter(log, prefix, n_steps, times.back());
   cfg::SteppingStats stats;
   std::vector<PoroField*> stepped;
   for (auto& f : fields) stepped.push_back(f.get());
@@ -108,23 +108,10 @@ cfg::RunResult simulate_case(const cfg::CaseFile& c, const RunDirectory& dir, co
     record(t_new);
     for (size_t b = 0; b < fields.size(); ++b)
       if (references[b]) references[b]->record(*fields[b], t_new, s);
-    if (prefix.empty()) {
-      char line[200];
-      std::snprintf(line, sizeof line,
-                    "{\"kind\": \"step\", \"step\": %d, \"steps\": %d, \"t\": %.9g, \"end\": %.9g, "
-                    "\"newton\": %d}", s, n_steps, t_new, times.back(), its);
-      Progress::write(line);
-    }
+    reporter.step(s, t_new, its);
     const bool final_step = s == n_steps;
     if ((every > 0 && s % every == 0) || final_step)
       for (size_t b = 0; b < fields.size(); ++b) writers[b]->write_step(t_new, fields[b]->output_fields());
-    if (final_step || since(last_report) > 2.0) {
-      char buf[160];
-      std::snprintf(buf, sizeof buf, "%sstep %d/%d  t = %.4g  newton %d  (%.0f%%, %.1f s)", prefix.c_str(), s,
-                    n_steps, t_new, its, 100.0 * s / n_steps, since(t_start));
-      log.info(buf);
-      last_report = Clock::now();
-    }
   }
   res.metrics["step_cutbacks"] = stats.cutbacks;
   res.steps = n_steps;

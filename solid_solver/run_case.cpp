@@ -12,8 +12,8 @@
 #include "config/stepping.hpp"
 #include "config/time_grid.hpp"
 #include "config/metrics.hpp"
+#include "config/step_report.hpp"
 #include "fem/log.hpp"
-#include "fem/progress.hpp"
 #include "fem/text.hpp"
 #include "solid_solver/coupled_body.hpp"
 #include "solid_solver/monitors.hpp"
@@ -55,7 +55,6 @@ RunResult simulate_case(const cfg::CaseFile& c, const RunDirectory& dir, const s
   const YAML::Node time = c.root()["time"];
   const std::vector<double> times = cfg::time_grid(cfg::time_grid_spec(time));
   const int n_steps = int(times.size());
-  const double t_end = times.back();
   const int every = c.root()["output"]["every"].as<int>();
 
   RunResult res;
@@ -84,7 +83,7 @@ RunResult simulate_case(const cfg::CaseFile& c, const RunDirectory& dir, const s
   log.info(prefix + "start: " + std::to_string(fields.size()) + " bod" + (fields.size() > 1 ? "ies" : "y") +
            ", " + std::to_string(res.dofs) + " unknowns, " + std::to_string(n_steps) + " step" +
            (n_steps > 1 ? "s" : ""));
-  auto last_report = Clock::now();
+  cfg::StepReporter reporter(log, prefix, n_steps, times.back());
   const int max_cutbacks = time["max_cutbacks"].as<int>();
   cfg::SteppingStats stats;
   std::vector<SolidField*> stepped;
@@ -98,23 +97,10 @@ RunResult simulate_case(const cfg::CaseFile& c, const RunDirectory& dir, const s
     int its = cfg::advance_fields(stepped, t_now, t_new, s, 0, max_cutbacks, stats, log, failure);
     t_now = t_new;
     record(t_new);
-    if (prefix.empty()) {
-      char line[200];
-      std::snprintf(line, sizeof line,
-                    "{\"kind\": \"step\", \"step\": %d, \"steps\": %d, \"t\": %.9g, \"end\": %.9g, "
-                    "\"newton\": %d}", s, n_steps, t_new, t_end, its);
-      Progress::write(line);
-    }
+    reporter.step(s, t_new, its);
     bool final_step = s == n_steps;
     if ((every > 0 && s % every == 0) || final_step)
       for (size_t b = 0; b < fields.size(); ++b) writers[b]->write_step(t_new, fields[b]->output_fields());
-    if (final_step || since(last_report) > 2.0) {
-      char buf[160];
-      std::snprintf(buf, sizeof buf, "%sstep %d/%d  t = %.4g  newton %d  (%.0f%%, %.1f s)", prefix.c_str(), s,
-                    n_steps, t_new, its, 100.0 * s / n_steps, since(t_start));
-      log.info(buf);
-      last_report = Clock::now();
-    }
   }
   res.assemble_s = stats.assemble_s;
   res.solve_s = stats.solve_s;
