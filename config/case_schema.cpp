@@ -24,7 +24,13 @@ SchemaPtr newton_schema() {
                  with_default("stol", nonnegative(""), "1e-12",
                               "convergence: Newton correction below stol times the solution norm "
                               "(the residual's round-off floor of stiff materials)"),
-                 with_default("line_search", boolean(), "true", "backtracking line search")},
+                 with_default("line_search", choice({"auto", "watchdog", "residual", "none"}), "auto",
+                              "how a Newton step is shortened: residual = backtrack until the "
+                              "residual norm falls; watchdog = full steps even where the residual "
+                              "rises, while it then falls fast, else back and backtrack "
+                              "(slender solids); none = full steps; every mode "
+                              "shortens steps into inadmissible states. auto = watchdog for "
+                              "solids, residual for fluid and poro")},
                 "Nonlinear solver of each step.");
 }
 

@@ -64,14 +64,18 @@ void read_vector_conditions(const CaseFile& c, const Mesh<2>& mesh, const YAML::
   }
 }
 
-NewtonOptions newton_options(const YAML::Node& time) {
+NewtonOptions newton_options(const YAML::Node& time, LineSearch automatic) {
   const YAML::Node nw = time["newton"];
   NewtonOptions o;
   o.max_iterations = nw["max_iterations"].as<int>();
   o.rtol = nw["rtol"].as<double>();
   o.atol = nw["atol"].as<double>();
   o.stol = nw["stol"].as<double>();
-  o.line_search = nw["line_search"].as<bool>();
+  const std::string ls = nw["line_search"].as<std::string>();
+  o.line_search = ls == "auto"       ? automatic
+                  : ls == "watchdog" ? LineSearch::watchdog
+                  : ls == "residual" ? LineSearch::residual
+                                     : LineSearch::none;
   return o;
 }
 

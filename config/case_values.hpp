@@ -27,7 +27,8 @@ void read_vector_conditions(const CaseFile& c, const Mesh<2>& mesh, const YAML::
                             const std::string& dirichlet_type, std::vector<DirichletCondition>& dirichlet,
                             std::vector<LoadCondition>* loads);
 
-NewtonOptions newton_options(const YAML::Node& time);
+// automatic: the line search "auto" stands for (the field knows whether it has a potential)
+NewtonOptions newton_options(const YAML::Node& time, LineSearch automatic);
 LinearSolverOptions linear_solver_options(const YAML::Node& time);
 
 }  // namespace asperity::cfg

@@ -1,6 +1,7 @@
 #include "fem/log.hpp"
 
 #include <chrono>
+#include <cstdlib>
 #include <mutex>
 
 namespace asperity {
@@ -9,7 +10,8 @@ struct Sinks {
   std::mutex mutex;
   std::FILE* file = nullptr;
   LogLevel stderr_level = LogLevel::info;
-  LogLevel file_level = LogLevel::info;
+  // ASPERITY_DEBUG=1 puts debug lines (Newton iterations, ...) into the run's log file
+  LogLevel file_level = std::getenv("ASPERITY_DEBUG") ? LogLevel::debug : LogLevel::info;
   std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
 };
 Sinks& sinks() {

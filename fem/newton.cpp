@@ -31,6 +31,31 @@ std::string NewtonReport::history() const {
   return s;
 }
 
+namespace {
+// One trial of a line search: moves the state from `applied` to `alpha` times delta and
+// assembles; the residual norm, or infinity when the trial state is inadmissible.
+struct Trial {
+  NonlinearProblem& problem;
+  NewtonReport& rep;
+  std::string rejection;  // why the last inadmissible trial was rejected
+  double to(std::span<const double> delta, double& applied, double alpha) {
+    problem.update(delta, alpha - applied);
+    applied = alpha;
+    auto ta = std::chrono::steady_clock::now();
+    double r;
+    try {
+      problem.assemble(true);
+      r = norm(problem.residual());
+    } catch (const LocalStateError& e) {
+      r = std::numeric_limits<double>::infinity();
+      rejection = e.what();
+    }
+    rep.assemble_s += seconds_since(ta);
+    return r;
+  }
+};
+}  // namespace
+
 NewtonReport solve_newton(NonlinearProblem& problem, LinearSolver& solver,
                           const NewtonOptions& opt, const Logger& log) {
   NewtonReport rep;
@@ -53,7 +78,12 @@ NewtonReport solve_newton(NonlinearProblem& problem, LinearSolver& solver,
     rep.failure = "the residual is not finite at the start of the solve";
     return rep;
   }
+  Trial trial{problem, rep, {}};
   std::string last_rejection;  // why the line search last shortened a step
+  // Watchdog: the full steps taken since the reference state (where the residual was r_ref);
+  // undone when one neither beats r_ref nor halves the residual of the step before.
+  std::vector<std::pair<std::vector<double>, double>> since_ref;
+  double r_ref = r;
   while (!converged(r)) {
     if (rep.iterations >= opt.max_iterations) {
       rep.failure = "no convergence in " + std::to_string(opt.max_iterations) + " iterations";
@@ -67,30 +97,49 @@ NewtonReport solve_newton(NonlinearProblem& problem, LinearSolver& solver,
     auto ts = std::chrono::steady_clock::now();
     solver.solve(problem.jacobian(), rhs, delta);
     rep.solve_s += seconds_since(ts);
+
+    const bool watchdog = opt.line_search == LineSearch::watchdog;
+    if (watchdog && since_ref.empty()) r_ref = r;
+    // the residual a trial must beat, and whether a higher one is still taken (full steps)
+    const double r_base = watchdog ? r_ref : r;
+    const bool backtrack = opt.line_search == LineSearch::residual;
     double alpha = 1, applied = 0, r_trial = std::numeric_limits<double>::infinity();
-    std::string rejected_reason;
     for (int b = 0; b <= opt.max_backtracks; ++b) {
-      problem.update(delta, alpha - applied);
-      applied = alpha;
-      auto ta = std::chrono::steady_clock::now();
-      try {
-        problem.assemble(true);
-        r_trial = norm(problem.residual());
-      } catch (const LocalStateError& e) {
-        r_trial = std::numeric_limits<double>::infinity();
-        rejected_reason = e.what();
-        last_rejection = rejected_reason;
+      r_trial = trial.to(delta, applied, alpha);
+      if (!std::isfinite(r_trial)) {  // inadmissible: every mode shortens the step
+        if (!trial.rejection.empty()) last_rejection = trial.rejection;
+        alpha *= 0.5;
+        continue;
       }
-      rep.assemble_s += seconds_since(ta);
-      bool finite = std::isfinite(r_trial);
-      if (finite && (!opt.line_search || r_trial <= (1 - 1e-4 * alpha) * r || converged(r_trial)))
-        break;
-      if (!opt.line_search && !finite) break;
+      if (!backtrack || converged(r_trial) || r_trial <= (1 - 1e-4 * alpha) * r_base) break;
       alpha *= 0.5;
     }
+    if (watchdog && std::isfinite(r_trial)) {
+      if (r_trial <= (1 - 1e-4 * applied) * r_ref || converged(r_trial)) {
+        since_ref.clear();
+      } else if (since_ref.empty() ||
+                 (r_trial <= 0.5 * r && int(since_ref.size()) < opt.watchdog_steps)) {
+        since_ref.emplace_back(delta, applied);  // first rise, or falling fast from a peak
+      } else {
+        // the full steps did not pay off: back to the reference, backtrack along its step
+        problem.update(delta, -applied);
+        for (auto it = since_ref.rbegin(); it != since_ref.rend(); ++it)
+          problem.update(it->first, -it->second);
+        delta = since_ref.front().first;
+        const double first = since_ref.front().second;
+        since_ref.clear();
+        applied = 0, alpha = 0.5 * first;
+        for (int b = 0; b <= opt.max_backtracks; ++b) {
+          r_trial = trial.to(delta, applied, alpha);
+          if (std::isfinite(r_trial) && r_trial <= (1 - 1e-4 * alpha) * r_ref) break;
+          if (!std::isfinite(r_trial) && !trial.rejection.empty()) last_rejection = trial.rejection;
+          alpha *= 0.5;
+        }
+      }
+    }
     if (!std::isfinite(r_trial)) {
-      rep.failure = rejected_reason.empty() ? "the residual became NaN or infinite"
-                                            : rejected_reason + " for every line-search step";
+      rep.failure = trial.rejection.empty() ? "the residual became NaN or infinite"
+                                            : trial.rejection + " for every line-search step";
       rep.residuals.push_back(r_trial);
       rep.step_lengths.push_back(applied);
       return rep;

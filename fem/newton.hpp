@@ -26,6 +26,16 @@ class NonlinearProblem {
   virtual double state_norm() const = 0;
 };
 
+// How a Newton step is shortened. residual: backtrack until the residual norm falls. watchdog
+// (after Chamberlain et al. 1982): a full step may raise the residual; the full steps after it are
+// kept while each halves the residual of the one before, until one is below the residual where
+// they started. A step that does neither sends the state back there, and the first step is
+// backtracked. A slender body's first, linear, step raises its residual norm through the axial
+// forces of the stretched fibres (CSM1: 0.4 -> 5200 -> 201 -> 0.39 -> converged), and the plain
+// residual test then crawls in steps of 1e-3. none: full steps. Every mode shortens a step whose
+// trial state is inadmissible (an inverted element).
+enum class LineSearch { none, residual, watchdog };
+
 struct NewtonOptions {
   int max_iterations = 25;
   double rtol = 1e-10;  // on the residual norm relative to the first one of the solve
@@ -34,7 +44,8 @@ struct NewtonOptions {
   // round-off floor (stiff materials), where a residual test alone would never pass.
   double stol = 1e-12;
   int max_backtracks = 10;
-  bool line_search = true;
+  LineSearch line_search = LineSearch::residual;
+  int watchdog_steps = 8;  // at most this many full steps above the starting residual
 };
 
 struct NewtonReport {

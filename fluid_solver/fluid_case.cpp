@@ -200,7 +200,7 @@ FluidSetup fluid_setup_from_case(const cfg::CaseFile& c, const YAML::Node& body)
       s.bodies.push_back(std::move(b));
     }
   }
-  s.newton = cfg::newton_options(time);
+  s.newton = cfg::newton_options(time, LineSearch::residual);
   s.linear = cfg::linear_solver_options(time);
   return s;
 }

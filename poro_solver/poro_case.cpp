@@ -95,7 +95,7 @@ PoroSetup poro_setup_from_case(const cfg::CaseFile& c, const YAML::Node& body) {
     mm.pressure = c.expression(man["pressure"], kXY);
     s.manufactured = mm;
   }
-  s.newton = cfg::newton_options(time);
+  s.newton = cfg::newton_options(time, LineSearch::residual);
   s.linear = cfg::linear_solver_options(time);
   return s;
 }

@@ -49,7 +49,7 @@ SolidSetup solid_setup_from_case(const cfg::CaseFile& c, const YAML::Node& body)
   if (s.dynamic && !(s.density > 0))
     c.fail(mat, "body '" + s.name + "': a dynamic run needs material.density > 0",
            "set material.density, or time.mode: static");
-  s.newton = cfg::newton_options(time);
+  s.newton = cfg::newton_options(time, LineSearch::watchdog);
   s.linear = cfg::linear_solver_options(time);
   return s;
 }

@@ -9,6 +9,16 @@ asperity_case_test(solid_cook_membrane solid_solver verify/cook_membrane.yaml
   --expect "abs(gmsh16_tip_uy - ps16_tip_uy) <= 1e-9 * ps16_tip_uy")
 asperity_case_test(solid_beam_vibration solid_solver verify/beam_vibration.yaml
   --expect "period_rel_err <= 0.02" --expect "energy_drift <= 0.01")
+# The FSI benchmark's flag under gravity in one load step (Turek & Hron 2006): the references
+# within 1 % on the case's mesh, second order under refinement, the Richardson-extrapolated
+# r = 2/4 values within 1 %; no step halving (the residual line search needed more than 4).
+asperity_case_test(solid_turek_hron_csm1 solid_solver verify/turek_hron_csm1.yaml
+  --expect "uy_A_rel_error <= 0.01" --expect "ux_A_rel_error <= 0.01"
+  --expect "math.log2((r1_uy_A - uy_A) / (uy_A - r4_uy_A)) >= 1.8"
+  --expect "abs((r4_uy_A + (r4_uy_A - uy_A) / 3) / -6.6429e-2 - 1) <= 0.005"
+  --expect "abs((r4_ux_A + (r4_ux_A - ux_A) / 3) / -7.187e-3 - 1) <= 0.01"
+  --expect "abs(csm2_uy_A / -1.6970e-2 - 1) <= 0.01" --expect "abs(csm2_ux_A / -4.690e-4 - 1) <= 0.01"
+  --expect "step_cutbacks == 0 and r1_step_cutbacks == 0 and r4_step_cutbacks == 0")
 
 # Bad input: each ends with a clear message and a non-zero exit, never a crash.
 set(bad ${ASP_CASES}/bad)
