@@ -69,7 +69,10 @@ SchemaPtr fluid_stabilisation_schema() {
        with_default("pressure", nonnegative(""), "0.2",
                     "gamma_p of the pressure-gradient CIP term (0.2: docs/fluid.md, Schaefer-Turek study)"),
        with_default("ghost_viscous", nonnegative(""), "0.05", "gamma_nu of the viscous ghost penalty"),
-       with_default("nitsche", positive(""), "10", "1/gamma of the Nitsche penalty on embedded boundaries")},
+       with_default("nitsche", positive(""), "10", "1/gamma of the Nitsche penalty on embedded boundaries"),
+       with_default("nitsche_variant", choice({"skew", "symmetric"}), "skew",
+                    "sign of the viscous adjoint term: skew (the paper's eq:w_fsi, stable for any "
+                    "penalty) or symmetric (adjoint consistent, needs nitsche large enough)")},
       "Face-oriented stabilisation and Nitsche parameters (docs/fluid.md).");
 }
 

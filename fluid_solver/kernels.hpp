@@ -25,6 +25,9 @@ struct Stabilisation {
   double pressure = 0.2;       // gamma_p: h^2 / (mu/h + rho |u| + rho h/dt) [d_n p][d_n q]
   double ghost_viscous = 0.05; // gamma_nu: (mu h + rho h^3/dt) [d_n u][d_n v] on ghost faces
   double nitsche = 10;         // 1/gamma of eq:w_fsi
+  // adjoint term of the viscous part: +1 the paper's skew form (stable for any penalty), -1 the
+  // symmetric one (adjoint consistent; needs the penalty to dominate)
+  double nitsche_adjoint = 1;
 };
 
 // Time derivative du/dt ~ (c0 u + c1 u_old + c2 u_older) / dt: backward Euler (1, -1, 0) or
@@ -174,7 +177,8 @@ void nitsche_point(const Flow& fl, const Stabilisation& st, const StepParameters
     const double dNn = s.dN[a][0] * n.x() + s.dN[a][1] * n.y();
     const T dN_du = s.dN[a][0] * du[0] + s.dN[a][1] * du[1];
     for (int k = 0; k < 2; ++k)
-      R[3 * a + k] += w * (-s.N[a] * sn[k] + fl.mu * (dNn * du[k] + n[k] * dN_du) + pen * s.N[a] * du[k]);
+      R[3 * a + k] += w * (-s.N[a] * sn[k] + st.nitsche_adjoint * fl.mu * (dNn * du[k] + n[k] * dN_du) +
+                            pen * s.N[a] * du[k]);
     R[3 * a + 2] -= (w * s.N[a]) * du_n;
   }
 }

@@ -39,7 +39,7 @@ bodies:
       - {side: right, type: do_nothing}
   - name: flag
     type: solid
-    mesh: {rectangle: {origin: [x0, 0.19], size: [0.6 - x0, 0.02]}, cells: [140*r, 8*r]}
+    mesh: {rectangle: {origin: [x0, 0.19], size: [0.6 - x0, 0.02]}, cells: [280*r, 16*r]}
     material: {model: saint_venant_kirchhoff, E: 5.6e6, nu: 0.4, density: rho_s}
     boundary_conditions:
       - {boundary: left, type: displacement, value: [0, 0]}

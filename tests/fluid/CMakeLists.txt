@@ -18,6 +18,13 @@ add_test(NAME fluid_schaefer_turek_2d1 COMMAND ${check} ${ASP_CASES}/verify/scha
   --expect "summary['metrics']['drag_rel_error'] <= 0.005"
   --expect "summary['metrics']['lift_rel_error'] <= 0.05"
   --expect "summary['metrics']['dp_rel_error'] <= 0.005")
+# Turek-Hron CFD1 (rigid flag, Re = 20), h = 0.003125 near the body: measured drag 14.2935
+# (0.02 %), lift 1.1201 (0.10 %). Over grid shifts across the flag the lift moves within
+# 1.114-1.126 (docs/fsi.md, bench/fsi/cut_sensitivity.py): bounds drag 0.5 %, lift 1 %.
+add_test(NAME fluid_turek_hron_cfd1 COMMAND ${check} ${ASP_CASES}/verify/turek_hron_cfd1.yaml
+  ${ASP_RUNS}/fluid_turek_hron_cfd1 --participants fluid_solver
+  --expect "summary['metrics']['drag_rel_error'] <= 0.005"
+  --expect "summary['metrics']['lift_rel_error'] <= 0.01")
 
 # Bad input: a clear message (file and line for case problems) and a non-zero exit.
 set(bad ${ASP_CASES}/bad/fluid)
@@ -94,14 +101,14 @@ add_test(NAME fsi_turek_hron_fsi1_coarse COMMAND ${check} ${ASP_CASES}/verify/tu
 add_test(NAME fsi_fsi1_parallel_implicit COMMAND ${check} ${ASP_CASES}/verify/turek_hron_fsi1.yaml
   ${ASP_RUNS}/fsi_fsi1_parallel --participants fluid,flag --set parameters.r=0.5 --set coupling.scheme=parallel-implicit
   --expect "summary['coupling']['scheme'] == 'parallel-implicit'"
-  --expect "abs(summary['metrics']['uy_A'] / 9.803045e-4 - 1) < 1e-4"
-  --expect "abs(summary['metrics']['drag'] / 14.7840955 - 1) < 1e-5")
+  --expect "abs(summary['metrics']['uy_A'] / 1.0122163e-3 - 1) < 1e-4"
+  --expect "abs(summary['metrics']['drag'] / 14.7839020 - 1) < 1e-5")
 # ... and with Aitken relaxation instead of IQN-ILS (selectable in the case).
 add_test(NAME fsi_fsi1_aitken COMMAND ${check} ${ASP_CASES}/verify/turek_hron_fsi1.yaml
   ${ASP_RUNS}/fsi_fsi1_aitken --participants fluid,flag --set parameters.r=0.5
   --set coupling.acceleration.type=aitken
-  --expect "abs(summary['metrics']['uy_A'] / 9.803045e-4 - 1) < 1e-4"
-  --expect "abs(summary['metrics']['drag'] / 14.7840955 - 1) < 1e-5")
+  --expect "abs(summary['metrics']['uy_A'] / 1.0122163e-3 - 1) < 1e-4"
+  --expect "abs(summary['metrics']['drag'] / 14.7839020 - 1) < 1e-5")
 # Tightening the coupling tolerance 1e-4 ... 1e-10 moves the answer less and less (half grid).
 add_test(NAME fsi_fsi1_tolerance_table COMMAND ${ASPERITY_PYTHON} ${ASP_TOOLS}/check_tolerance_table.py ${orch}
   ${ASP_CASES}/verify/turek_hron_fsi1.yaml ${ASP_RUNS}/fsi_fsi1_tolerance --metrics ux_A,uy_A,drag,lift

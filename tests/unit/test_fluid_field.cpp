@@ -122,6 +122,40 @@ TEST(FluidMMS, FittedAndCutMeshesConvergeAtTheExpectedRates) {
   }
 }
 
+// The symmetric (adjoint-consistent) Nitsche variant: exact tangent on a cut cell, and the rates
+// of the skew one on the cut grids.
+TEST(FluidMMS, SymmetricNitscheHasAnExactTangentAndConverges) {
+  {
+    FluidSetup s = mms_setup(8, true);
+    s.stabilisation.nitsche_adjoint = -1;
+    FluidField f(s);
+    f.initialize(0);
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> U(-1, 1);
+    for (double& v : f.state()) v = U(rng);
+    int cut_cell = -1;
+    for (int c = 0; c < s.grid.n_cells(); ++c)
+      if (f.cut_mesh().cell(c).kind == cut::CellKind::cut && !f.cut_mesh().cell(c).interface.empty()) cut_cell = c;
+    ASSERT_GE(cut_cell, 0);
+    expect_tangent_matches(f, false, cut_cell);
+  }
+  std::vector<FlowErrors> e;
+  for (int n : {8, 16, 32}) {
+    FluidSetup s = mms_setup(n, true);
+    s.stabilisation.nitsche_adjoint = -1;
+    FluidField f(s);
+    f.initialize(0);
+    NewtonReport rep = f.solve_step(0);
+    ASSERT_TRUE(rep.converged) << rep.failure << "\n" << rep.history();
+    e.push_back(f.errors());
+  }
+  for (size_t k = 1; k < e.size(); ++k) {
+    const double rv = std::log2(e[k - 1].vel_l2 / e[k].vel_l2), rh = std::log2(e[k - 1].vel_h1 / e[k].vel_h1);
+    std::printf("symmetric n=%d: vel_l2 %.3e (%.2f) vel_h1 %.3e (%.2f)\n", 8 << k, e[k].vel_l2, rv, e[k].vel_h1, rh);
+    EXPECT_GT(rv, 1.8);
+    EXPECT_GT(rh, 0.9);
+  }
+}
 
 TEST(FluidForces, NodalForcesSumToTheBodyForce) {
   FluidSetup s = mms_setup(16, true);
