@@ -104,6 +104,7 @@ FluidSetup fluid_setup_from_case(const cfg::CaseFile& c, const YAML::Node& body)
   const YAML::Node co = body["cut"];
   s.cut.order = co["order"].as<int>();
   s.cut.min_fraction = co["min_fraction"].as<double>();
+  s.aggregate_fraction = co["aggregate_fraction"].as<double>();
   s.cut.island_fraction = co["island_fraction"].as<double>();
   s.cut.recut_tolerance = co["recut_tolerance"].as<double>();
   const YAML::Node time = c.root()["time"];

@@ -148,7 +148,7 @@ void FluidField::extend_to_exposed_nodes() {
     for (int cj = std::max(j - 2, 0); cj <= std::min(j + 1, g.ny() - 1); ++cj)
       for (int ci = std::max(i - 2, 0); ci <= std::min(i + 1, g.nx() - 1); ++ci) {
         const int c = g.cell(ci, cj);
-        if (!accepted_active_cell_[size_t(c)]) continue;
+        if (!accepted_active_cell_[size_t(c)] || host(c) != c) continue;
         const double d = (0.5 * (g.lower(c) + g.upper(c)) - p).norm();
         if (d > best * (1 + 1e-9)) continue;
         if (d < best * (1 - 1e-9)) best = d, count = 0, value[0] = value[1] = value[2] = 0;
@@ -167,12 +167,13 @@ void FluidField::extend_to_exposed_nodes() {
 void FluidField::rebuild_topology() {
   const cut::BackgroundGrid& g = setup_.grid;
   std::vector<char> active_node(size_t(g.n_nodes()), 0), active_cell(size_t(g.n_cells()), 0);
+  std::vector<int> hosts = host_cells();
   for (int c = 0; c < g.n_cells(); ++c)
     if (cut_.active(c)) {
       active_cell[size_t(c)] = 1;
-      for (int n : g.cell_nodes(c)) active_node[size_t(n)] = 1;
+      for (int n : g.cell_nodes(hosts[size_t(c)])) active_node[size_t(n)] = 1;
     }
-  if (assembler_ && active_cell == active_cell_) {
+  if (assembler_ && active_cell == active_cell_ && hosts == host_) {
     // The same cells are active: unknowns, constraints and the sparsity pattern stay; only which
     // faces get the ghost penalty may have changed.
     set_ghost_faces();
@@ -181,6 +182,7 @@ void FluidField::rebuild_topology() {
   ++topology_rebuilds_;
   active_node_ = active_node;
   active_cell_ = active_cell;
+  host_ = std::move(hosts);
   dofs_ = std::make_unique<DofMap>(g.n_nodes(), 3);
   for (int n = 0; n < g.n_nodes(); ++n)
     if (!active_node[size_t(n)])
@@ -227,7 +229,7 @@ void FluidField::rebuild_topology() {
     const int r = cut_.cell(c).region;
     if (region_open[size_t(r)]) continue;
     region_open[size_t(r)] = 1;
-    const int n = g.cell_nodes(c)[0];
+    const int n = g.cell_nodes(host(c))[0];
     const int id = dofs_->constrain_component(n, 2, 0);
     constraints_.push_back({-1, n, 2, id});
     pressure_pin_ = id;
@@ -239,13 +241,16 @@ void FluidField::rebuild_topology() {
   for (int c = 0; c < g.n_cells(); ++c) {
     if (!cut_.active(c)) continue;
     std::vector<int> d;
-    for (int n : g.cell_nodes(c))
+    for (int n : g.cell_nodes(host(c)))
       for (int k = 0; k < 3; ++k) d.push_back(3 * n + k);
     patch_of_cell_[size_t(c)] = int(patches.size());
     patches.push_back(std::move(d));
   }
   for (int f : cut_.active_faces()) {
     const cut::GridFace& gf = cut_.faces()[size_t(f)];
+    // One polynomial on both sides: no jump. Two aggregated cells: their hosts' own face carries
+    // the penalty (an extra one here would switch on and off with the slivers).
+    if (host(gf.first) == host(gf.second) || (host(gf.first) != gf.first && host(gf.second) != gf.second)) continue;
     std::vector<int> d = patches[size_t(patch_of_cell_[size_t(gf.first)])];
     const auto& d2 = patches[size_t(patch_of_cell_[size_t(gf.second)])];
     d.insert(d.end(), d2.begin(), d2.end());
@@ -259,6 +264,15 @@ void FluidField::rebuild_topology() {
 void FluidField::set_ghost_faces() {
   ghost_face_.assign(cut_.faces().size(), 0);
   for (int f : cut_.ghost_faces()) ghost_face_[size_t(f)] = 1;
+  // A cell that hosts an aggregated cut cell is treated as cut: a body edge sliding across a
+  // grid line then leaves the penalised faces as they were.
+  std::vector<char> hosting(size_t(setup_.grid.n_cells()), 0);
+  for (size_t c = 0; c < host_.size(); ++c)
+    if (host_[c] != int(c)) hosting[size_t(host_[c])] = 1;
+  for (int f : cut_.active_faces()) {
+    const cut::GridFace& gf = cut_.faces()[size_t(f)];
+    if (hosting[size_t(gf.first)] || hosting[size_t(gf.second)]) ghost_face_[size_t(f)] = 1;
+  }
   if (!retain_in_window_) return;
   // Retaining: a face that had the ghost penalty in a solve of this step keeps it (its cells are
   // kept active too), so that switching a cell between fluid and cut cannot flip it either.
@@ -283,9 +297,51 @@ void FluidField::set_dirichlet_values(double t) {
   dofs_->apply_constraints(x_);
 }
 
+std::vector<int> FluidField::host_cells() const {
+  const cut::BackgroundGrid& g = setup_.grid;
+  std::vector<int> hosts(size_t(g.n_cells()));
+  for (int c = 0; c < g.n_cells(); ++c) hosts[size_t(c)] = c;
+  const double theta = setup_.aggregate_fraction;
+  if (theta <= 0) return hosts;
+  auto healthy = [&](int c) {
+    const cut::CellCut& cc = cut_.cell(c);
+    return cc.kind != cut::CellKind::outside && !cc.ghost_only && cc.fluid_fraction >= theta;
+  };
+  for (int c = 0; c < g.n_cells(); ++c) {
+    const cut::CellCut& cc = cut_.cell(c);
+    if (cc.kind != cut::CellKind::cut || cc.ghost_only || cc.fluid_fraction >= theta) continue;
+    // The host is the healthy neighbour the sliver's fluid touches along the longest stretch of
+    // their shared side: the fluid there is the same fluid (a corner sliver goes to the cell
+    // beside its fluid, not to the one across the body's corner).
+    const Vec2 lo = g.lower(c), hi = g.upper(c);
+    double wet[4] = {0, 0, 0, 0};  // left, right, bottom, top sides
+    const double tol = 1e-12 * g.h(c);
+    for (const std::vector<Vec2>& ring : cc.polygons)
+      for (size_t k = 0; k < ring.size(); ++k) {
+        const Vec2 a = ring[k], b = ring[(k + 1) % ring.size()];
+        const double len = (b - a).norm();
+        if (std::abs(a.x() - lo.x()) <= tol && std::abs(b.x() - lo.x()) <= tol) wet[0] += len;
+        if (std::abs(a.x() - hi.x()) <= tol && std::abs(b.x() - hi.x()) <= tol) wet[1] += len;
+        if (std::abs(a.y() - lo.y()) <= tol && std::abs(b.y() - lo.y()) <= tol) wet[2] += len;
+        if (std::abs(a.y() - hi.y()) <= tol && std::abs(b.y() - hi.y()) <= tol) wet[3] += len;
+      }
+    const int i = c % g.nx(), j = c / g.nx();
+    const int nb[4][2] = {{i - 1, j}, {i + 1, j}, {i, j - 1}, {i, j + 1}};
+    double best = 0;
+    for (int k = 0; k < 4; ++k) {
+      const auto& q = nb[k];
+      if (q[0] < 0 || q[1] < 0 || q[0] >= g.nx() || q[1] >= g.ny()) continue;
+      const int r = g.cell(q[0], q[1]);
+      if (!healthy(r) || cut_.cell(r).region != cc.region) continue;
+      if (wet[k] > best) best = wet[k], hosts[size_t(c)] = r;
+    }
+  }
+  return hosts;
+}
+
 std::vector<double> FluidField::gather(int c) const {
   std::vector<double> x;
-  for (int n : setup_.grid.cell_nodes(c))
+  for (int n : setup_.grid.cell_nodes(host(c)))
     for (int k = 0; k < 3; ++k) x.push_back(x_[size_t(3 * n + k)]);
   return x;
 }
@@ -317,10 +373,11 @@ void FluidField::cell_terms(int c, const T* x, T* R) const {
   const cut::BackgroundGrid& g = setup_.grid;
   const cut::CellCut& cc = cut_.cell(c);
   const Vec2 lo = g.lower(c), hi = g.upper(c);
+  const Vec2 plo = g.lower(host(c)), phi = g.upper(host(c));  // where c's polynomial lives
   const double h = g.h(c);
   const kernels::StepParameters sp = step_parameters();
   double u_old[8], u_older[8];
-  const auto nodes = g.cell_nodes(c);
+  const auto nodes = g.cell_nodes(host(c));
   for (int a = 0; a < 4; ++a)
     for (int i = 0; i < 2; ++i) {
       u_old[2 * a + i] = x_old_[size_t(3 * nodes[size_t(a)] + i)];
@@ -332,7 +389,7 @@ void FluidField::cell_terms(int c, const T* x, T* R) const {
       const Vec2 fv = setup_.exact->force(p);
       f[0] = fv.x(), f[1] = fv.y();
     }
-    kernels::volume_point(setup_.flow, sp, x, u_old, u_older, kernels::q1_shape(lo, hi, p), w, f, R);
+    kernels::volume_point(setup_.flow, sp, x, u_old, u_older, kernels::q1_shape(plo, phi, p), w, f, R);
   };
   if (cc.kind == cut::CellKind::fluid) {
     const Vec2 mid = 0.5 * (lo + hi), half = 0.5 * (hi - lo);
@@ -346,7 +403,7 @@ void FluidField::cell_terms(int c, const T* x, T* R) const {
         const Vec2 p = piece.a + 0.5 * (1 + s) * (piece.b - piece.a);
         const Vec2 gv = boundary_velocity(piece, p);
         const double gd[2] = {gv.x(), gv.y()};
-        kernels::nitsche_point(setup_.flow, setup_.stabilisation, sp, x, kernels::q1_shape(lo, hi, p), piece.normal,
+        kernels::nitsche_point(setup_.flow, setup_.stabilisation, sp, x, kernels::q1_shape(plo, phi, p), piece.normal,
                                gd, h, 0.5 * L, R);
       }
     }
@@ -378,7 +435,7 @@ void FluidField::cell_terms(int c, const T* x, T* R) const {
         const Vec2 tv = sc.value(p, t_new_);
         t[0] = tv.x(), t[1] = tv.y();
       }
-      kernels::outer_point(setup_.flow, x, kernels::q1_shape(lo, hi, p), n, t,
+      kernels::outer_point(setup_.flow, x, kernels::q1_shape(plo, phi, p), n, t,
                            sc.type == SideCondition::Type::do_nothing, 0.5 * L, R);
     }
   }
@@ -402,8 +459,8 @@ void FluidField::face_terms(int f, const T* x1, const T* x2, T* R) const {
   const double L = (b - a).norm();
   for (double s : kGauss2) {
     const Vec2 p = a + 0.5 * (1 + s) * (b - a);
-    kernels::face_point(setup_.flow, setup_.stabilisation, step_parameters(), x1, x2, kernels::q1_shape(lo1, hi1, p),
-                        kernels::q1_shape(lo2, hi2, p), n, h, 0.5 * L, ghost, R);
+    kernels::face_point(setup_.flow, setup_.stabilisation, step_parameters(), x1, x2, kernels::q1_shape(g.lower(host(gf.first)), g.upper(host(gf.first)), p),
+                        kernels::q1_shape(g.lower(host(gf.second)), g.upper(host(gf.second)), p), n, h, 0.5 * L, ghost, R);
   }
 }
 
@@ -449,6 +506,7 @@ void FluidField::assemble(bool with_jacobian) {
     assembler_->add_cell(patch_of_cell_[size_t(c)], with_jacobian ? Ke.data() : nullptr, Re.data());
   }
   for (int f : cut_.active_faces()) {
+    if (patch_of_face_[size_t(f)] < 0) continue;  // both sides on one host polynomial
     face_residual(f, Re, with_jacobian ? &Ke : nullptr);
     assembler_->add_cell(patch_of_face_[size_t(f)], with_jacobian ? Ke.data() : nullptr, Re.data());
   }
@@ -535,14 +593,14 @@ void FluidField::restore(const Checkpoint& c) {
 Vec2 FluidField::velocity(const Vec2& p) const {
   const int c = setup_.grid.locate(p);
   const std::vector<double> x = gather(c);
-  const auto F = kernels::fields(x.data(), kernels::q1_shape(setup_.grid.lower(c), setup_.grid.upper(c), p));
+  const auto F = kernels::fields(x.data(), kernels::q1_shape(setup_.grid.lower(host(c)), setup_.grid.upper(host(c)), p));
   return {F.u[0], F.u[1]};
 }
 
 double FluidField::pressure(const Vec2& p) const {
   const int c = setup_.grid.locate(p);
   const std::vector<double> x = gather(c);
-  return kernels::fields(x.data(), kernels::q1_shape(setup_.grid.lower(c), setup_.grid.upper(c), p)).p;
+  return kernels::fields(x.data(), kernels::q1_shape(setup_.grid.lower(host(c)), setup_.grid.upper(host(c)), p)).p;
 }
 
 Vec2 FluidField::body_force(int b) const {
@@ -560,7 +618,7 @@ Vec2 FluidField::body_force(int b) const {
         const double gd[2] = {gv.x(), gv.y()};
         F += 0.5 * piece.length() *
              kernels::body_traction(setup_.flow, setup_.stabilisation, step_parameters(), x.data(),
-                                    kernels::q1_shape(g.lower(c), g.upper(c), p), piece.normal, gd, g.h(c));
+                                    kernels::q1_shape(g.lower(host(c)), g.upper(host(c)), p), piece.normal, gd, g.h(c));
       }
     }
   }
@@ -584,7 +642,7 @@ std::vector<Vec2> FluidField::body_nodal_forces(int b) const {
         const double gd[2] = {gv.x(), gv.y()};
         const Vec2 t = 0.5 * piece.length() *
                        kernels::body_traction(setup_.flow, setup_.stabilisation, step_parameters(), x.data(),
-                                              kernels::q1_shape(g.lower(c), g.upper(c), p), piece.normal, gd, g.h(c));
+                                              kernels::q1_shape(g.lower(host(c)), g.upper(host(c)), p), piece.normal, gd, g.h(c));
         // Position on the body segment, from the point itself (robust to the piece's direction).
         const std::vector<Vec2>& V = cut_body_vertices_[size_t(b)];
         const Vec2 A = V[size_t(piece.segment)], d = V[(size_t(piece.segment) + 1) % nv] - A;
@@ -626,7 +684,7 @@ FlowErrors FluidField::errors() const {
   int last = -1;
   auto eval = [&](const Sample& s) {
     if (s.c != last) xc = gather(s.c), last = s.c;
-    return kernels::fields(xc.data(), kernels::q1_shape(g.lower(s.c), g.upper(s.c), s.x));
+    return kernels::fields(xc.data(), kernels::q1_shape(g.lower(host(s.c)), g.upper(host(s.c)), s.x));
   };
   if (pressure_pin_ >= 0) {
     for (const Sample& s : samples) {

@@ -66,6 +66,10 @@ struct FluidSetup {
   std::string name = "fluid";
   cut::BackgroundGrid grid;
   cut::CutOptions cut;
+  // A cut cell with less fluid than this (area fraction) is aggregated to its face neighbour
+  // with the most fluid: all its terms use that neighbour's (extrapolated) polynomial, its own
+  // outer nodes drop out. 0: off (ghost penalty alone).
+  double aggregate_fraction = 0.01;
   kernels::Flow flow;
   kernels::Stabilisation stabilisation;
   std::vector<SideCondition> sides;
@@ -156,7 +160,9 @@ class FluidField final : public NonlinearProblem {
   void cell_terms(int c, const T* x, T* R) const;
   template <class T>
   void face_terms(int f, const T* x1, const T* x2, T* R) const;
-  std::vector<double> gather(int c) const;
+  std::vector<double> gather(int c) const;  // the unknowns of c's host cell
+  int host(int c) const { return host_.empty() ? c : host_[size_t(c)]; }
+  std::vector<int> host_cells() const;  // per cell: the cell whose polynomial it uses
   kernels::StepParameters step_parameters() const;
   Vec2 boundary_velocity(const cut::InterfacePiece& piece, const Vec2& x) const;
 
@@ -179,6 +185,7 @@ class FluidField final : public NonlinearProblem {
   bool have_older_ = false;
   double dt_old_ = 1;
   std::vector<char> active_node_, active_cell_;  // of the current topology
+  std::vector<int> host_;                        // of the current topology, see host_cells()
   std::vector<char> accepted_active_node_, accepted_active_cell_;  // of the accepted state
   std::vector<std::vector<Vec2>> cut_body_vertices_;  // body vertices of the current cut
   int exposed_nodes_ = 0;                        // nodes that joined the fluid so far

@@ -25,6 +25,10 @@ add_test(NAME fluid_turek_hron_cfd1 COMMAND ${check} ${ASP_CASES}/verify/turek_h
   ${ASP_RUNS}/fluid_turek_hron_cfd1 --participants fluid_solver
   --expect "summary['metrics']['drag_rel_error'] <= 0.005"
   --expect "summary['metrics']['lift_rel_error'] <= 0.01")
+# A body edge sliding off a grid line (sliver cells behind half the flag's tip) must not make
+# the lift jump: cell aggregation keeps it below 0.5 % (measured 0.23 %; 1.65 % without).
+add_test(NAME fluid_sliver_force_jump COMMAND ${ASPERITY_PYTHON} ${ASP_TOOLS}/check_sliver_jump.py
+  $<TARGET_FILE:fluid_solver> ${ASP_CASES}/verify/turek_hron_cfd1.yaml ${ASP_RUNS}/fluid_sliver_force_jump)
 
 # Bad input: a clear message (file and line for case problems) and a non-zero exit.
 set(bad ${ASP_CASES}/bad/fluid)
@@ -84,10 +88,10 @@ add_test(NAME fluid_fsi_stiff_equals_rigid COMMAND ${ASPERITY_PYTHON} -c
 set_tests_properties(fluid_fsi_stiff_equals_rigid PROPERTIES FIXTURES_REQUIRED "fsi_rigid;fsi_stiff")
 
 # Turek-Hron FSI1, the case as shipped: fluid D/h = 16 around the cylinder (28k unknowns), flag
-# 140 x 8 SVK cells, one steady window, IQN-ILS to 1e-6. Measured: ux_A 2.2527e-5 (0.8 %),
-# uy_A 8.057e-4 (1.8 %), drag 14.338 (0.3 %), lift 0.7694 (0.7 %), 9 iterations, overhead 0.1 %.
-# Bounds on this grid: ux_A 3 %, uy_A 6 % (uy_A moves by several % with the stabilisation
-# parameters on this grid, docs/fsi.md), drag 2 %, lift 5 %.
+# 280 x 16 SVK cells, one steady window, IQN-ILS to 1e-6. Measured: ux_A 2.2524e-5 (0.8 %),
+# uy_A 8.114e-4 (1.2 %), drag 14.338 (0.3 %), lift 0.7666 (0.4 %), 8 iterations, overhead 0.1 %.
+# Bounds on this grid: ux_A 3 %, uy_A 6 % (over grid shifts uy_A spans 8.11-8.64e-4 on this
+# grid, docs/fsi.md), drag 2 %, lift 5 %.
 add_test(NAME fsi_turek_hron_fsi1_coarse COMMAND ${check} ${ASP_CASES}/verify/turek_hron_fsi1.yaml
   ${ASP_RUNS}/fsi_turek_hron_fsi1 --participants fluid,flag
   --plots flag_iterations.png,fluid_iterations.png,coupling_residuals.png,coupling_time.png
@@ -114,8 +118,8 @@ add_test(NAME fsi_fsi1_tolerance_table COMMAND ${ASPERITY_PYTHON} ${ASP_TOOLS}/c
   ${ASP_CASES}/verify/turek_hron_fsi1.yaml ${ASP_RUNS}/fsi_fsi1_tolerance --metrics ux_A,uy_A,drag,lift
   --set parameters.r=0.5)
 # Turek-Hron FSI3 start-up (rho_s / rho_f = 1, the added-mass stress test) on the half grid
-# (7k fluid unknowns, flag 70 x 4), dt = 0.01, the first 0.5 s: IQN-ILS converges every window to
-# 1e-6 with at most 10 iterations on average (measured 4.88; Aitken and constant: docs/fsi.md).
+# (7k fluid unknowns, flag 140 x 8), dt = 0.01, the first 0.5 s: IQN-ILS converges every window
+# to 1e-6 with at most 10 iterations on average (measured 5.38; Aitken and constant: docs/fsi.md).
 add_test(NAME fsi_turek_hron_fsi3_startup COMMAND ${check} ${ASP_CASES}/verify/turek_hron_fsi3.yaml
   ${ASP_RUNS}/fsi_turek_hron_fsi3 --participants fluid,flag
   --set parameters.r=0.5 --set parameters.dt=0.01 --plots flag_uy_A.png,coupling_time.png
