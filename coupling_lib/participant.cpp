@@ -238,6 +238,9 @@ void Participant::controller_initialize() {
                           " values, expected " + std::to_string(sizes[d.name]));
   }
   controller_ = std::make_unique<Controller>(config_, sizes, initial);
+  // The first iteration's wall time starts before the peers can start solving: set after the
+  // welcome, a peer's first solve could begin before it (wall < the sum of the solves).
+  last_decision_ = now_s();
   for (const auto& p : peers()) {
     wire::Envelope w;
     for (const auto& [name, m] : meshes_) to_wire(name, m, *w.mutable_welcome()->add_meshes());
@@ -248,7 +251,6 @@ void Participant::controller_initialize() {
   }
   for (const auto& d : config_.data)
     if (std::count(d.readers.begin(), d.readers.end(), name_)) read_[d.name] = controller_->input(d.name);
-  last_decision_ = now_s();  // the first iteration's wall time starts here
   if (config_.serial()) receive_first_data();
 }
 
