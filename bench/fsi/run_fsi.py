@@ -54,7 +54,7 @@ def main():
         if s.get("status") != "ok":
             continue
         m, f = s["metrics"], shares(s)
-        print(f"| {r} | {m['fluid_dofs']:.0f} | {140 * r:.0f} x {8 * r:.0f} | {s['wall_s']:.1f} | {f[0]:.1f} "
+        print(f"| {r} | {m['fluid_dofs']:.0f} | {280 * r:.0f} x {16 * r:.0f} | {s['wall_s']:.1f} | {f[0]:.1f} "
               f"| {f[1]:.1f} | {f[2]:.2f} | {s['coupling']['iterations_mean']:g} | {m['ux_A']:.4e} "
               f"| {m['uy_A']:.4e} ({100 * m['uy_A_rel_error']:.1f} %) | {m['drag']:.4f} "
               f"({100 * m['drag_rel_error']:.2f} %) | {m['lift']:.4f} ({100 * m['lift_rel_error']:.1f} %) |")
