@@ -9,7 +9,7 @@
 2. The tip step: the flag's tip edge x = 0.6 lies on a grid line; moving its lower (or upper) half
    by 1e-6 into the flag leaves fluid slivers in the cells behind that half. A consistent scheme
    changes by O(1e-6); the lift changes by the amount printed (for several Nitsche variants).
-3. FSI1 (cases/verify/turek_hron_fsi1.yaml, r = 1): uy_A over the same grid shifts.
+3. FSI1 (cases/verify/turek_hron_fsi1.yaml, r = 1 and 2): uy_A over the same grid shifts.
 """
 import argparse
 import json
@@ -79,18 +79,18 @@ def main():
             up = fluid(out, base + [tip(0.600001, 0.599999)])["lift"]
             print(f"| {r} | {name} | {l0:.5f} | {lo:.5f} | {up:.5f} | {0.5 * (up - lo) / l0 * 100:.2f} % |")
 
-    print("\n3. FSI1 (r = 1) over grid shifts (reference uy_A 8.209e-4, lift 0.7638)")
-    print("| d / h | iterations | uy_A | lift |")
-    print("|---|---|---|---|")
-    h = 0.00625
-    for k in [0, 2, 4, 6, 8]:
-        run = os.path.join(a.out, f"fsi1_shift{k}")
-        subprocess.run([os.path.join(BIN, "orchestrator"), "run", FSI1, "--out", run, "--set",
-                        y_grid(1, 0.1 * k * h)], capture_output=True)
-        s = json.load(open(os.path.join(run, "summary.json")))
-        m = s["metrics"]
-        print(f"| {0.1 * k:.1f} | {s['coupling']['iterations_mean']:g} | {m['uy_A']:.4e} | {m['lift']:.5f} |")
-
+    print("\n3. FSI1 over grid shifts (reference uy_A 8.209e-4, lift 0.7638)")
+    print("| r | d / h | iterations | uy_A | lift |")
+    print("|---|---|---|---|---|")
+    for r in grids:
+        h = 0.00625 / r
+        for k in [0, 2, 4, 6, 8]:
+            run = os.path.join(a.out, f"fsi1_r{r}_shift{k}")
+            subprocess.run([os.path.join(BIN, "orchestrator"), "run", FSI1, "--out", run, "--set", f"parameters.r={r}",
+                            "--set", y_grid(r, 0.1 * k * h)], capture_output=True)
+            s = json.load(open(os.path.join(run, "summary.json")))
+            m = s["metrics"]
+            print(f"| {r} | {0.1 * k:.1f} | {s['coupling']['iterations_mean']:g} | {m['uy_A']:.4e} | {m['lift']:.5f} |")
 
 if __name__ == "__main__":
     main()

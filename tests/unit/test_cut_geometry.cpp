@@ -158,7 +158,9 @@ TEST(CutGeometry, ClosingGapMakesAnIslandThatIsDropped) {
   EXPECT_EQ(mesh.statistics().regions, 1);
   for (int c = 0; c < mesh.grid().n_cells(); ++c) {
     const Vec2 mid = 0.5 * (mesh.grid().lower(c) + mesh.grid().upper(c));
-    if (mid.x() > 0.4 && mid.x() < 0.6 && mid.y() > 0.15 && mid.y() < 0.2) EXPECT_FALSE(mesh.active(c));
+    if (mid.x() > 0.4 && mid.x() < 0.6 && mid.y() > 0.15 && mid.y() < 0.2) {
+      EXPECT_FALSE(mesh.active(c));
+    }
   }
 }
 
