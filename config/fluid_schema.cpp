@@ -81,9 +81,9 @@ SchemaPtr cut_options_schema() {
       {with_default("order", range(integer(), 1, 6), "3", "Gauss points per direction of the cut-cell rule"),
        with_default("min_fraction", range(number(), 0.0, 0.5), "1e-12",
                     "cells with a smaller fluid area fraction are treated as outside"),
-       with_default("aggregate_fraction", range(number(), 0.0, 0.05), "0.01",
+       with_default("aggregate_fraction", range(number(), 0.0, 0.05), "0",
                     "cut cells with less fluid use the polynomial of the neighbour their fluid "
-                    "touches most (cell aggregation; larger values lose accuracy); 0: off, ghost penalty alone (docs/fluid.md)"),
+                    "touches most (cell aggregation; 0.01 recommended for steady scenes, larger values lose accuracy); 0: off (docs/fluid.md)"),
        with_default("island_fraction", range(number(), 0.0, 1.0), "1e-3",
                     "fluid regions smaller than this share of the fluid area are dropped"),
        with_default("recut_tolerance", nonnegative(""), "1e-10",

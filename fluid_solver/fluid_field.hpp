@@ -69,7 +69,7 @@ struct FluidSetup {
   // A cut cell with less fluid than this (area fraction) is aggregated to its face neighbour
   // with the most fluid: all its terms use that neighbour's (extrapolated) polynomial, its own
   // outer nodes drop out. 0: off (ghost penalty alone).
-  double aggregate_fraction = 0.01;
+  double aggregate_fraction = 0;
   kernels::Flow flow;
   kernels::Stabilisation stabilisation;
   std::vector<SideCondition> sides;

@@ -6,7 +6,7 @@
 Turek-Hron CFD1 at r = 2: the flag's tip edge x = 0.6 lies on a grid line; moving its lower half
 (or its upper half) by 1e-6 into the flag leaves cells of fluid fraction 3e-4 behind that half.
 The lift may change by O(1e-6); measured without cell aggregation it changes by 1.65 % (the
-sliver cells' own polynomials carry the boundary terms), with aggregation (the default) 0.23 %.
+sliver cells' own polynomials carry the boundary terms), with aggregation (cut.aggregate_fraction 0.01) 0.23 %.
 Asserted: with aggregation the half difference is below 0.5 %, without it above 1 % (the
 scenario discriminates).
 """
