@@ -32,12 +32,14 @@ std::string NewtonReport::history() const {
 }
 
 namespace {
-// One trial of a line search: moves the state from `applied` to `alpha` times delta and
-// assembles; the residual norm, or infinity when the trial state is inadmissible.
+// Trial states of a line search along one Newton step.
 struct Trial {
   NonlinearProblem& problem;
   NewtonReport& rep;
-  std::string rejection;  // why the last inadmissible trial was rejected
+  const NewtonOptions& opt;
+  std::string rejection;  // why the last inadmissible trial state was rejected
+  // Moves the state from `applied` to `alpha` times delta and assembles; the residual norm, or
+  // infinity when the trial state is inadmissible.
   double to(std::span<const double> delta, double& applied, double alpha) {
     problem.update(delta, alpha - applied);
     applied = alpha;
@@ -51,6 +53,18 @@ struct Trial {
       rejection = e.what();
     }
     rep.assemble_s += seconds_since(ta);
+    return r;
+  }
+  // From step length alpha on, halves the step while the trial state is inadmissible and, with
+  // armijo, while its residual is above (1 - 1e-4 alpha) r_base and not converged.
+  template <class Converged>
+  double search(std::span<const double> delta, double& applied, double alpha, double r_base, bool armijo,
+                const Converged& converged) {
+    double r = std::numeric_limits<double>::infinity();
+    for (int b = 0; b <= opt.max_backtracks; ++b, alpha *= 0.5) {
+      r = to(delta, applied, alpha);
+      if (std::isfinite(r) && (!armijo || converged(r) || r <= (1 - 1e-4 * alpha) * r_base)) break;
+    }
     return r;
   }
 };
@@ -78,8 +92,7 @@ NewtonReport solve_newton(NonlinearProblem& problem, LinearSolver& solver,
     rep.failure = "the residual is not finite at the start of the solve";
     return rep;
   }
-  Trial trial{problem, rep, {}};
-  std::string last_rejection;  // why the line search last shortened a step
+  Trial trial{problem, rep, opt, {}};
   // Watchdog: the full steps taken since the reference state (where the residual was r_ref);
   // undone when one neither beats r_ref nor halves the residual of the step before.
   std::vector<std::pair<std::vector<double>, double>> since_ref;
@@ -87,8 +100,8 @@ NewtonReport solve_newton(NonlinearProblem& problem, LinearSolver& solver,
   while (!converged(r)) {
     if (rep.iterations >= opt.max_iterations) {
       rep.failure = "no convergence in " + std::to_string(opt.max_iterations) + " iterations";
-      if (!last_rejection.empty())
-        rep.failure += " (the line search kept rejecting trial states: " + last_rejection + ")";
+      if (!trial.rejection.empty())
+        rep.failure += " (the line search kept rejecting trial states: " + trial.rejection + ")";
       return rep;
     }
     ++rep.iterations;
@@ -100,20 +113,8 @@ NewtonReport solve_newton(NonlinearProblem& problem, LinearSolver& solver,
 
     const bool watchdog = opt.line_search == LineSearch::watchdog;
     if (watchdog && since_ref.empty()) r_ref = r;
-    // the residual a trial must beat, and whether a higher one is still taken (full steps)
-    const double r_base = watchdog ? r_ref : r;
-    const bool backtrack = opt.line_search == LineSearch::residual;
-    double alpha = 1, applied = 0, r_trial = std::numeric_limits<double>::infinity();
-    for (int b = 0; b <= opt.max_backtracks; ++b) {
-      r_trial = trial.to(delta, applied, alpha);
-      if (!std::isfinite(r_trial)) {  // inadmissible: every mode shortens the step
-        if (!trial.rejection.empty()) last_rejection = trial.rejection;
-        alpha *= 0.5;
-        continue;
-      }
-      if (!backtrack || converged(r_trial) || r_trial <= (1 - 1e-4 * alpha) * r_base) break;
-      alpha *= 0.5;
-    }
+    double applied = 0;
+    double r_trial = trial.search(delta, applied, 1, r, opt.line_search == LineSearch::residual, converged);
     if (watchdog && std::isfinite(r_trial)) {
       if (r_trial <= (1 - 1e-4 * applied) * r_ref || converged(r_trial)) {
         since_ref.clear();
@@ -128,13 +129,8 @@ NewtonReport solve_newton(NonlinearProblem& problem, LinearSolver& solver,
         delta = since_ref.front().first;
         const double first = since_ref.front().second;
         since_ref.clear();
-        applied = 0, alpha = 0.5 * first;
-        for (int b = 0; b <= opt.max_backtracks; ++b) {
-          r_trial = trial.to(delta, applied, alpha);
-          if (std::isfinite(r_trial) && r_trial <= (1 - 1e-4 * alpha) * r_ref) break;
-          if (!std::isfinite(r_trial) && !trial.rejection.empty()) last_rejection = trial.rejection;
-          alpha *= 0.5;
-        }
+        applied = 0;
+        r_trial = trial.search(delta, applied, 0.5 * first, r_ref, true, converged);
       }
     }
     if (!std::isfinite(r_trial)) {

@@ -339,6 +339,11 @@ std::vector<int> FluidField::host_cells() const {
   return hosts;
 }
 
+kernels::Shape FluidField::shape(int c, const Vec2& p) const {
+  const int k = host(c);
+  return kernels::q1_shape(setup_.grid.lower(k), setup_.grid.upper(k), p);
+}
+
 std::vector<double> FluidField::gather(int c) const {
   std::vector<double> x;
   for (int n : setup_.grid.cell_nodes(host(c)))
@@ -373,7 +378,6 @@ void FluidField::cell_terms(int c, const T* x, T* R) const {
   const cut::BackgroundGrid& g = setup_.grid;
   const cut::CellCut& cc = cut_.cell(c);
   const Vec2 lo = g.lower(c), hi = g.upper(c);
-  const Vec2 plo = g.lower(host(c)), phi = g.upper(host(c));  // where c's polynomial lives
   const double h = g.h(c);
   const kernels::StepParameters sp = step_parameters();
   double u_old[8], u_older[8];
@@ -389,7 +393,7 @@ void FluidField::cell_terms(int c, const T* x, T* R) const {
       const Vec2 fv = setup_.exact->force(p);
       f[0] = fv.x(), f[1] = fv.y();
     }
-    kernels::volume_point(setup_.flow, sp, x, u_old, u_older, kernels::q1_shape(plo, phi, p), w, f, R);
+    kernels::volume_point(setup_.flow, sp, x, u_old, u_older, shape(c, p), w, f, R);
   };
   if (cc.kind == cut::CellKind::fluid) {
     const Vec2 mid = 0.5 * (lo + hi), half = 0.5 * (hi - lo);
@@ -403,7 +407,7 @@ void FluidField::cell_terms(int c, const T* x, T* R) const {
         const Vec2 p = piece.a + 0.5 * (1 + s) * (piece.b - piece.a);
         const Vec2 gv = boundary_velocity(piece, p);
         const double gd[2] = {gv.x(), gv.y()};
-        kernels::nitsche_point(setup_.flow, setup_.stabilisation, sp, x, kernels::q1_shape(plo, phi, p), piece.normal,
+        kernels::nitsche_point(setup_.flow, setup_.stabilisation, sp, x, shape(c, p), piece.normal,
                                gd, h, 0.5 * L, R);
       }
     }
@@ -435,7 +439,7 @@ void FluidField::cell_terms(int c, const T* x, T* R) const {
         const Vec2 tv = sc.value(p, t_new_);
         t[0] = tv.x(), t[1] = tv.y();
       }
-      kernels::outer_point(setup_.flow, x, kernels::q1_shape(plo, phi, p), n, t,
+      kernels::outer_point(setup_.flow, x, shape(c, p), n, t,
                            sc.type == SideCondition::Type::do_nothing, 0.5 * L, R);
     }
   }
@@ -459,8 +463,8 @@ void FluidField::face_terms(int f, const T* x1, const T* x2, T* R) const {
   const double L = (b - a).norm();
   for (double s : kGauss2) {
     const Vec2 p = a + 0.5 * (1 + s) * (b - a);
-    kernels::face_point(setup_.flow, setup_.stabilisation, step_parameters(), x1, x2, kernels::q1_shape(g.lower(host(gf.first)), g.upper(host(gf.first)), p),
-                        kernels::q1_shape(g.lower(host(gf.second)), g.upper(host(gf.second)), p), n, h, 0.5 * L, ghost, R);
+    kernels::face_point(setup_.flow, setup_.stabilisation, step_parameters(), x1, x2, shape(gf.first, p),
+                        shape(gf.second, p), n, h, 0.5 * L, ghost, R);
   }
 }
 
@@ -593,14 +597,14 @@ void FluidField::restore(const Checkpoint& c) {
 Vec2 FluidField::velocity(const Vec2& p) const {
   const int c = setup_.grid.locate(p);
   const std::vector<double> x = gather(c);
-  const auto F = kernels::fields(x.data(), kernels::q1_shape(setup_.grid.lower(host(c)), setup_.grid.upper(host(c)), p));
+  const auto F = kernels::fields(x.data(), shape(c, p));
   return {F.u[0], F.u[1]};
 }
 
 double FluidField::pressure(const Vec2& p) const {
   const int c = setup_.grid.locate(p);
   const std::vector<double> x = gather(c);
-  return kernels::fields(x.data(), kernels::q1_shape(setup_.grid.lower(host(c)), setup_.grid.upper(host(c)), p)).p;
+  return kernels::fields(x.data(), shape(c, p)).p;
 }
 
 Vec2 FluidField::body_force(int b) const {
@@ -618,7 +622,7 @@ Vec2 FluidField::body_force(int b) const {
         const double gd[2] = {gv.x(), gv.y()};
         F += 0.5 * piece.length() *
              kernels::body_traction(setup_.flow, setup_.stabilisation, step_parameters(), x.data(),
-                                    kernels::q1_shape(g.lower(host(c)), g.upper(host(c)), p), piece.normal, gd, g.h(c));
+                                    shape(c, p), piece.normal, gd, g.h(c));
       }
     }
   }
@@ -642,7 +646,7 @@ std::vector<Vec2> FluidField::body_nodal_forces(int b) const {
         const double gd[2] = {gv.x(), gv.y()};
         const Vec2 t = 0.5 * piece.length() *
                        kernels::body_traction(setup_.flow, setup_.stabilisation, step_parameters(), x.data(),
-                                              kernels::q1_shape(g.lower(host(c)), g.upper(host(c)), p), piece.normal, gd, g.h(c));
+                                              shape(c, p), piece.normal, gd, g.h(c));
         // Position on the body segment, from the point itself (robust to the piece's direction).
         const std::vector<Vec2>& V = cut_body_vertices_[size_t(b)];
         const Vec2 A = V[size_t(piece.segment)], d = V[(size_t(piece.segment) + 1) % nv] - A;
@@ -684,7 +688,7 @@ FlowErrors FluidField::errors() const {
   int last = -1;
   auto eval = [&](const Sample& s) {
     if (s.c != last) xc = gather(s.c), last = s.c;
-    return kernels::fields(xc.data(), kernels::q1_shape(g.lower(host(s.c)), g.upper(host(s.c)), s.x));
+    return kernels::fields(xc.data(), shape(s.c, s.x));
   };
   if (pressure_pin_ >= 0) {
     for (const Sample& s : samples) {

@@ -66,9 +66,9 @@ struct FluidSetup {
   std::string name = "fluid";
   cut::BackgroundGrid grid;
   cut::CutOptions cut;
-  // A cut cell with less fluid than this (area fraction) is aggregated to its face neighbour
-  // with the most fluid: all its terms use that neighbour's (extrapolated) polynomial, its own
-  // outer nodes drop out. 0: off (ghost penalty alone).
+  // A cut cell with less fluid than this (area fraction) is aggregated to the face neighbour
+  // its fluid wets longest: all its terms use that neighbour's (extrapolated) polynomial, its
+  // own outer nodes drop out. 0: off (ghost penalty alone).
   double aggregate_fraction = 0;
   kernels::Flow flow;
   kernels::Stabilisation stabilisation;
@@ -163,6 +163,7 @@ class FluidField final : public NonlinearProblem {
   std::vector<double> gather(int c) const;  // the unknowns of c's host cell
   int host(int c) const { return host_.empty() ? c : host_[size_t(c)]; }
   std::vector<int> host_cells() const;  // per cell: the cell whose polynomial it uses
+  kernels::Shape shape(int c, const Vec2& p) const;  // Q1 shape of c's (host's) polynomial at p
   kernels::StepParameters step_parameters() const;
   Vec2 boundary_velocity(const cut::InterfacePiece& piece, const Vec2& x) const;
 

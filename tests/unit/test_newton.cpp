@@ -8,33 +8,53 @@
 using namespace asperity;
 
 namespace {
-// R(x) = (x0^3 + x1 - c, x1^3 - x0 + 1): a small nonlinear system with a PETSc Jacobian.
-class Cubic : public NonlinearProblem {
+// A dense system of n unknowns with a PETSc Jacobian; subclasses evaluate R(x) and dR/dx.
+class SmallProblem : public NonlinearProblem {
  public:
-  explicit Cubic(double c) : c_(c) {
+  SmallProblem(std::vector<double> x0) : x_(std::move(x0)), r_(x_.size()) {
     ensure_petsc();
-    MatCreateSeqAIJ(PETSC_COMM_SELF, 2, 2, 2, nullptr, &J_);
-    x_ = {0.5, 0.5};
+    const PetscInt n = PetscInt(x_.size());
+    MatCreateSeqAIJ(PETSC_COMM_SELF, n, n, n, nullptr, &J_);
   }
-  ~Cubic() override { MatDestroy(&J_); }
+  ~SmallProblem() override { MatDestroy(&J_); }
   void assemble(bool with_jacobian) override {
-    r_ = {x_[0] * x_[0] * x_[0] + x_[1] - c_, x_[1] * x_[1] * x_[1] - x_[0] + 1};
+    std::vector<double> J(x_.size() * x_.size());
+    evaluate(r_, J);
     if (!with_jacobian) return;
-    PetscInt idx[2] = {0, 1};
-    double v[4] = {3 * x_[0] * x_[0], 1, -1, 3 * x_[1] * x_[1]};
-    MatSetValues(J_, 2, idx, 2, idx, v, INSERT_VALUES);
+    std::vector<PetscInt> idx(x_.size());
+    for (size_t i = 0; i < idx.size(); ++i) idx[i] = PetscInt(i);
+    MatSetValues(J_, PetscInt(idx.size()), idx.data(), PetscInt(idx.size()), idx.data(), J.data(), INSERT_VALUES);
     MatAssemblyBegin(J_, MAT_FINAL_ASSEMBLY);
     MatAssemblyEnd(J_, MAT_FINAL_ASSEMBLY);
   }
   std::span<const double> residual() const override { return r_; }
   Mat jacobian() const override { return J_; }
-  void update(std::span<const double> d, double a) override { x_[0] += a * d[0], x_[1] += a * d[1]; }
-  double state_norm() const override { return std::hypot(x_[0], x_[1]); }
+  void update(std::span<const double> d, double a) override {
+    for (size_t i = 0; i < x_.size(); ++i) x_[i] += a * d[i];
+  }
+  double state_norm() const override {
+    double s = 0;
+    for (double v : x_) s += v * v;
+    return std::sqrt(s);
+  }
   std::vector<double> x_, r_;
 
  private:
-  double c_;
+  virtual void evaluate(std::vector<double>& r, std::vector<double>& J) const = 0;  // J row-major
   Mat J_;
+};
+
+// R(x) = (x0^3 + x1 - c, x1^3 - x0 + 1).
+class Cubic : public SmallProblem {
+ public:
+  explicit Cubic(double c) : SmallProblem({0.5, 0.5}), c_(c) {}
+
+ private:
+  void evaluate(std::vector<double>& r, std::vector<double>& J) const override {
+    r = {x_[0] * x_[0] * x_[0] + x_[1] - c_, x_[1] * x_[1] * x_[1] - x_[0] + 1};
+    J = {3 * x_[0] * x_[0], 1, -1, 3 * x_[1] * x_[1]};
+  }
+  double c_;
 };
 }  // namespace
 
@@ -72,32 +92,17 @@ namespace {
 // rotation of a soft "bending" unknown v, the way a slender beam's fibres are stretched by its
 // deflection. From rest the Newton step is the linear one (u = 0, v = f): it stretches the stiff
 // spring, the residual norm grows ~K f / 2 fold although the energy falls.
-class StretchedBeam : public NonlinearProblem {
+class StretchedBeam : public SmallProblem {
  public:
-  StretchedBeam(double K, double f) : K_(K), f_(f) {
-    ensure_petsc();
-    MatCreateSeqAIJ(PETSC_COMM_SELF, 2, 2, 2, nullptr, &J_);
-  }
-  ~StretchedBeam() override { MatDestroy(&J_); }
-  void assemble(bool with_jacobian) override {
-    double u = x_[0], v = x_[1], e = u + 0.5 * v * v;
-    r_ = {K_ * e, K_ * e * v + v - f_};
-    if (!with_jacobian) return;
-    PetscInt idx[2] = {0, 1};
-    double a[4] = {K_, K_ * v, K_ * v, K_ * (v * v + e) + 1};
-    MatSetValues(J_, 2, idx, 2, idx, a, INSERT_VALUES);
-    MatAssemblyBegin(J_, MAT_FINAL_ASSEMBLY);
-    MatAssemblyEnd(J_, MAT_FINAL_ASSEMBLY);
-  }
-  std::span<const double> residual() const override { return r_; }
-  Mat jacobian() const override { return J_; }
-  void update(std::span<const double> d, double a) override { x_[0] += a * d[0], x_[1] += a * d[1]; }
-  double state_norm() const override { return std::hypot(x_[0], x_[1]); }
-  std::vector<double> x_{0, 0}, r_;
+  StretchedBeam(double K, double f) : SmallProblem({0, 0}), K_(K), f_(f) {}
 
  private:
+  void evaluate(std::vector<double>& r, std::vector<double>& J) const override {
+    const double u = x_[0], v = x_[1], e = u + 0.5 * v * v;
+    r = {K_ * e, K_ * e * v + v - f_};
+    J = {K_, K_ * v, K_ * v, K_ * (v * v + e) + 1};
+  }
   double K_, f_;
-  Mat J_;
 };
 
 NewtonReport solve_stretched(LineSearch ls, StretchedBeam& p) {
@@ -129,31 +134,15 @@ TEST(Newton, WatchdogTakesTheFullStepsOfASlenderBody) {
 
 namespace {
 // R(x) = atan(x): full Newton steps from |x| > 1.39 diverge (each overshoots further).
-class Arctan : public NonlinearProblem {
+class Arctan : public SmallProblem {
  public:
-  Arctan() {
-    ensure_petsc();
-    MatCreateSeqAIJ(PETSC_COMM_SELF, 1, 1, 1, nullptr, &J_);
-  }
-  ~Arctan() override { MatDestroy(&J_); }
-  void assemble(bool with_jacobian) override {
-    r_ = {std::atan(x_)};
-    if (!with_jacobian) return;
-    PetscInt i = 0;
-    double d = 1 / (1 + x_ * x_);
-    MatSetValues(J_, 1, &i, 1, &i, &d, INSERT_VALUES);
-    MatAssemblyBegin(J_, MAT_FINAL_ASSEMBLY);
-    MatAssemblyEnd(J_, MAT_FINAL_ASSEMBLY);
-  }
-  std::span<const double> residual() const override { return r_; }
-  Mat jacobian() const override { return J_; }
-  void update(std::span<const double> d, double a) override { x_ += a * d[0]; }
-  double state_norm() const override { return std::abs(x_); }
-  double x_ = 3;
-  std::vector<double> r_;
+  Arctan() : SmallProblem({3}) {}
 
  private:
-  Mat J_;
+  void evaluate(std::vector<double>& r, std::vector<double>& J) const override {
+    r = {std::atan(x_[0])};
+    J = {1 / (1 + x_[0] * x_[0])};
+  }
 };
 }  // namespace
 
@@ -164,12 +153,12 @@ TEST(Newton, WatchdogReturnsAndBacktracksWhenFullStepsDiverge) {
   o.line_search = LineSearch::none;
   o.max_iterations = 6;
   EXPECT_FALSE(solve_newton(none, ls, o, Logger("test")).converged);
-  EXPECT_GT(std::abs(none.x_), 1e3);  // full steps run away
+  EXPECT_GT(std::abs(none.x_[0]), 1e3);  // full steps run away
   o.line_search = LineSearch::watchdog;
   o.max_iterations = 25;
   auto rep = solve_newton(watchdog, ls, o, Logger("test"));
   ASSERT_TRUE(rep.converged) << rep.failure << rep.history();
-  EXPECT_NEAR(watchdog.x_, 0, 1e-9);
+  EXPECT_NEAR(watchdog.x_[0], 0, 1e-9);
   // a full step raising the residual, a second raising it again: back to x = 3, whose step is
   // halved from there
   ASSERT_GE(rep.step_lengths.size(), 3u);
