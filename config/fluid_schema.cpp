@@ -69,6 +69,11 @@ SchemaPtr fluid_stabilisation_schema() {
        with_default("pressure", nonnegative(""), "0.2",
                     "gamma_p of the pressure-gradient CIP term (0.2: docs/fluid.md, Schaefer-Turek study)"),
        with_default("ghost_viscous", nonnegative(""), "0.05", "gamma_nu of the viscous ghost penalty"),
+       with_default("ghost_full_below", range(number(), 0.0, 1.0), "1",
+                    "the ghost penalty acts fully on the faces of cut cells with less fluid than this "
+                    "fraction and fades linearly to zero as a cell's fraction reaches 1, so that a body "
+                    "edge entering a fluid cell switches nothing on (0.5 for moving bodies, docs/fluid.md); "
+                    "1: full on the faces of every cut cell"),
        with_default("nitsche", positive(""), "10", "1/gamma of the Nitsche penalty on embedded boundaries"),
        with_default("nitsche_variant", choice({"skew", "symmetric"}), "skew",
                     "sign of the viscous adjoint term: skew (the paper's eq:w_fsi, stable for any "

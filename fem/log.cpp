@@ -10,8 +10,11 @@ struct Sinks {
   std::mutex mutex;
   std::FILE* file = nullptr;
   LogLevel stderr_level = LogLevel::info;
-  // ASPERITY_DEBUG=1 puts debug lines (Newton iterations, ...) into the run's log file
-  LogLevel file_level = std::getenv("ASPERITY_DEBUG") ? LogLevel::debug : LogLevel::info;
+  // ASPERITY_DEBUG=1 puts debug lines (Newton iterations, ...) into the run's log file, or, in a
+  // process without one (a coupled participant, whose stderr the orchestrator keeps in logs/), on
+  // stderr
+  bool debug = std::getenv("ASPERITY_DEBUG") != nullptr;
+  LogLevel file_level = debug ? LogLevel::debug : LogLevel::info;
   std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
 };
 Sinks& sinks() {
@@ -31,7 +34,7 @@ const char* tag(LogLevel l) {
 
 bool Logger::enabled(LogLevel l) const {
   const Sinks& s = sinks();
-  return l >= s.stderr_level || (s.file && l >= s.file_level);
+  return l >= s.stderr_level || (s.file && l >= s.file_level) || (!s.file && s.debug);
 }
 
 void Logger::write(LogLevel level, const std::string& m) const {
@@ -39,7 +42,7 @@ void Logger::write(LogLevel level, const std::string& m) const {
   Sinks& s = sinks();
   std::lock_guard<std::mutex> lock(s.mutex);
   double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - s.start).count();
-  if (level >= s.stderr_level) std::fprintf(stderr, "[%s] %s%s%s\n", name_.c_str(),
+  if (level >= s.stderr_level || (!s.file && s.debug)) std::fprintf(stderr, "[%s] %s%s%s\n", name_.c_str(),
                                 level >= LogLevel::warn ? tag(level) : "",
                                 level >= LogLevel::warn ? ": " : "", m.c_str());
   if (s.file && level >= s.file_level) {

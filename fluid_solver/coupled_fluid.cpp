@@ -141,12 +141,14 @@ int run_coupled_fluid(const std::string& case_path, const std::vector<std::strin
     int rebuilds = field.topology_rebuilds(), topology_changes = 0;
     auto on_iteration = [&](int w, int i) {
       mlog.iteration(w, i, p.time() + p.max_time_step_size(), values());
-      if (field.topology_rebuilds() != rebuilds) {
-        rebuilds = field.topology_rebuilds();
-        ++topology_changes;
-        log.debug("window " + std::to_string(w + 1) + ", iteration " + std::to_string(i + 1) +
-                  ": the active cells changed (" + std::to_string(field.n_free_dofs()) + " unknowns)");
-      }
+      const bool changed = field.topology_rebuilds() != rebuilds;
+      if (changed) rebuilds = field.topology_rebuilds(), ++topology_changes;
+      const cut::CutStatistics& cs = field.cut_mesh().statistics();
+      log.debug("window " + std::to_string(w + 1) + ", iteration " + std::to_string(i + 1) + ": " +
+                (changed ? "the active cells changed, " : "") + std::to_string(field.n_free_dofs()) +
+                " unknowns, " + std::to_string(cs.cut) + " cut cells (smallest fraction " +
+                std::to_string(cs.smallest_fraction) + "), " + std::to_string(cs.retained) + " retained, " +
+                std::to_string(cs.ghost_faces) + " ghost faces");
     };
     auto on_window = [&] {
       mlog.window(field.time(), values());

@@ -99,6 +99,7 @@ FluidSetup fluid_setup_from_case(const cfg::CaseFile& c, const YAML::Node& body)
   s.stabilisation.divergence = st["divergence"].as<double>();
   s.stabilisation.pressure = st["pressure"].as<double>();
   s.stabilisation.ghost_viscous = st["ghost_viscous"].as<double>();
+  s.stabilisation.ghost_full_below = st["ghost_full_below"].as<double>();
   s.stabilisation.nitsche = st["nitsche"].as<double>();
   s.stabilisation.nitsche_adjoint = st["nitsche_variant"].as<std::string>() == "symmetric" ? -1 : 1;
   const YAML::Node co = body["cut"];

@@ -127,9 +127,21 @@ void FluidField::update_geometry(double t) {
     for (int c = 0; c < setup_.grid.n_cells(); ++c)
       if (cut_.active(c)) window_cells_[size_t(c)] = 1;
   }
-  const std::vector<char> cells_before = active_cell_, ghost_before = ghost_face_;
+  auto ghost_pattern = [&] {
+    std::vector<char> on(ghost_face_.size());
+    for (size_t f = 0; f < on.size(); ++f) on[f] = ghost_face_[f] > 0;
+    return on;
+  };
+  const std::vector<char> cells_before = active_cell_, ghost_before = ghost_pattern();
+  const std::vector<int> hosts_before = host_;
   if (recut || !dofs_) rebuild_topology();
-  if (solved_in_step_ && (active_cell_ != cells_before || ghost_face_ != ghost_before)) ++step_changes_;
+  if (retain_in_window_) {
+    window_host_.resize(size_t(setup_.grid.n_cells()), -1);
+    for (size_t c = 0; c < host_.size(); ++c)
+      if (host_[c] != int(c)) window_host_[c] = host_[c];
+  }
+  if (solved_in_step_ && (active_cell_ != cells_before || ghost_pattern() != ghost_before || host_ != hosts_before))
+    ++step_changes_;
   geometry_s_ += since(t0);
 }
 
@@ -262,26 +274,44 @@ void FluidField::rebuild_topology() {
 }
 
 void FluidField::set_ghost_faces() {
-  ghost_face_.assign(cut_.faces().size(), 0);
-  for (int f : cut_.ghost_faces()) ghost_face_[size_t(f)] = 1;
-  // A cell that hosts an aggregated cut cell is treated as cut: a body edge sliding across a
-  // grid line then leaves the penalised faces as they were.
-  std::vector<char> hosting(size_t(setup_.grid.n_cells()), 0);
-  for (size_t c = 0; c < host_.size(); ++c)
-    if (host_[c] != int(c)) hosting[size_t(host_[c])] = 1;
-  for (int f : cut_.active_faces()) {
-    const cut::GridFace& gf = cut_.faces()[size_t(f)];
-    if (hosting[size_t(gf.first)] || hosting[size_t(gf.second)]) ghost_face_[size_t(f)] = 1;
+  const std::vector<cut::GridFace>& faces = cut_.faces();
+  ghost_face_.assign(faces.size(), 0.0);
+  const double full = setup_.stabilisation.ghost_full_below;
+  if (full >= 1) {
+    for (int f : cut_.ghost_faces()) ghost_face_[size_t(f)] = 1;
+    // A cell that hosts an aggregated cut cell is treated as cut: a body edge sliding across a
+    // grid line then leaves the penalised faces as they were.
+    std::vector<char> hosting(size_t(setup_.grid.n_cells()), 0);
+    for (size_t c = 0; c < host_.size(); ++c)
+      if (host_[c] != int(c)) hosting[size_t(host_[c])] = 1;
+    for (int f : cut_.active_faces()) {
+      const cut::GridFace& gf = faces[size_t(f)];
+      if (hosting[size_t(gf.first)] || hosting[size_t(gf.second)]) ghost_face_[size_t(f)] = 1;
+    }
+  } else {
+    // Faded: full weight next to a cut cell with less fluid than `full`, fading linearly to zero
+    // as its fluid fraction reaches 1, so that a body edge entering a fluid cell switches nothing
+    // on (a covered cell kept active counts as fraction 0). A host needs no penalty of its own:
+    // when its aggregated cell empties, it becomes a nearly full cut cell, weight ~0.
+    auto weight = [&](int c) {
+      const cut::CellCut& cc = cut_.cell(c);
+      if (cc.kind != cut::CellKind::cut) return 0.0;
+      const double phi = cc.ghost_only ? 0.0 : cc.fluid_fraction;
+      return std::clamp((1 - phi) / (1 - full), 0.0, 1.0);
+    };
+    for (int f : cut_.ghost_faces()) {
+      const cut::GridFace& gf = faces[size_t(f)];
+      ghost_face_[size_t(f)] = std::max(weight(gf.first), weight(gf.second));
+    }
   }
   if (!retain_in_window_) return;
-  // Retaining: a face that had the ghost penalty in a solve of this step keeps it (its cells are
-  // kept active too), so that switching a cell between fluid and cut cannot flip it either.
-  window_ghost_.resize(ghost_face_.size(), 0);
-  const std::vector<cut::GridFace>& faces = cut_.faces();
+  // Retaining: a face keeps the largest ghost weight it had in a solve of this step (its cells
+  // are kept active too), so that switching a cell between fluid and cut cannot flip it either.
+  window_ghost_.resize(ghost_face_.size(), 0.0);
   for (size_t f = 0; f < ghost_face_.size(); ++f) {
-    if (retaining_ && window_ghost_[f] && cut_.active(faces[f].first) && cut_.active(faces[f].second))
-      ghost_face_[f] = 1;
-    window_ghost_[f] = window_ghost_[f] || ghost_face_[f];
+    if (retaining_ && cut_.active(faces[f].first) && cut_.active(faces[f].second))
+      ghost_face_[f] = std::max(ghost_face_[f], window_ghost_[f]);
+    window_ghost_[f] = std::max(window_ghost_[f], ghost_face_[f]);
   }
 }
 
@@ -303,13 +333,31 @@ std::vector<int> FluidField::host_cells() const {
   for (int c = 0; c < g.n_cells(); ++c) hosts[size_t(c)] = c;
   const double theta = setup_.aggregate_fraction;
   if (theta <= 0) return hosts;
-  auto healthy = [&](int c) {
+  auto has_fluid = [&](int c) {
     const cut::CellCut& cc = cut_.cell(c);
-    return cc.kind != cut::CellKind::outside && !cc.ghost_only && cc.fluid_fraction >= theta;
+    return cc.kind != cut::CellKind::outside && !cc.ghost_only;
+  };
+  // Retaining: a cell aggregated in a solve of this step stays aggregated (the aggregated set only
+  // grows, like the active set), so that a fraction crossing the threshold back and forth between
+  // coupling iterations cannot flip the operator.
+  std::vector<char> frozen(size_t(g.n_cells()), 0);
+  if (retaining_ && !window_host_.empty())
+    for (int c = 0; c < g.n_cells(); ++c)
+      frozen[size_t(c)] = window_host_[size_t(c)] >= 0 && has_fluid(c);
+  auto healthy = [&](int c) {
+    return has_fluid(c) && !frozen[size_t(c)] && cut_.cell(c).fluid_fraction >= theta;
   };
   for (int c = 0; c < g.n_cells(); ++c) {
     const cut::CellCut& cc = cut_.cell(c);
-    if (cc.kind != cut::CellKind::cut || cc.ghost_only || cc.fluid_fraction >= theta) continue;
+    if (frozen[size_t(c)]) {
+      const int h = window_host_[size_t(c)];
+      if (healthy(h) && cut_.cell(h).region == cc.region) {
+        hosts[size_t(c)] = h;
+        continue;
+      }
+    } else if (cc.kind != cut::CellKind::cut || cc.ghost_only || cc.fluid_fraction >= theta) {
+      continue;
+    }
     // The host is the healthy neighbour the sliver's fluid touches along the longest stretch of
     // their shared side: the fluid there is the same fluid (a corner sliver goes to the cell
     // beside its fluid, not to the one across the body's corner).
@@ -459,7 +507,7 @@ void FluidField::face_terms(int f, const T* x1, const T* x2, T* R) const {
     a = Vec2(lo1.x(), hi1.y()), b = hi1, n = Vec2(0, 1);
     h = 0.5 * ((hi1 - lo1).y() + (hi2 - lo2).y());
   }
-  const bool ghost = ghost_face_[size_t(f)] != 0;
+  const double ghost = ghost_face_[size_t(f)];
   const double L = (b - a).norm();
   for (double s : kGauss2) {
     const Vec2 p = a + 0.5 * (1 + s) * (b - a);
@@ -566,7 +614,8 @@ void FluidField::accept_step() {
   accepted_active_node_ = active_node_;
   accepted_active_cell_ = active_cell_;
   window_cells_.assign(window_cells_.size(), 0);  // the next window starts from its own cut
-  window_ghost_.assign(window_ghost_.size(), 0);
+  window_ghost_.assign(window_ghost_.size(), 0.0);
+  window_host_.assign(window_host_.size(), -1);
   step_changes_ = 0;
   solved_in_step_ = false;
   have_older_ = t_new_ > t_;  // a real step: the old state becomes history for BDF2

@@ -175,7 +175,7 @@ class FluidField final : public NonlinearProblem {
   LinearSolver solver_;
   Logger log_;
   std::vector<int> patch_of_cell_, patch_of_face_;  // assembler patch index, -1 if inactive
-  std::vector<char> ghost_face_;                     // per grid face: gets the ghost penalty
+  std::vector<double> ghost_face_;                   // per grid face: weight of its ghost penalty
   struct ConstraintRef {
     int side, node, component, id;
   };
@@ -193,7 +193,8 @@ class FluidField final : public NonlinearProblem {
   int topology_rebuilds_ = 0;                    // dof map and pattern rebuilt (active set changed)
   bool retain_in_window_ = false;                // see retain_cells_within_step
   std::vector<char> window_cells_;               // cells active in some iteration of this step
-  std::vector<char> window_ghost_;               // faces with the ghost penalty in some solve of it
+  std::vector<double> window_ghost_;             // per face: its largest ghost weight in a solve of it
+  std::vector<int> window_host_;                 // per cell: its host in a solve of it, or -1
   bool retaining_ = false;                       // retention engaged in this step
   int step_changes_ = 0;                         // active-set or ghost-face changes between solves
   bool solved_in_step_ = false;

@@ -24,6 +24,9 @@ struct Stabilisation {
   double divergence = 0.05;    // gamma_div: rho |u| h^2 [div u][div v]
   double pressure = 0.2;       // gamma_p: h^2 / (mu/h + rho |u| + rho h/dt) [d_n p][d_n q]
   double ghost_viscous = 0.05; // gamma_nu: (mu h + rho h^3/dt) [d_n u][d_n v] on ghost faces
+  // Ghost weight: 1 next to cut cells with less fluid than this, fading linearly to 0 at a full
+  // cell; 1 = no fading (full weight on every face of a cut cell)
+  double ghost_full_below = 1;
   double nitsche = 10;         // 1/gamma of eq:w_fsi
   // adjoint term of the viscous part: +1 the paper's skew form (stable for any penalty), -1 the
   // symmetric one (adjoint consistent; needs the penalty to dominate)
@@ -121,10 +124,11 @@ void volume_point(const Flow& fl, const StepParameters& sp, const T* x, const do
 
 // Face terms at one point of an interior face with unit normal n (from cell 1 to cell 2), face
 // size h (the cells' extent across the face) and weight w. x1, x2: the two cells' unknowns; R
-// has 24 entries (cell 1's 12, then cell 2's). Ghost faces add the viscous ghost penalty.
+// has 24 entries (cell 1's 12, then cell 2's). Ghost faces add the viscous ghost penalty times
+// their weight `ghost` (0: not a ghost face).
 template <class T>
 void face_point(const Flow& fl, const Stabilisation& st, const StepParameters& sp, const T* x1, const T* x2,
-                const Shape& s1, const Shape& s2, const Vec2& n, double h, double w, bool ghost, T* R) {
+                const Shape& s1, const Shape& s2, const Vec2& n, double h, double w, double ghost, T* R) {
   const Fields<T> A = fields(x1, s1), B = fields(x2, s2);
   T jump_u[2], jump_p = T(0.0), u_mean[2];
   for (int i = 0; i < 2; ++i) {
@@ -139,7 +143,7 @@ void face_point(const Flow& fl, const Stabilisation& st, const StepParameters& s
   const T U = speed(u_mean);
   const double sigma = sp.sigma(fl.rho);
   const T c_u = st.convective * fl.rho * abs_un * (h * h) +
-                (ghost ? T(st.ghost_viscous * (fl.mu * h + sigma * h * h * h)) : T(0.0));
+                T(ghost * st.ghost_viscous * (fl.mu * h + sigma * h * h * h));
   const T c_div = st.divergence * fl.rho * U * (h * h);
   const T c_p = st.pressure * (h * h) / (fl.mu / h + fl.rho * U + sigma * h);
   for (int side = 0; side < 2; ++side) {

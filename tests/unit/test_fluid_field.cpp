@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <random>
 
 #include "fluid_solver/fluid_field.hpp"
@@ -35,6 +36,73 @@ FluidSetup mms_setup(int n, bool with_disc) {
                      }});
   if (with_disc) s.bodies.push_back({"disc", cut::circle_polygon({0.47, 0.53}, 0.21, 128)});
   return s;
+}
+
+// Steady channel flow on the unit square (h = 0.05) past one embedded body.
+FluidSetup channel(EmbeddedBody body) {
+  FluidSetup s;
+  s.grid = grid(20);
+  s.flow = {1.0, 0.05};
+  s.steady = true;
+  s.sides.push_back({"left", SideCondition::Type::velocity, [](const Vec2& x, double) {
+                       return Vec2(4 * x.y() * (1 - x.y()), 0);
+                     }});
+  s.sides.push_back({"right", SideCondition::Type::do_nothing, {}});
+  for (const char* w : {"bottom", "top"})
+    s.sides.push_back({w, SideCondition::Type::velocity, [](const Vec2&, double) { return Vec2(0, 0); }});
+  s.bodies.push_back(std::move(body));
+  return s;
+}
+
+// A block in the channel, its bottom edge at yb, driven like a coupled solid's boundary.
+std::vector<Vec2> block(double yb) { return {{0.25, yb}, {0.75, yb}, {0.75, 0.8}, {0.25, 0.8}}; }
+FluidSetup block_channel(double yb, double aggregate_fraction) {
+  EmbeddedBody b;
+  b.name = "block";
+  b.vertices = block(yb);
+  b.driven = true;
+  FluidSetup s = channel(b);
+  s.aggregate_fraction = aggregate_fraction;
+  return s;
+}
+
+// Solves of one coupling window with the block's edge at each of `edges` in turn, back to the
+// accepted state in between as the coupling does: the unknowns of each solve.
+std::vector<int> window_iterations(FluidField& f, const std::vector<double>& edges) {
+  const std::vector<Vec2> still(4, Vec2::Zero());
+  const FluidField::Checkpoint cp = f.checkpoint();
+  std::vector<int> dofs;
+  for (size_t k = 0; k < edges.size(); ++k) {
+    if (k) f.restore(cp);
+    f.drive_body(0, block(edges[k]), still);
+    EXPECT_TRUE(f.solve_step(1).converged) << "iteration " << k + 1;
+    dofs.push_back(f.n_free_dofs());
+  }
+  return dofs;
+}
+
+// Errors of the manufactured vortex on the 8, 16, 32 grids: asserts the rates of Q1 with CIP
+// (velocity L2 ~2, H1 ~1, pressure L2 above 1.3 unless skipped).
+void expect_mms_rates(const char* label, const std::function<FluidSetup(int)>& setup, bool pressure = true) {
+  std::vector<FlowErrors> e;
+  for (int n : {8, 16, 32}) {
+    FluidField f(setup(n));
+    f.initialize(0);
+    NewtonReport rep = f.solve_step(0);
+    ASSERT_TRUE(rep.converged) << rep.failure << "\n" << rep.history();
+    e.push_back(f.errors());
+  }
+  for (size_t k = 1; k < e.size(); ++k) {
+    const double rv = std::log2(e[k - 1].vel_l2 / e[k].vel_l2), rh = std::log2(e[k - 1].vel_h1 / e[k].vel_h1),
+                 rp = std::log2(e[k - 1].p_l2 / e[k].p_l2);
+    std::printf("%s n=%d: vel_l2 %.3e (%.2f) vel_h1 %.3e (%.2f) p_l2 %.3e (%.2f)\n", label, 8 << k, e[k].vel_l2, rv,
+                e[k].vel_h1, rh, e[k].p_l2, rp);
+    EXPECT_GT(rv, 1.8) << label;
+    EXPECT_GT(rh, 0.9) << label;
+    if (pressure) {
+      EXPECT_GT(rp, 1.3) << label;
+    }
+  }
 }
 
 void expect_tangent_matches(const FluidField& f, bool face, int index) {
@@ -101,25 +169,8 @@ TEST(FluidTangent, CellsCutCellsAndGhostFacesMatchFiniteDifferences) {
 }
 
 TEST(FluidMMS, FittedAndCutMeshesConvergeAtTheExpectedRates) {
-  for (bool disc : {false, true}) {
-    std::vector<FlowErrors> e;
-    for (int n : {8, 16, 32}) {
-      FluidField f(mms_setup(n, disc));
-      f.initialize(0);
-      NewtonReport rep = f.solve_step(0);
-      ASSERT_TRUE(rep.converged) << rep.failure << "\n" << rep.history();
-      e.push_back(f.errors());
-    }
-    for (size_t k = 1; k < e.size(); ++k) {
-      const double rv = std::log2(e[k - 1].vel_l2 / e[k].vel_l2), rh = std::log2(e[k - 1].vel_h1 / e[k].vel_h1),
-                   rp = std::log2(e[k - 1].p_l2 / e[k].p_l2);
-      std::printf("%s n=%d: vel_l2 %.3e (%.2f) vel_h1 %.3e (%.2f) p_l2 %.3e (%.2f)\n", disc ? "cut" : "fitted",
-                  8 << k, e[k].vel_l2, rv, e[k].vel_h1, rh, e[k].p_l2, rp);
-      EXPECT_GT(rv, 1.8);
-      EXPECT_GT(rh, 0.9);
-      EXPECT_GT(rp, 1.3);
-    }
-  }
+  expect_mms_rates("fitted", [](int n) { return mms_setup(n, false); });
+  expect_mms_rates("cut", [](int n) { return mms_setup(n, true); });
 }
 
 // The symmetric (adjoint-consistent) Nitsche variant: exact tangent on a cut cell, and the rates
@@ -139,22 +190,11 @@ TEST(FluidMMS, SymmetricNitscheHasAnExactTangentAndConverges) {
     ASSERT_GE(cut_cell, 0);
     expect_tangent_matches(f, false, cut_cell);
   }
-  std::vector<FlowErrors> e;
-  for (int n : {8, 16, 32}) {
+  expect_mms_rates("symmetric", [](int n) {
     FluidSetup s = mms_setup(n, true);
     s.stabilisation.nitsche_adjoint = -1;
-    FluidField f(s);
-    f.initialize(0);
-    NewtonReport rep = f.solve_step(0);
-    ASSERT_TRUE(rep.converged) << rep.failure << "\n" << rep.history();
-    e.push_back(f.errors());
-  }
-  for (size_t k = 1; k < e.size(); ++k) {
-    const double rv = std::log2(e[k - 1].vel_l2 / e[k].vel_l2), rh = std::log2(e[k - 1].vel_h1 / e[k].vel_h1);
-    std::printf("symmetric n=%d: vel_l2 %.3e (%.2f) vel_h1 %.3e (%.2f)\n", 8 << k, e[k].vel_l2, rv, e[k].vel_h1, rh);
-    EXPECT_GT(rv, 1.8);
-    EXPECT_GT(rh, 0.9);
-  }
+    return s;
+  }, false);
 }
 
 TEST(FluidForces, NodalForcesSumToTheBodyForce) {
@@ -288,39 +328,12 @@ TEST(FluidDriven, CellsOfAWindowAreRetainedUntilTheStepIsAccepted) {
   // cells: the solve converges, the force differs from the plain field's only by the ghost
   // penalty on the kept row's faces (0.6 % on this h = 0.05 grid), and the next step starts from
   // its own cut again.
-  auto block = [](double yb) { return std::vector<Vec2>{{0.25, yb}, {0.75, yb}, {0.75, 0.8}, {0.25, 0.8}}; };
-  auto setup = [&] {
-    FluidSetup s;
-    s.grid = grid(20);
-    s.flow = {1.0, 0.05};
-    s.steady = true;
-    s.sides.push_back({"left", SideCondition::Type::velocity, [](const Vec2& x, double) {
-                         return Vec2(4 * x.y() * (1 - x.y()), 0);
-                       }});
-    s.sides.push_back({"right", SideCondition::Type::do_nothing, {}});
-    for (const char* w : {"bottom", "top"})
-      s.sides.push_back({w, SideCondition::Type::velocity, [](const Vec2&, double) { return Vec2(0, 0); }});
-    EmbeddedBody b;
-    b.name = "block";
-    b.vertices = block(0.402);
-    b.driven = true;
-    s.bodies.push_back(b);
-    return s;
-  };
   const std::vector<Vec2> still(4, Vec2::Zero());
-  FluidField kept(setup()), plain(setup());
+  FluidField kept(block_channel(0.402, 0)), plain(block_channel(0.402, 0));
   kept.retain_cells_within_step(true);
   kept.initialize(0), plain.initialize(0);
-  const FluidField::Checkpoint cp = kept.checkpoint();
   // Iterations of one window flip the edge back and forth; the second change engages retention.
-  const double edge[4] = {0.402, 0.398, 0.402, 0.398};
-  int dofs[4];
-  for (int k = 0; k < 4; ++k) {
-    if (k) kept.restore(cp);
-    kept.drive_body(0, block(edge[k]), still);
-    ASSERT_TRUE(kept.solve_step(1).converged) << "iteration " << k + 1;
-    dofs[k] = kept.n_free_dofs();
-  }
+  const std::vector<int> dofs = window_iterations(kept, {0.402, 0.398, 0.402, 0.398});
   EXPECT_LT(dofs[1], dofs[0]);  // the first change and the second are taken as they come
   EXPECT_EQ(dofs[2], dofs[0]);
   const int dofs_first = dofs[0];
@@ -337,4 +350,63 @@ TEST(FluidDriven, CellsOfAWindowAreRetainedUntilTheStepIsAccepted) {
   ASSERT_TRUE(kept.solve_step(2).converged);  // a new step: its own cut only
   EXPECT_EQ(kept.n_free_dofs(), plain.n_free_dofs());
   EXPECT_EQ(kept.cut_mesh().statistics().retained, 0);
+}
+
+TEST(FluidDriven, AggregatedCellsStayAggregatedWithinARetainingStep) {
+  // Coupling iterations of one window move a block's bottom edge so that the row under it holds
+  // 1 % or 3 % fluid, either side of the aggregation threshold (2 %). Once retention engages (the
+  // second change), a cell aggregated in a solve of the window stays aggregated: the operator no
+  // longer flips with the iterate, and the next step starts from its own cut again.
+  const std::vector<Vec2> still(4, Vec2::Zero());
+  FluidField kept(block_channel(0.4015, 0.02)), plain(block_channel(0.4015, 0.02));
+  kept.retain_cells_within_step(true);
+  kept.initialize(0), plain.initialize(0);
+  const std::vector<int> dofs = window_iterations(kept, {0.4015, 0.4005, 0.4015, 0.4005, 0.4015});
+  EXPECT_LT(dofs[1], dofs[0]);  // aggregated: the row's outer nodes drop out
+  EXPECT_EQ(dofs[2], dofs[0]);  // the first two changes are taken as they come
+  EXPECT_EQ(dofs[3], dofs[1]);
+  EXPECT_EQ(dofs[4], dofs[1]);  // 3 % fluid, yet still aggregated within the window
+  plain.drive_body(0, block(0.4015), still);
+  ASSERT_TRUE(plain.solve_step(1).converged);
+  EXPECT_EQ(plain.n_free_dofs(), dofs[0]);
+  const Vec2 fk = kept.body_force(0), fp = plain.body_force(0);
+  EXPECT_GT(fp.norm(), 1e-2);
+  EXPECT_NEAR((fk - fp).norm(), 0, 1e-2 * fp.norm());
+  kept.accept_step();
+  kept.drive_body(0, block(0.4015), still);
+  ASSERT_TRUE(kept.solve_step(2).converged);  // a new step: its own cut and hosts
+  EXPECT_EQ(kept.n_free_dofs(), dofs[0]);
+}
+
+TEST(FluidMMS, FadedGhostPenaltyKeepsTheRates) {
+  expect_mms_rates("faded", [](int n) {
+    FluidSetup s = mms_setup(n, true);
+    s.stabilisation.ghost_full_below = 0.5;
+    return s;
+  });
+}
+
+TEST(FluidForces, FadedGhostPenaltyIsContinuousWhenABodyEntersAFluidCell) {
+  // A diamond's lower vertex crosses a grid line by 2e-7: the cell below becomes cut with a fluid
+  // fraction of 1 - 1e-11. With the full ghost penalty its faces switch on at once and the force
+  // jumps by 7e-4 (steady) and 1.4e-3 (transient); faded, their weight starts at ~0 and the force
+  // moves by as much as the geometry (~1e-6).
+  auto force = [](double full, double y_vertex, bool transient) {
+    FluidSetup s = channel({"diamond", {{0.525, y_vertex}, {0.63, 0.56}, {0.525, 0.71}, {0.42, 0.56}}});
+    s.steady = !transient;
+    s.stabilisation.ghost_full_below = full;
+    FluidField f(s);
+    f.initialize(0);
+    EXPECT_TRUE(f.solve_step(transient ? 0.01 : 0).converged);
+    return f.body_force(0);
+  };
+  for (bool transient : {false, true}) {
+    const Vec2 above = force(1, 0.4000001, transient), below = force(1, 0.3999999, transient);
+    const Vec2 above_f = force(0.5, 0.4000001, transient), below_f = force(0.5, 0.3999999, transient);
+    const double jump = (above - below).norm() / above.norm(), jump_f = (above_f - below_f).norm() / above_f.norm();
+    std::printf("%s: force jump full %.3e, faded %.3e (forces %.6f %.6f)\n", transient ? "transient" : "steady", jump,
+                jump_f, above_f.x(), above_f.y());
+    EXPECT_GT(jump, 1e-4);
+    EXPECT_LT(jump_f, 1e-5);
+  }
 }
