@@ -403,6 +403,9 @@ SchemaPtr coupling_schema() {
                     "a window whose residual grows by this factor diverged"),
        with_default("cutback_on_divergence", boolean(), "false",
                     "restart a diverged window at half size instead of stopping"),
+       with_default("cutback_on_max_iterations", boolean(), "false",
+                    "restart a window not converged after max_iterations at half size, with a fresh "
+                    "quasi-Newton history, instead of stopping (before allow_unconverged applies)"),
        with_default("max_cutbacks", range(integer(), 0, 50), "4", "cut-backs at most per window"),
        with_default("extrapolation", range(integer(), 0, 1), "0",
                     "first iterate of a window: 0 the last window's values, 1 extrapolated linearly "

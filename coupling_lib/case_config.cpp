@@ -19,6 +19,7 @@ CouplingConfig coupling_config_from_case(const cfg::CaseFile& c) {
   k.allow_unconverged = n["allow_unconverged"].as<bool>();
   k.divergence_factor = n["divergence_factor"].as<double>();
   k.cutback_on_divergence = n["cutback_on_divergence"].as<bool>();
+  k.cutback_on_max_iterations = n["cutback_on_max_iterations"].as<bool>();
   k.max_cutbacks = n["max_cutbacks"].as<int>();
   k.extrapolation = n["extrapolation"].as<int>();
   k.peer_timeout_s = n["peer_timeout"].as<double>();

@@ -64,6 +64,9 @@ struct CouplingConfig {
   // A window whose residual grows by this factor over its first iteration diverged.
   double divergence_factor = 1e8;
   bool cutback_on_divergence = false;  // ... then restart it at half size instead of stopping
+  // A window not converged after max_iterations is restarted at half size with a fresh
+  // quasi-Newton history instead of stopping the run (or going on, allow_unconverged).
+  bool cutback_on_max_iterations = false;
   int max_cutbacks = 4;
   double peer_timeout_s = 600;  // a peer silent this long while awaited has stopped answering
   // The values a window starts from: 0 = the last window's converged ones, 1 = extrapolated

@@ -184,7 +184,12 @@ Controller::Decision Controller::iterate(const std::map<std::string, Eigen::Vect
   if (it + 1 >= c_.max_iterations) {
     std::string why = std::string(where) + ": not converged after max_iterations = " +
                       std::to_string(c_.max_iterations) + " (" + residual_text(measures) + ")";
-    if (!c_.allow_unconverged) return {A::ABORT, why};
+    if (c_.cutback_on_max_iterations && cutbacks_in_window_ < c_.max_cutbacks) return cut_back(why);
+    if (!c_.allow_unconverged) {
+      if (c_.cutback_on_max_iterations)
+        why += "; no cut-back left (max_cutbacks = " + std::to_string(c_.max_cutbacks) + ")";
+      return {A::ABORT, why};
+    }
     finish_window(false);
     return {A::WINDOW_DONE, why};
   }

@@ -32,6 +32,11 @@ bodies:
         - {to: 0.3, cells: 32*r}
         - {to: H, cells: 10*r, grading: 4}
     fluid: {viscosity: 1.0, density: 1000}
+    # The flag's faces sweep across grid lines: aggregate the slivers they leave (the host map
+    # frozen within a window) and fade the ghost penalty in, so the force stays continuous in the
+    # flag's position (docs/fluid.md; the long run failed at t = 2.29 with the plain ghost penalty).
+    cut: {aggregate_fraction: 0.01}
+    stabilisation: {ghost_full_below: 0.5}
     embedded:
       - {name: cylinder, circle: {centre: [0.2, 0.2], radius: 0.05, segments: 512}}
     boundary_conditions:
@@ -65,6 +70,9 @@ coupling:
   first: fluid
   window: dt
   max_iterations: 40
+  # Once the flag flutters, a window whose first quasi-Newton steps (from earlier windows'
+  # secants) went astray can stall; it is redone at half size with a fresh history.
+  cutback_on_max_iterations: true
   meshes:
     - {name: wet, owner: flag, interface: wet}
   data:

@@ -277,6 +277,36 @@ TEST(CouplingApi, WindowCutbackRestartsTheWindowSmaller) {
   EXPECT_EQ(r.report_b.records[0].cutbacks, 1);
 }
 
+TEST(CouplingApi, AWindowNotConvergedInMaxIterationsIsCutBackWhenAsked) {
+  // a's output jitters while the windows have their full size (a map the iteration cannot
+  // converge on, like a force that jumps with the interface): with cutback_on_max_iterations the
+  // window is redone at half size, where a is smooth; without, the run stops with the reason; with
+  // no cut-back left, the reason says so.
+  auto jitter = [](Participant& p, double x) {
+    return p.max_time_step_size() > 0.3 ? x + 1e-3 * ((p.iteration() % 2) ? 1 : -1) : x;
+  };
+  CouplingConfig c = scalar_config();
+  c.max_iterations = 8;
+  c.cutback_on_max_iterations = true;
+  auto r = run_scalar(c, 1.0, jitter);
+  ASSERT_EQ(r.error_a, "");
+  ASSERT_EQ(r.error_b, "");
+  ASSERT_FALSE(r.report_b.records.empty());
+  EXPECT_DOUBLE_EQ(r.report_b.records[0].size, 0.25);
+  EXPECT_EQ(r.report_b.records[0].cutbacks, 1);
+  EXPECT_TRUE(r.report_b.records[0].converged);
+
+  c.cutback_on_max_iterations = false;
+  auto stopped = run_scalar(c, 1.0, jitter);
+  EXPECT_NE(stopped.error_a.find("window 1 (t = 0), iteration 8: not converged after max_iterations = 8"),
+            std::string::npos) << stopped.error_a;
+
+  c.cutback_on_max_iterations = true;
+  c.max_cutbacks = 0;
+  auto exhausted = run_scalar(c, 1.0, jitter);
+  EXPECT_NE(exhausted.error_a.find("no cut-back left (max_cutbacks = 0)"), std::string::npos) << exhausted.error_a;
+}
+
 TEST(CouplingApi, ACutbackRequestWinsOverNotANumber) {
   // A participant that could not solve asks for a cut-back and writes whatever it has (here NaN):
   // the window is redone smaller instead of the run stopping on the NaN.
