@@ -596,6 +596,10 @@ void FluidField::check_body_motion(double t_new) const {
 
 NewtonReport FluidField::solve_step(double t_new) {
   check_body_motion(t_new);
+  // The step redone with another size (a coupling cut-back): what earlier, larger iterates
+  // covered is no business of the smaller step.
+  if (solved_in_step_ && t_new != step_target_) forget_window();
+  step_target_ = t_new;
   t_new_ = t_new;
   dt_ = t_new - t_;
   x_ = x_old_;
@@ -613,16 +617,20 @@ void FluidField::accept_step() {
     if (active_node_[n] && !accepted_active_node_[n]) ++exposed_nodes_;
   accepted_active_node_ = active_node_;
   accepted_active_cell_ = active_cell_;
-  window_cells_.assign(window_cells_.size(), 0);  // the next window starts from its own cut
-  window_ghost_.assign(window_ghost_.size(), 0.0);
-  window_host_.assign(window_host_.size(), -1);
-  step_changes_ = 0;
-  solved_in_step_ = false;
+  forget_window();  // the next window starts from its own cut
   have_older_ = t_new_ > t_;  // a real step: the old state becomes history for BDF2
   dt_old_ = dt_;
   t_ = t_new_;
   x_older_ = x_old_;
   x_old_ = x_;
+}
+
+void FluidField::forget_window() {
+  window_cells_.assign(window_cells_.size(), 0);
+  window_ghost_.assign(window_ghost_.size(), 0.0);
+  window_host_.assign(window_host_.size(), -1);
+  step_changes_ = 0;
+  solved_in_step_ = false;
 }
 
 FluidField::Checkpoint FluidField::checkpoint() const {

@@ -155,6 +155,7 @@ class FluidField final : public NonlinearProblem {
   void rebuild_topology();
   void extend_to_exposed_nodes();
   void set_ghost_faces();
+  void forget_window();  // the retention memory of the current step
   void set_dirichlet_values(double t);
   template <class T>
   void cell_terms(int c, const T* x, T* R) const;
@@ -198,6 +199,7 @@ class FluidField final : public NonlinearProblem {
   bool retaining_ = false;                       // retention engaged in this step
   int step_changes_ = 0;                         // active-set or ghost-face changes between solves
   bool solved_in_step_ = false;
+  double step_target_ = 0;  // the end time the solves of the current step aimed at
 };
 
 }  // namespace asperity::fluid

@@ -81,8 +81,9 @@ def main():
     if a.long:
         print("\nPeriodic states (uy_A amplitude and frequency over the last seconds)")
         for case, ref_amp, ref_f, sets in [
-                ("turek_hron_fsi3.yaml", 34.38e-3, 5.3, ["parameters.r=0.5", "time.end=8", "parameters.t_periodic=6"]),
-                ("turek_hron_fsi2.yaml", 80.6e-3, 2.0, ["parameters.r=0.5", "time.end=12", "parameters.t_periodic=9"])]:
+                ("turek_hron_fsi3.yaml", 34.38e-3, 5.3, ["parameters.r=0.5", "time.end=6", "parameters.t_periodic=5"]),
+                # FSI2's flutter grows from round-off by ~1.5x per second: it saturates near t = 17
+                ("turek_hron_fsi2.yaml", 80.6e-3, 2.0, ["parameters.r=0.5", "time.end=25", "parameters.t_periodic=21"])]:
             s = run(case, os.path.join(a.out, "long_" + case[:-5]), sets)
             if s.get("status") != "ok":
                 continue

@@ -410,3 +410,18 @@ TEST(FluidForces, FadedGhostPenaltyIsContinuousWhenABodyEntersAFluidCell) {
     EXPECT_LT(jump_f, 1e-5);
   }
 }
+
+TEST(FluidDriven, AStepRedoneSmallerForgetsTheRetainedCells) {
+  // A coupling cut-back redoes the window at half size: the cells the larger step's iterates
+  // covered are not kept for it.
+  FluidField kept(block_channel(0.402, 0));
+  kept.retain_cells_within_step(true);
+  kept.initialize(0);
+  const FluidField::Checkpoint cp = kept.checkpoint();
+  window_iterations(kept, {0.402, 0.398, 0.402, 0.398});
+  EXPECT_EQ(kept.cut_mesh().statistics().retained, 10);
+  kept.restore(cp);
+  kept.drive_body(0, block(0.398), std::vector<Vec2>(4, Vec2::Zero()));
+  ASSERT_TRUE(kept.solve_step(0.5).converged);
+  EXPECT_EQ(kept.cut_mesh().statistics().retained, 0);
+}
