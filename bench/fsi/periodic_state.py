@@ -1,0 +1,69 @@
+#!/usr/bin/python3
+"""Amplitude and frequency of uy_A in a long FSI run, also one that was stopped before its end.
+
+  bench/fsi/periodic_state.py RUN_DIR [--window 0.25] [--from T] [--plot OUT.png --reference A]
+
+Reads RUN_DIR/flag_monitors.csv (written while the run goes) and prints, per window of the given
+length, the amplitude (max - min) / 2, the mean and the period (mean spacing of the upward
+crossings of the mean), the same rules as the `amplitude` and `period` metrics; with --from, one
+line for [T, end] as well. Whether the state is periodic can be read off the windows.
+"""
+import argparse
+import csv
+import os
+
+
+def stats(t, u, t0, t1):
+    s = [(a, b) for a, b in zip(t, u) if t0 <= a <= t1]
+    if len(s) < 3:
+        return None
+    mean = sum(b for _, b in s) / len(s)
+    up = [ta + (tb - ta) * (mean - a) / (b - a) for (ta, a), (tb, b) in zip(s, s[1:]) if a < mean <= b]
+    period = (up[-1] - up[0]) / (len(up) - 1) if len(up) >= 2 else float("nan")
+    values = [b for _, b in s]
+    return 0.5 * (max(values) - min(values)), mean, period
+
+
+def line(label, r):
+    amp, mean, period = r
+    freq = f"{1 / period:.3f} Hz" if period == period else "-"
+    return f"{label}: amplitude {amp:.4e}, mean {mean:.3e}, frequency {freq}"
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("run")
+    ap.add_argument("--window", type=float, default=0.25)
+    ap.add_argument("--from", dest="start", type=float)
+    ap.add_argument("--plot")
+    ap.add_argument("--reference", type=float, help="reference amplitude, drawn as dashed lines")
+    a = ap.parse_args()
+    rows = list(csv.DictReader(open(os.path.join(a.run, "flag_monitors.csv"))))
+    t = [float(r["t"]) for r in rows]
+    u = [float(r["uy_A"]) for r in rows]
+    k = t[0]
+    while k < t[-1]:
+        r = stats(t, u, k, min(k + a.window, t[-1]))
+        if r:
+            print(line(f"t {k:.2f}-{min(k + a.window, t[-1]):.2f}", r))
+        k += a.window
+    if a.start is not None and stats(t, u, a.start, t[-1]):
+        print(line(f"t {a.start:.2f}-{t[-1]:.2f}", stats(t, u, a.start, t[-1])))
+    if a.plot:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        fig, ax = plt.subplots(figsize=(9, 3.2))
+        ax.plot(t, u, lw=0.8)
+        if a.reference:
+            for s in (a.reference, -a.reference):
+                ax.axhline(s, color="gray", ls="--", lw=0.8)
+        ax.set_xlabel("t [s]")
+        ax.set_ylabel("uy_A [m]")
+        ax.grid(alpha=0.3)
+        fig.tight_layout()
+        fig.savefig(a.plot, dpi=110)
+
+
+if __name__ == "__main__":
+    main()
