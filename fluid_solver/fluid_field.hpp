@@ -176,7 +176,7 @@ class FluidField final : public NonlinearProblem {
   LinearSolver solver_;
   Logger log_;
   std::vector<int> patch_of_cell_, patch_of_face_;  // assembler patch index, -1 if inactive
-  std::vector<double> ghost_face_;                   // per grid face: weight of its ghost penalty
+  std::vector<double> ghost_weight_;                 // per grid face: weight of its ghost penalty
   struct ConstraintRef {
     int side, node, component, id;
   };

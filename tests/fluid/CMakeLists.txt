@@ -118,8 +118,9 @@ add_test(NAME fsi_fsi1_tolerance_table COMMAND ${ASPERITY_PYTHON} ${ASP_TOOLS}/c
   ${ASP_CASES}/verify/turek_hron_fsi1.yaml ${ASP_RUNS}/fsi_fsi1_tolerance --metrics ux_A,uy_A,drag,lift
   --set parameters.r=0.5)
 # Turek-Hron FSI3 start-up (rho_s / rho_f = 1, the added-mass stress test) on the half grid
-# (7k fluid unknowns, flag 140 x 8), dt = 0.01, the first 0.5 s: IQN-ILS converges every window
-# to 1e-6 with at most 10 iterations on average (measured 5.38; Aitken and constant: docs/fsi.md).
+# (7k fluid unknowns, flag 140 x 8, aggregation and the faded ghost penalty of the case), dt = 0.01,
+# the first 0.5 s: IQN-ILS converges every window to 1e-6 with at most 10 iterations on average
+# (measured 4.72; Aitken and constant: docs/fsi.md).
 add_test(NAME fsi_turek_hron_fsi3_startup COMMAND ${check} ${ASP_CASES}/verify/turek_hron_fsi3.yaml
   ${ASP_RUNS}/fsi_turek_hron_fsi3 --participants fluid,flag
   --set parameters.r=0.5 --set parameters.dt=0.01 --plots flag_uy_A.png,coupling_time.png

@@ -1,0 +1,162 @@
+// Results of the CutFEM fluid field: point values, forces on the embedded bodies, errors against
+// a manufactured solution, output fields and the condition number.
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+
+#include "fem/petsc.hpp"
+#include "fluid_solver/fluid_field.hpp"
+#include "fluid_solver/quadrature.hpp"
+
+namespace asperity::fluid {
+
+Vec2 FluidField::velocity(const Vec2& p) const {
+  const int c = setup_.grid.locate(p);
+  const std::vector<double> x = gather(c);
+  const auto F = kernels::fields(x.data(), shape(c, p));
+  return {F.u[0], F.u[1]};
+}
+
+double FluidField::pressure(const Vec2& p) const {
+  const int c = setup_.grid.locate(p);
+  const std::vector<double> x = gather(c);
+  return kernels::fields(x.data(), shape(c, p)).p;
+}
+
+Vec2 FluidField::body_force(int b) const {
+  const cut::BackgroundGrid& g = setup_.grid;
+  Vec2 F = Vec2::Zero();
+  for (int c = 0; c < g.n_cells(); ++c) {
+    const cut::CellCut& cc = cut_.cell(c);
+    if (cc.kind != cut::CellKind::cut) continue;
+    const std::vector<double> x = gather(c);
+    for (const cut::InterfacePiece& piece : cc.interface) {
+      if (piece.body != b) continue;
+      for (double s : kGauss2) {
+        const Vec2 p = piece.a + 0.5 * (1 + s) * (piece.b - piece.a);
+        const Vec2 gv = boundary_velocity(piece, p);
+        const double gd[2] = {gv.x(), gv.y()};
+        F += 0.5 * piece.length() *
+             kernels::body_traction(setup_.flow, setup_.stabilisation, step_parameters(), x.data(),
+                                    shape(c, p), piece.normal, gd, g.h(c));
+      }
+    }
+  }
+  return F;
+}
+
+std::vector<Vec2> FluidField::body_nodal_forces(int b) const {
+  const cut::BackgroundGrid& g = setup_.grid;
+  const size_t nv = setup_.bodies[size_t(b)].vertices.size();
+  std::vector<Vec2> F(nv, Vec2::Zero());
+  for (int c = 0; c < g.n_cells(); ++c) {
+    const cut::CellCut& cc = cut_.cell(c);
+    if (cc.kind != cut::CellKind::cut) continue;
+    const std::vector<double> x = gather(c);
+    for (const cut::InterfacePiece& piece : cc.interface) {
+      if (piece.body != b) continue;
+      for (double s : kGauss2) {
+        const double u = 0.5 * (1 + s);
+        const Vec2 p = piece.a + u * (piece.b - piece.a);
+        const Vec2 gv = boundary_velocity(piece, p);
+        const double gd[2] = {gv.x(), gv.y()};
+        const Vec2 t = 0.5 * piece.length() *
+                       kernels::body_traction(setup_.flow, setup_.stabilisation, step_parameters(), x.data(),
+                                              shape(c, p), piece.normal, gd, g.h(c));
+        // Position on the body segment, from the point itself (robust to the piece's direction).
+        const std::vector<Vec2>& V = cut_body_vertices_[size_t(b)];
+        const Vec2 A = V[size_t(piece.segment)], d = V[(size_t(piece.segment) + 1) % nv] - A;
+        const double along = std::clamp((p - A).dot(d) / d.squaredNorm(), 0.0, 1.0);
+        F[size_t(piece.segment)] += (1 - along) * t;
+        F[(size_t(piece.segment) + 1) % nv] += along * t;
+      }
+    }
+  }
+  return F;
+}
+
+FlowErrors FluidField::errors() const {
+  FlowErrors e;
+  if (!setup_.exact) return e;
+  const cut::BackgroundGrid& g = setup_.grid;
+  // Pressure is compared up to a constant when it was pinned (no outflow side).
+  struct Sample {
+    Vec2 x;
+    double w;
+    int c;
+  };
+  std::vector<Sample> samples;
+  for (int c = 0; c < g.n_cells(); ++c) {
+    const cut::CellCut& cc = cut_.cell(c);
+    if (cc.kind == cut::CellKind::outside) continue;
+    if (cc.kind == cut::CellKind::cut) {
+      for (const cut::QuadraturePoint& q : cc.points) samples.push_back({q.x, q.w, c});
+      continue;
+    }
+    const Vec2 mid = 0.5 * (g.lower(c) + g.upper(c)), half = 0.5 * (g.upper(c) - g.lower(c));
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b)
+        samples.push_back({mid + Vec2(half.x() * kGauss3[a], half.y() * kGauss3[b]),
+                           kGauss3w[a] * kGauss3w[b] * half.prod(), c});
+  }
+  double p_shift = 0, area = 0;
+  std::vector<double> xc;
+  int last = -1;
+  auto eval = [&](const Sample& s) {
+    if (s.c != last) xc = gather(s.c), last = s.c;
+    return kernels::fields(xc.data(), shape(s.c, s.x));
+  };
+  if (pressure_pin_ >= 0) {
+    for (const Sample& s : samples) {
+      p_shift += s.w * (eval(s).p - setup_.exact->p(s.x));
+      area += s.w;
+    }
+    p_shift /= area;
+  }
+  for (const Sample& s : samples) {
+    const auto F = eval(s);
+    const Vec2 u = setup_.exact->u(s.x);
+    const Eigen::Matrix2d G = setup_.exact->grad_u(s.x);
+    for (int i = 0; i < 2; ++i) {
+      e.vel_l2 += s.w * std::pow(F.u[i] - u[i], 2);
+      for (int j = 0; j < 2; ++j) e.vel_h1 += s.w * std::pow(F.g[i][j] - G(i, j), 2);
+    }
+    e.p_l2 += s.w * std::pow(F.p - p_shift - setup_.exact->p(s.x), 2);
+  }
+  e.vel_l2 = std::sqrt(e.vel_l2), e.vel_h1 = std::sqrt(e.vel_h1), e.p_l2 = std::sqrt(e.p_l2);
+  return e;
+}
+
+std::vector<OutputField> FluidField::output_fields() const {
+  const int nn = setup_.grid.n_nodes(), nc = setup_.grid.n_cells();
+  OutputField u{"velocity", OutputField::Center::node, 3, std::vector<double>(size_t(3 * nn), 0.0)};
+  OutputField p{"pressure", OutputField::Center::node, 1, std::vector<double>(size_t(nn), 0.0)};
+  OutputField frac{"fluid_fraction", OutputField::Center::cell, 1, std::vector<double>(size_t(nc), 0.0)};
+  for (int n = 0; n < nn; ++n) {
+    u.values[size_t(3 * n)] = x_[size_t(3 * n)];
+    u.values[size_t(3 * n + 1)] = x_[size_t(3 * n + 1)];
+    p.values[size_t(n)] = x_[size_t(3 * n + 2)];
+  }
+  for (int c = 0; c < nc; ++c) frac.values[size_t(c)] = cut_.active(c) ? cut_.cell(c).fluid_fraction : 0.0;
+  return {u, p, frac};
+}
+
+double FluidField::condition_number() {
+  const int n = n_free_dofs();
+  if (n > 6000) throw UserError("condition_estimate: " + std::to_string(n) + " unknowns is too many for a dense SVD (limit 6000)");
+  assemble(true);
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(n, n);
+  for (PetscInt r = 0; r < n; ++r) {
+    PetscInt nc;
+    const PetscInt* cols;
+    const PetscScalar* vals;
+    ASP_PETSC(MatGetRow(jacobian(), r, &nc, &cols, &vals));
+    for (PetscInt k = 0; k < nc; ++k) A(r, cols[k]) = vals[k];
+    ASP_PETSC(MatRestoreRow(jacobian(), r, &nc, &cols, &vals));
+  }
+  const Eigen::VectorXd sv = Eigen::BDCSVD<Eigen::MatrixXd>(A).singularValues();
+  return sv(0) / sv(sv.size() - 1);
+}
+
+}  // namespace asperity::fluid
