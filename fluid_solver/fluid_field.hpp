@@ -167,6 +167,10 @@ class FluidField final : public NonlinearProblem {
   kernels::Shape shape(int c, const Vec2& p) const;  // Q1 shape of c's (host's) polynomial at p
   kernels::StepParameters step_parameters() const;
   Vec2 boundary_velocity(const cut::InterfacePiece& piece, const Vec2& x) const;
+  // Calls visit(piece, point, traction times weight) at every Nitsche point on body b: the
+  // quadrature of body_force and body_nodal_forces.
+  using TractionVisitor = std::function<void(const cut::InterfacePiece&, const Vec2&, const Vec2&)>;
+  void visit_traction_points(int b, const TractionVisitor& visit) const;
 
   FluidSetup setup_;
   cut::CutMesh cut_;

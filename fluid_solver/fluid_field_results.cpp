@@ -24,9 +24,8 @@ double FluidField::pressure(const Vec2& p) const {
   return kernels::fields(x.data(), shape(c, p)).p;
 }
 
-Vec2 FluidField::body_force(int b) const {
+void FluidField::visit_traction_points(int b, const TractionVisitor& visit) const {
   const cut::BackgroundGrid& g = setup_.grid;
-  Vec2 F = Vec2::Zero();
   for (int c = 0; c < g.n_cells(); ++c) {
     const cut::CellCut& cc = cut_.cell(c);
     if (cc.kind != cut::CellKind::cut) continue;
@@ -37,42 +36,32 @@ Vec2 FluidField::body_force(int b) const {
         const Vec2 p = piece.a + 0.5 * (1 + s) * (piece.b - piece.a);
         const Vec2 gv = boundary_velocity(piece, p);
         const double gd[2] = {gv.x(), gv.y()};
-        F += 0.5 * piece.length() *
-             kernels::body_traction(setup_.flow, setup_.stabilisation, step_parameters(), x.data(),
-                                    shape(c, p), piece.normal, gd, g.h(c));
+        visit(piece, p,
+              0.5 * piece.length() *
+                  kernels::body_traction(setup_.flow, setup_.stabilisation, step_parameters(), x.data(),
+                                         shape(c, p), piece.normal, gd, g.h(c)));
       }
     }
   }
+}
+
+Vec2 FluidField::body_force(int b) const {
+  Vec2 F = Vec2::Zero();
+  visit_traction_points(b, [&](const cut::InterfacePiece&, const Vec2&, const Vec2& t) { F += t; });
   return F;
 }
 
 std::vector<Vec2> FluidField::body_nodal_forces(int b) const {
-  const cut::BackgroundGrid& g = setup_.grid;
+  const std::vector<Vec2>& V = cut_body_vertices_[size_t(b)];
   const size_t nv = setup_.bodies[size_t(b)].vertices.size();
   std::vector<Vec2> F(nv, Vec2::Zero());
-  for (int c = 0; c < g.n_cells(); ++c) {
-    const cut::CellCut& cc = cut_.cell(c);
-    if (cc.kind != cut::CellKind::cut) continue;
-    const std::vector<double> x = gather(c);
-    for (const cut::InterfacePiece& piece : cc.interface) {
-      if (piece.body != b) continue;
-      for (double s : kGauss2) {
-        const double u = 0.5 * (1 + s);
-        const Vec2 p = piece.a + u * (piece.b - piece.a);
-        const Vec2 gv = boundary_velocity(piece, p);
-        const double gd[2] = {gv.x(), gv.y()};
-        const Vec2 t = 0.5 * piece.length() *
-                       kernels::body_traction(setup_.flow, setup_.stabilisation, step_parameters(), x.data(),
-                                              shape(c, p), piece.normal, gd, g.h(c));
-        // Position on the body segment, from the point itself (robust to the piece's direction).
-        const std::vector<Vec2>& V = cut_body_vertices_[size_t(b)];
-        const Vec2 A = V[size_t(piece.segment)], d = V[(size_t(piece.segment) + 1) % nv] - A;
-        const double along = std::clamp((p - A).dot(d) / d.squaredNorm(), 0.0, 1.0);
-        F[size_t(piece.segment)] += (1 - along) * t;
-        F[(size_t(piece.segment) + 1) % nv] += along * t;
-      }
-    }
-  }
+  visit_traction_points(b, [&](const cut::InterfacePiece& piece, const Vec2& p, const Vec2& t) {
+    // Position on the body segment, from the point itself (robust to the piece's direction).
+    const Vec2 A = V[size_t(piece.segment)], d = V[(size_t(piece.segment) + 1) % nv] - A;
+    const double along = std::clamp((p - A).dot(d) / d.squaredNorm(), 0.0, 1.0);
+    F[size_t(piece.segment)] += (1 - along) * t;
+    F[(size_t(piece.segment) + 1) % nv] += along * t;
+  });
   return F;
 }
 
