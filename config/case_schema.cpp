@@ -30,7 +30,13 @@ SchemaPtr newton_schema() {
                               "rises, while it then falls fast, else back and backtrack "
                               "(slender solids); none = full steps; every mode "
                               "shortens steps into inadmissible states. auto = watchdog for "
-                              "solids, residual for fluid and poro")},
+                              "solids, residual for fluid and poro"),
+                 with_default("reuse_jacobian_below", range(number(), 0, 1), "0.01",
+                              "chord steps: once a Newton step lowered the residual norm below "
+                              "this fraction of the one before, the next steps reuse its Jacobian "
+                              "and factorisation while each lowers the residual at least 2 times "
+                              "(a residual and a back-substitution instead of a tangent and a "
+                              "factorisation); 0 = a fresh Jacobian every step")},
                 "Nonlinear solver of each step.");
 }
 

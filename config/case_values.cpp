@@ -71,6 +71,7 @@ NewtonOptions newton_options(const YAML::Node& time, LineSearch automatic) {
   o.rtol = nw["rtol"].as<double>();
   o.atol = nw["atol"].as<double>();
   o.stol = nw["stol"].as<double>();
+  o.reuse_jacobian_below = nw["reuse_jacobian_below"].as<double>();
   const std::string ls = nw["line_search"].as<std::string>();
   o.line_search = ls == "auto"       ? automatic
                   : ls == "watchdog" ? LineSearch::watchdog

@@ -46,7 +46,7 @@ struct Trial {
     auto ta = std::chrono::steady_clock::now();
     double r;
     try {
-      problem.assemble(true);
+      problem.assemble(false);  // the tangent only where a step needs it
       r = norm(problem.residual());
     } catch (const LocalStateError& e) {
       r = std::numeric_limits<double>::infinity();
@@ -97,6 +97,15 @@ NewtonReport solve_newton(NonlinearProblem& problem, LinearSolver& solver,
   // undone when one neither beats r_ref nor halves the residual of the step before.
   std::vector<std::pair<std::vector<double>, double>> since_ref;
   double r_ref = r;
+  bool fresh = true;   // the assembled Jacobian belongs to the current state
+  bool chord = false;  // the next step reuses the last factorised Jacobian
+  auto log_step = [&](double applied, bool chord_step) {
+    if (!log.enabled(LogLevel::debug)) return;
+    char buf[128];
+    std::snprintf(buf, sizeof buf, "newton %2d: |R| = %.3e  step %.3g  (linear its %d%s)", rep.iterations, r,
+                  applied, solver.last_iterations(), chord_step ? ", chord" : "");
+    log.debug(buf);
+  };
   while (!converged(r)) {
     if (rep.iterations >= opt.max_iterations) {
       rep.failure = "no convergence in " + std::to_string(opt.max_iterations) + " iterations";
@@ -104,17 +113,49 @@ NewtonReport solve_newton(NonlinearProblem& problem, LinearSolver& solver,
         rep.failure += " (the line search kept rejecting trial states: " + trial.rejection + ")";
       return rep;
     }
+    if (!chord && !fresh) {
+      auto ta = std::chrono::steady_clock::now();
+      problem.assemble(true);  // the state was admissible for its residual, so it is for this
+      rep.assemble_s += seconds_since(ta);
+      fresh = true;
+    }
+    if (fresh) ++rep.jacobians;
     ++rep.iterations;
     auto r_span = problem.residual();
     for (size_t i = 0; i < rhs.size(); ++i) rhs[i] = -r_span[i];
     auto ts = std::chrono::steady_clock::now();
-    solver.solve(problem.jacobian(), rhs, delta);
+    solver.solve(problem.jacobian(), rhs, delta);  // an unchanged matrix keeps its factors
     rep.solve_s += seconds_since(ts);
+
+    if (chord) {
+      double applied = 0;
+      const double r_chord = trial.to(delta, applied, 1);
+      if (std::isfinite(r_chord) && r_chord < r) {
+        const double r_before = r;
+        r = r_chord;
+        rep.residuals.push_back(r);
+        rep.step_lengths.push_back(1);
+        fresh = false;
+        if (norm(delta) <= opt.stol * problem.state_norm()) break;
+        log_step(1, true);
+        chord = r <= opt.chord_contraction * r_before;
+        continue;
+      }
+      // The old tangent no longer leads downhill: back, and a Newton step from a fresh one.
+      problem.update(delta, -applied);
+      auto ta = std::chrono::steady_clock::now();
+      problem.assemble(true);
+      rep.assemble_s += seconds_since(ta);
+      fresh = true;
+      chord = false;
+      continue;
+    }
 
     const bool watchdog = opt.line_search == LineSearch::watchdog;
     if (watchdog && since_ref.empty()) r_ref = r;
     double applied = 0;
     double r_trial = trial.search(delta, applied, 1, r, opt.line_search == LineSearch::residual, converged);
+    fresh = false;
     if (watchdog && std::isfinite(r_trial)) {
       if (r_trial <= (1 - 1e-4 * applied) * r_ref || converged(r_trial)) {
         since_ref.clear();
@@ -140,16 +181,12 @@ NewtonReport solve_newton(NonlinearProblem& problem, LinearSolver& solver,
       rep.step_lengths.push_back(applied);
       return rep;
     }
+    chord = opt.reuse_jacobian_below > 0 && since_ref.empty() && r_trial <= opt.reuse_jacobian_below * r;
     r = r_trial;
     rep.residuals.push_back(r);
     rep.step_lengths.push_back(applied);
     if (applied * norm(delta) <= opt.stol * problem.state_norm()) break;
-    if (log.enabled(LogLevel::debug)) {
-      char buf[128];
-      std::snprintf(buf, sizeof buf, "newton %2d: |R| = %.3e  step %.3g  (linear its %d)",
-                    rep.iterations, r, applied, solver.last_iterations());
-      log.debug(buf);
-    }
+    log_step(applied, false);
   }
   rep.converged = true;
   return rep;

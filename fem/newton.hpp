@@ -46,11 +46,19 @@ struct NewtonOptions {
   int max_backtracks = 10;
   LineSearch line_search = LineSearch::residual;
   int watchdog_steps = 8;  // at most this many full steps above the starting residual
+  // Chord steps: after a step with a fresh Jacobian lowered the residual norm below this fraction
+  // of the one before, the next steps reuse that Jacobian (and its factorisation) while each
+  // lowers the residual at least `chord_contraction` times; 0 = a fresh Jacobian every step.
+  // Near the solution a chord step costs a residual and a back-substitution, a Newton step an
+  // assembled tangent and a factorisation; the converged state meets the same tolerances.
+  double reuse_jacobian_below = 0;
+  double chord_contraction = 0.5;
 };
 
 struct NewtonReport {
   bool converged = false;
   int iterations = 0;
+  int jacobians = 0;  // tangents assembled (and factorised): iterations minus the chord steps
   std::vector<double> residuals;  // norm before each iteration and at the end
   std::vector<double> step_lengths;
   std::string failure;            // why it stopped, if not converged

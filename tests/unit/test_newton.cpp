@@ -167,3 +167,57 @@ TEST(Newton, WatchdogReturnsAndBacktracksWhenFullStepsDiverge) {
   EXPECT_LE(rep.step_lengths[1], 0.5);
   EXPECT_LT(rep.residuals[2], rep.residuals[0]);
 }
+
+TEST(Newton, ChordStepsReuseTheJacobianNearTheRootAndMeetTheSameTolerances) {
+  LinearSolver ls;
+  NewtonOptions o;
+  o.rtol = 1e-14;
+  o.atol = 1e-13;
+  Cubic newton(9.0), chord(9.0);
+  const NewtonReport full = solve_newton(newton, ls, o, Logger("test"));
+  o.reuse_jacobian_below = 0.01;
+  const NewtonReport reused = solve_newton(chord, ls, o, Logger("test"));
+  ASSERT_TRUE(full.converged && reused.converged) << reused.failure << reused.history();
+  EXPECT_EQ(full.jacobians, full.iterations);
+  // fewer tangents than steps, and the same root
+  EXPECT_LT(reused.jacobians, full.jacobians);
+  EXPECT_GT(reused.iterations, reused.jacobians);
+  EXPECT_NEAR(chord.x_[0], newton.x_[0], 1e-12);
+  EXPECT_NEAR(chord.x_[1], newton.x_[1], 1e-12);
+  EXPECT_LE(reused.residuals.back(), 1e-13);
+  // every chord step lowered the residual
+  for (size_t k = 1; k < reused.residuals.size(); ++k) EXPECT_LT(reused.residuals[k], reused.residuals[k - 1]);
+}
+
+namespace {
+// R(x) = x^3 - 8 from x = 1: the tangent triples between the start and the root.
+class CubeRoot : public SmallProblem {
+ public:
+  CubeRoot() : SmallProblem({1}) {}
+
+ private:
+  void evaluate(std::vector<double>& r, std::vector<double>& J) const override {
+    r = {x_[0] * x_[0] * x_[0] - 8};
+    J = {3 * x_[0] * x_[0]};
+  }
+};
+}  // namespace
+
+TEST(Newton, AChordStepThatRaisesTheResidualIsUndoneAndRetakenWithAFreshJacobian) {
+  // reuse after any decrease: the first (backtracked) step to x = 2.17 lowers |R| from 7 to
+  // 2.2; the chord step with the start's tangent 3 lands at 1.43, |R| = 5.1, and is undone.
+  CubeRoot p;
+  LinearSolver ls;
+  NewtonOptions o;
+  o.reuse_jacobian_below = 1;
+  o.rtol = 1e-14;
+  o.atol = 1e-12;
+  const NewtonReport rep = solve_newton(p, ls, o, Logger("test"));
+  ASSERT_TRUE(rep.converged) << rep.failure << rep.history();
+  EXPECT_NEAR(p.x_[0], 2, 1e-12);
+  ASSERT_GE(rep.residuals.size(), 3u);
+  EXPECT_NEAR(rep.residuals[1], std::abs(std::pow(1 + 7.0 / 6, 3) - 8), 1e-9);
+  // the undone step left no trace in the history: the residual falls throughout
+  for (size_t k = 1; k < rep.residuals.size(); ++k) EXPECT_LT(rep.residuals[k], rep.residuals[k - 1]);
+  EXPECT_GT(rep.iterations, int(rep.residuals.size()) - 1);  // the undone step counted
+}
