@@ -34,7 +34,7 @@ SchemaPtr newton_schema() {
                  with_default("reuse_jacobian_below", range(number(), 0, 1), "0.01",
                               "chord steps: once a Newton step lowered the residual norm below "
                               "this fraction of the one before, the next steps reuse its Jacobian "
-                              "and factorisation while each lowers the residual at least 2 times "
+                              "and factorisation while each lowers the residual at least 10 times "
                               "(a residual and a back-substitution instead of a tangent and a "
                               "factorisation); 0 = a fresh Jacobian every step")},
                 "Nonlinear solver of each step.");

@@ -74,8 +74,10 @@ NewtonReport solve_newton(NonlinearProblem& problem, LinearSolver& solver,
                           const NewtonOptions& opt, const Logger& log) {
   NewtonReport rep;
   auto t0 = std::chrono::steady_clock::now();
+  // A tangent kept from an earlier solve of the same unknowns may start this one with chord steps.
+  const bool chord_start = opt.reuse_jacobian_below > 0 && problem.jacobian_reusable();
   try {
-    problem.assemble(true);
+    problem.assemble(!chord_start);
   } catch (const LocalStateError& e) {
     rep.failure = std::string(e.what()) + " in the initial guess of the step (the prescribed "
                   "values of the step alone make the state inadmissible)";
@@ -97,8 +99,8 @@ NewtonReport solve_newton(NonlinearProblem& problem, LinearSolver& solver,
   // undone when one neither beats r_ref nor halves the residual of the step before.
   std::vector<std::pair<std::vector<double>, double>> since_ref;
   double r_ref = r;
-  bool fresh = true;   // the assembled Jacobian belongs to the current state
-  bool chord = false;  // the next step reuses the last factorised Jacobian
+  bool fresh = !chord_start;  // the assembled Jacobian belongs to the current state
+  bool chord = chord_start;   // the next step reuses the last factorised Jacobian
   auto log_step = [&](double applied, bool chord_step) {
     if (!log.enabled(LogLevel::debug)) return;
     char buf[128];
@@ -136,9 +138,10 @@ NewtonReport solve_newton(NonlinearProblem& problem, LinearSolver& solver,
         rep.residuals.push_back(r);
         rep.step_lengths.push_back(1);
         fresh = false;
-        if (norm(delta) <= opt.stol * problem.state_norm()) break;
-        log_step(1, true);
         chord = r <= opt.chord_contraction * r_before;
+        // (a small correction from a tangent that no longer contracts says nothing)
+        if (chord && norm(delta) <= opt.stol * problem.state_norm()) break;
+        log_step(1, true);
         continue;
       }
       // The old tangent no longer leads downhill: back, and a Newton step from a fresh one.

@@ -24,6 +24,9 @@ class NonlinearProblem {
   virtual void update(std::span<const double> delta, double alpha) = 0;
   // Norm of the free unknowns (for the increment test).
   virtual double state_norm() const = 0;
+  // Whether jacobian() still holds a tangent assembled for the same unknowns (at an earlier
+  // state): then a solve may start with chord steps on it and its factors.
+  virtual bool jacobian_reusable() const { return false; }
 };
 
 // How a Newton step is shortened. residual: backtrack until the residual norm falls. watchdog
@@ -48,11 +51,11 @@ struct NewtonOptions {
   int watchdog_steps = 8;  // at most this many full steps above the starting residual
   // Chord steps: after a step with a fresh Jacobian lowered the residual norm below this fraction
   // of the one before, the next steps reuse that Jacobian (and its factorisation) while each
-  // lowers the residual at least `chord_contraction` times; 0 = a fresh Jacobian every step.
+  // lowers the residual below `chord_contraction` times the one before; 0 = a fresh Jacobian every step.
   // Near the solution a chord step costs a residual and a back-substitution, a Newton step an
   // assembled tangent and a factorisation; the converged state meets the same tolerances.
   double reuse_jacobian_below = 0;
-  double chord_contraction = 0.5;
+  double chord_contraction = 0.1;
 };
 
 struct NewtonReport {

@@ -190,6 +190,7 @@ void FluidField::rebuild_topology() {
     return;
   }
   ++topology_rebuilds_;
+  jacobian_assembled_ = false;  // a new assembler, a new matrix
   active_node_ = active_node;
   active_cell_ = active_cell;
   host_ = std::move(hosts);
@@ -561,6 +562,7 @@ void FluidField::assemble(bool with_jacobian) {
     assembler_->add_cell(patch_of_face_[size_t(f)], with_jacobian ? Ke.data() : nullptr, Re.data());
   }
   assembler_->end();
+  if (with_jacobian) jacobian_assembled_ = true;
 }
 
 void FluidField::update(std::span<const double> delta, double alpha) { dofs_->add_free(x_, delta, alpha); }
@@ -598,14 +600,28 @@ NewtonReport FluidField::solve_step(double t_new) {
   // covered is no business of the smaller step.
   if (solved_in_step_ && t_new != step_target_) forget_window();
   step_target_ = t_new;
+  // A coupling iteration solves the step again with a slightly moved interface: from the last
+  // iterate Newton starts close (the result is the same to the Newton tolerances).
+  const bool warm = iterate_from_ == t_ && iterate_to_ == t_new;
   t_new_ = t_new;
   dt_ = t_new - t_;
   x_ = x_old_;
   update_geometry(t_new);
   if (!setup_.steady) extend_to_exposed_nodes();
+  if (warm)  // nodes the last iterate did not have keep the old state
+    for (size_t n = 0; n < active_node_.size(); ++n)
+      if (active_node_[n] && iterate_active_node_[n])
+        for (size_t k = 0; k < 3; ++k) x_[3 * n + k] = x_iterate_[3 * n + k];
   set_dirichlet_values(t_new);
   solved_in_step_ = true;
-  return solve_newton(*this, solver_, setup_.newton, log_);
+  NewtonReport rep = solve_newton(*this, solver_, setup_.newton, log_);
+  iterate_from_ = iterate_to_ = -1;
+  if (rep.converged) {
+    x_iterate_ = x_;
+    iterate_active_node_ = active_node_;
+    iterate_from_ = t_, iterate_to_ = t_new;
+  }
+  return rep;
 }
 
 void FluidField::accept_step() {

@@ -143,6 +143,7 @@ class FluidField final : public NonlinearProblem {
   Mat jacobian() const override { return assembler_->matrix(); }
   void update(std::span<const double> delta, double alpha) override;
   double state_norm() const override;
+  bool jacobian_reusable() const override { return jacobian_assembled_; }
 
   // Local residual (and tangent) of one active cell or face patch, for tangent tests.
   void cell_residual(int cell, std::vector<double>& R, std::vector<double>* K) const;
@@ -204,6 +205,12 @@ class FluidField final : public NonlinearProblem {
   int step_changes_ = 0;                         // active-set or ghost-face changes between solves
   bool solved_in_step_ = false;
   double step_target_ = 0;  // the end time the solves of the current step aimed at
+  bool jacobian_assembled_ = false;  // the assembler's matrix holds a tangent of its unknowns
+  // The last converged solve of a step (from iterate_from_ to iterate_to_): the next solve of
+  // the same step (a coupling iteration) starts from it.
+  std::vector<double> x_iterate_;
+  std::vector<char> iterate_active_node_;
+  double iterate_from_ = -1, iterate_to_ = -1;
 };
 
 }  // namespace asperity::fluid

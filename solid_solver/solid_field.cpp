@@ -197,7 +197,9 @@ void SolidField::update_velocity() {
 void SolidField::begin_step(double t_new) {
   t_new_ = t_new;
   dt_ = t_new - t_;
-  u_ = u_old_;  // start from the accepted state (also after a rejected coupling iterate)
+  // From the accepted state, or from the last converged iterate of this step (a coupling
+  // iteration solves it again under slightly changed loads).
+  u_ = iterate_from_ == t_ && iterate_to_ == t_new ? u_iterate_ : u_old_;
   set_dirichlet_values(t_new);
   update_velocity();
   timings_ = {};
@@ -206,6 +208,8 @@ void SolidField::begin_step(double t_new) {
 NewtonReport SolidField::solve_step(double t_new) {
   begin_step(t_new);
   NewtonReport rep = solve_newton(*this, solver_, setup_.newton, log_);
+  iterate_from_ = iterate_to_ = -1;
+  if (rep.converged) u_iterate_ = u_, iterate_from_ = t_, iterate_to_ = t_new;
   timings_.assemble_s = rep.assemble_s;
   timings_.solve_s = rep.solve_s;
   return rep;
@@ -315,6 +319,7 @@ void SolidField::assemble(bool with_jacobian) {
   auto R = assembler_->residual_mutable();
   for (size_t i = 0; i < extra_free.size(); ++i) R[i] += extra_free[i];
   assembler_->end();
+  if (with_jacobian) jacobian_assembled_ = true;
 }
 
 std::vector<double> SolidField::net_force(double t) const {

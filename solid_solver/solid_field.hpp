@@ -122,6 +122,7 @@ class SolidField final : public NonlinearProblem {
   Mat jacobian() const override { return assembler_->matrix(); }
   void update(std::span<const double> delta, double alpha) override;
   double state_norm() const override;
+  bool jacobian_reusable() const override { return jacobian_assembled_; }
 
   StepTimings last_timings() const { return timings_; }
 
@@ -171,6 +172,11 @@ class SolidField final : public NonlinearProblem {
   double t_ = 0, t_new_ = 0, dt_ = 0;
   std::vector<double> u_, v_;                  // current state (the trial state during a step)
   std::vector<double> u_old_, v_old_, g_old_;  // accepted state at t_ (g = net force)
+  bool jacobian_assembled_ = false;            // the matrix holds a tangent (the pattern is fixed)
+  // The last converged solve of a step from iterate_from_ to iterate_to_: the next solve of the
+  // same step (a coupling iteration) starts from it.
+  std::vector<double> u_iterate_;
+  double iterate_from_ = -1, iterate_to_ = -1;
   StepTimings timings_;
 };
 
