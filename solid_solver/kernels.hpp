@@ -3,6 +3,7 @@
 // deformation and the material response, adding into local (8-dof) vectors and matrices.
 // Local dof order: 2 * a + i (node a, component i).
 #include <Eigen/Dense>
+#include <cmath>
 
 #include "solid_solver/plane_model.hpp"
 
@@ -14,8 +15,23 @@ using Nodal = Eigen::Matrix<double, 2, 4>;  // column a = vector at node a
 using LocalVec = Eigen::Matrix<double, 8, 1>;
 using LocalMat = Eigen::Matrix<double, 8, 8, Eigen::RowMajor>;
 
+// H = grad u = F - I: the laws take H, so that a small strain keeps its digits.
+inline Mat2 displacement_gradient(const Nodal& U, const Grads& dN) { return U * dN.transpose(); }
 inline Mat2 deformation_gradient(const Nodal& U, const Grads& dN) {
-  return Mat2::Identity() + U * dN.transpose();
+  return Mat2::Identity() + displacement_gradient(U, dN);
+}
+// det(I + H) - 1 without the cancellation of det F - 1.
+inline double det_minus_one(const Mat2& H) { return H.trace() + H.determinant(); }
+
+// The F-bar gradient s F, s = sqrt(J0 / J) (J0 at the cell centre), as a displacement gradient
+// s H + (s - 1) I with s - 1 from the logarithms (no cancellation at small strain).
+struct FbarGradient {
+  Mat2 H;
+  double s;
+};
+inline FbarGradient fbar_gradient(const Mat2& H, double J0_minus_one) {
+  const double s_minus_one = std::expm1(0.5 * (std::log1p(J0_minus_one) - std::log1p(det_minus_one(H))));
+  return {(1 + s_minus_one) * H + s_minus_one * Mat2::Identity(), 1 + s_minus_one};
 }
 
 // Standard displacement element: R_ai += P_iJ N_a,J; K_ai,bk += A_iJkL N_a,J N_b,L (times w).

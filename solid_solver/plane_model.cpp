@@ -16,19 +16,20 @@ void reduce(const Response3& r3, bool with_tangent, Response2& out) {
         for (int L = 0; L < 2; ++L) out.A(2 * i + J, 2 * k + L) = r3.A(3 * i + J, 3 * k + L);
 }
 
-Mat3 embed(const Mat2& F, double F33) {
-  Mat3 F3 = Mat3::Zero();
-  F3.topLeftCorner<2, 2>() = F;
-  F3(2, 2) = F33;
-  return F3;
+// The 3D displacement gradient of an in-plane one and the thickness stretch F33 = 1 + h33.
+Mat3 embed(const Mat2& H, double h33) {
+  Mat3 H3 = Mat3::Zero();
+  H3.topLeftCorner<2, 2>() = H;
+  H3(2, 2) = h33;
+  return H3;
 }
 
 class PlaneStrain final : public PlaneModel {
  public:
   explicit PlaneStrain(std::shared_ptr<const Material> m) : PlaneModel(std::move(m)) {}
-  void evaluate(const Mat2& F, bool with_tangent, Response2& out) const override {
+  void evaluate(const Mat2& H, bool with_tangent, Response2& out) const override {
     Response3 r3;
-    material_->evaluate(embed(F, 1.0), with_tangent, r3);
+    material_->evaluate(embed(H, 0.0), with_tangent, r3);
     reduce(r3, with_tangent, out);
     out.F33 = 1;
     out.P33 = r3.P(2, 2);
@@ -39,24 +40,26 @@ class PlaneStrain final : public PlaneModel {
 class PlaneStress final : public PlaneModel {
  public:
   explicit PlaneStress(std::shared_ptr<const Material> m) : PlaneModel(std::move(m)) {}
-  void evaluate(const Mat2& F, bool with_tangent, Response2& out) const override {
-    // Newton on P33(F33) = 0, from the incompressible guess F33 = 1 / det F clipped to a sane
-    // range; dP33/dF33 = A(8, 8) > 0 for the laws used here.
-    double F33 = std::clamp(1.0 / F.determinant(), 0.2, 5.0);
+  void evaluate(const Mat2& H, bool with_tangent, Response2& out) const override {
+    // Newton on P33(h33) = 0 for h33 = F33 - 1 (so that a small thickness strain keeps its
+    // digits), from the incompressible guess F33 = 1 / det F clipped to a sane range;
+    // dP33/dF33 = A(8, 8) > 0 for the laws used here.
+    const double J_minus_one = H.trace() + H.determinant();
+    double h33 = std::clamp(-J_minus_one / (1 + J_minus_one), -0.8, 4.0);
     Response3 r3;
     for (int it = 0;; ++it) {
-      material_->evaluate(embed(F, F33), true, r3);
+      material_->evaluate(embed(H, h33), true, r3);
       double step = r3.P(2, 2) / r3.A(8, 8);
-      double next = F33 - step;
-      if (next <= 0) next = 0.5 * F33;  // keep J > 0
-      bool done = std::abs(step) <= 1e-14 * std::abs(F33) || std::abs(r3.P(2, 2)) < 1e-300;
-      F33 = next;
+      double next = h33 - step;
+      if (next <= -1) next = 0.5 * h33 - 0.5;  // keep F33 > 0
+      bool done = std::abs(step) <= 1e-14 * std::abs(1 + h33) || std::abs(r3.P(2, 2)) < 1e-300;
+      h33 = next;
       if (done) break;
-      if (it > 50 || !std::isfinite(F33)) throw PlaneStressFailure{F33};
+      if (it > 50 || !std::isfinite(h33)) throw PlaneStressFailure{1 + h33};
     }
-    material_->evaluate(embed(F, F33), with_tangent, r3);
+    material_->evaluate(embed(H, h33), with_tangent, r3);
     reduce(r3, false, out);
-    out.F33 = F33;
+    out.F33 = 1 + h33;
     out.P33 = 0;
     if (!with_tangent) return;
     // Condense the out-of-plane stretch: dF33/dF_kL = -A_33kL / A_3333.

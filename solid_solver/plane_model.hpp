@@ -22,7 +22,8 @@ struct Response2 {
 class PlaneModel {
  public:
   virtual ~PlaneModel() = default;
-  virtual void evaluate(const Mat2& F, bool with_tangent, Response2& out) const = 0;
+  // At the in-plane displacement gradient H = F - I (see Material::evaluate).
+  virtual void evaluate(const Mat2& H, bool with_tangent, Response2& out) const = 0;
   virtual bool plane_stress() const = 0;
   const Material& material() const { return *material_; }
 

@@ -92,10 +92,10 @@ void SolidField::precompute_geometry() {
         Jet<2> u[2];
         for (int i = 0; i < 2; ++i)
           u[i] = (*setup_.manufactured)[size_t(i)].evaluate<Jet<2>>(std::span<const Jet<2>>(vars, 2));
-        Mat2 F = Mat2::Identity();
-        for (int i = 0; i < 2; ++i) F.row(i) += u[i].g.transpose();
+        Mat2 H;
+        for (int i = 0; i < 2; ++i) H.row(i) = u[i].g.transpose();
         Response2 r;
-        model_->evaluate(F, true, r);
+        model_->evaluate(H, true, r);
         Vec2 divP = Vec2::Zero();
         for (int i = 0; i < 2; ++i)
           for (int J = 0; J < 2; ++J)
@@ -344,11 +344,12 @@ double SolidField::cell_internal_force(int c, double t, bool with_tangent, Local
   LocalMat* Kp = with_tangent ? &K : nullptr;
   const Nodal U = gather(m, c, u_);
   Mat2 F0 = Mat2::Identity();
-  double J0 = 1;
+  double J0m1 = 0;
   if (setup_.fbar) {
-    F0 = kernels::deformation_gradient(U, dN0_[size_t(c)]);
-    J0 = F0.determinant();
-    if (!(J0 > 0)) throw InvertedElementError(c, -1, J0);
+    const Mat2 H0 = kernels::displacement_gradient(U, dN0_[size_t(c)]);
+    F0 += H0;
+    J0m1 = kernels::det_minus_one(H0);
+    if (!(1 + J0m1 > 0)) throw InvertedElementError(c, -1, F0.determinant());
   }
   const bool loaded = setup_.body_force || !manufactured_force_.empty();
   const auto X = cell_coords(m, c);
@@ -357,16 +358,17 @@ double SolidField::cell_internal_force(int c, double t, bool with_tangent, Local
   for (int q = 0; q < nq_; ++q) {
     const Grads& dN = dN_[size_t(c * nq_ + q)];
     const double w = JxW_[size_t(c * nq_ + q)];
-    const Mat2 F = kernels::deformation_gradient(U, dN);
+    const Mat2 H = kernels::displacement_gradient(U, dN);
+    const Mat2 F = Mat2::Identity() + H;
     const double J = F.determinant();
     if (!(J > 0)) throw InvertedElementError(c, q, J);
     try {
       if (setup_.fbar) {
-        double s = std::sqrt(J0 / J);
-        model_->evaluate(s * F, with_tangent, r);
-        kernels::fbar_internal_force(dN, dN0_[size_t(c)], F, F0, s, r, w, R, Kp);
+        const kernels::FbarGradient bar = kernels::fbar_gradient(H, J0m1);
+        model_->evaluate(bar.H, with_tangent, r);
+        kernels::fbar_internal_force(dN, dN0_[size_t(c)], F, F0, bar.s, r, w, R, Kp);
       } else {
-        model_->evaluate(F, with_tangent, r);
+        model_->evaluate(H, with_tangent, r);
         kernels::internal_force(dN, r, w, R, Kp);
       }
     } catch (const PlaneStressFailure& f) {
@@ -398,11 +400,11 @@ double SolidField::strain_energy() const {
   Response2 r;
   for (int c = 0; c < m.n_cells(); ++c) {
     const Nodal U = gather(m, c, u_);
-    double J0 = setup_.fbar ? kernels::deformation_gradient(U, dN0_[size_t(c)]).determinant() : 1;
+    const double J0m1 = setup_.fbar ? kernels::det_minus_one(kernels::displacement_gradient(U, dN0_[size_t(c)])) : 0;
     for (int q = 0; q < nq_; ++q) {
-      Mat2 F = kernels::deformation_gradient(U, dN_[size_t(c * nq_ + q)]);
-      if (setup_.fbar) F *= std::sqrt(J0 / F.determinant());
-      model_->evaluate(F, false, r);
+      Mat2 H = kernels::displacement_gradient(U, dN_[size_t(c * nq_ + q)]);
+      if (setup_.fbar) H = kernels::fbar_gradient(H, J0m1).H;
+      model_->evaluate(H, false, r);
       e += r.psi * JxW_[size_t(c * nq_ + q)];
     }
   }
@@ -456,11 +458,12 @@ std::vector<OutputField> SolidField::output_fields() const {
     const Nodal U = gather(m, c, u_);
     Mat3 sigma = Mat3::Zero();
     double Jsum = 0, wsum = 0;
-    double J0 = setup_.fbar ? kernels::deformation_gradient(U, dN0_[size_t(c)]).determinant() : 1;
+    const double J0m1 = setup_.fbar ? kernels::det_minus_one(kernels::displacement_gradient(U, dN0_[size_t(c)])) : 0;
     for (int q = 0; q < nq_; ++q) {
-      Mat2 F = kernels::deformation_gradient(U, dN_[size_t(c * nq_ + q)]);
-      if (setup_.fbar) F *= std::sqrt(J0 / F.determinant());
-      model_->evaluate(F, false, r);
+      Mat2 H = kernels::displacement_gradient(U, dN_[size_t(c * nq_ + q)]);
+      if (setup_.fbar) H = kernels::fbar_gradient(H, J0m1).H;
+      model_->evaluate(H, false, r);
+      const Mat2 F = Mat2::Identity() + H;
       double J3 = F.determinant() * r.F33, w = JxW_[size_t(c * nq_ + q)];
       Mat3 s = Mat3::Zero();
       s.topLeftCorner<2, 2>() = r.P * F.transpose() / J3;

@@ -48,7 +48,7 @@ TEST_P(MaterialFD, StressIsEnergyDerivativeAndTangentIsStressDerivative) {
   auto m = make_material(GetParam().model, {2.0, GetParam().nu});
   const Mat3 F = sample_F3();
   Response3 r, rp, rm;
-  m->evaluate(F, true, r);
+  m->evaluate(F - Mat3::Identity(), true, r);
   const double h = 1e-6;
   double scale = r.A.cwiseAbs().maxCoeff();
   for (int k = 0; k < 3; ++k)
@@ -56,8 +56,8 @@ TEST_P(MaterialFD, StressIsEnergyDerivativeAndTangentIsStressDerivative) {
       Mat3 Fp = F, Fm = F;
       Fp(k, L) += h;
       Fm(k, L) -= h;
-      m->evaluate(Fp, false, rp);
-      m->evaluate(Fm, false, rm);
+      m->evaluate(Fp - Mat3::Identity(), false, rp);
+      m->evaluate(Fm - Mat3::Identity(), false, rm);
       EXPECT_NEAR((rp.psi - rm.psi) / (2 * h), r.P(k, L), 1e-6 * scale);
       for (int i = 0; i < 3; ++i)
         for (int J = 0; J < 3; ++J)
@@ -72,13 +72,13 @@ TEST_P(MaterialFD, PlaneModelsTangents) {
     auto model = stress ? make_plane_stress(m) : make_plane_strain(m);
     const Mat2 F = sample_F2();
     Response2 r, rp, rm;
-    model->evaluate(F, true, r);
+    model->evaluate(F - Mat2::Identity(), true, r);
     if (stress) {
       Response3 r3;
       Mat3 F3 = Mat3::Zero();
       F3.topLeftCorner<2, 2>() = F;
       F3(2, 2) = r.F33;
-      m->evaluate(F3, false, r3);
+      m->evaluate(F3 - Mat3::Identity(), false, r3);
       EXPECT_NEAR(r3.P(2, 2), 0.0, 1e-10) << "plane stress condition";
     }
     const double h = 1e-6;
@@ -88,8 +88,8 @@ TEST_P(MaterialFD, PlaneModelsTangents) {
         Mat2 Fp = F, Fm = F;
         Fp(k, L) += h;
         Fm(k, L) -= h;
-        model->evaluate(Fp, false, rp);
-        model->evaluate(Fm, false, rm);
+        model->evaluate(Fp - Mat2::Identity(), false, rp);
+        model->evaluate(Fm - Mat2::Identity(), false, rm);
         EXPECT_NEAR((rp.psi - rm.psi) / (2 * h), r.P(k, L), 1e-6 * scale);
         for (int i = 0; i < 2; ++i)
           for (int J = 0; J < 2; ++J)
@@ -111,9 +111,36 @@ TEST(MaterialLimits, NeoHookeanLinearisesToHooke) {
   H << 1e-7, 2e-7, 0, 0, -3e-7, 0, 0, 0, 0.5e-7;
   Mat3 eps = 0.5 * (H + H.transpose());
   Response3 r;
-  m->evaluate(Mat3::Identity() + H, false, r);
+  m->evaluate(H, false, r);
   Mat3 hooke = k.lambda() * eps.trace() * Mat3::Identity() + 2 * k.mu() * eps;
   EXPECT_NEAR((r.P - hooke).norm(), 0.0, 1e-12);
+}
+
+TEST(MaterialLimits, TinyStrainsKeepTheirDigits) {
+  // At a strain of 1e-10 the stress is Hooke's to ~1e-10 relative. Formed from F, C - I or
+  // F - F^-T it kept 6 digits (the Newton residual floor of the FSI3 flag's start-up).
+  Mat3 H0;
+  H0 << 1.3e-10, 2.1e-10, 0, -0.7e-10, -3.2e-10, 0, 0, 0, 0.9e-10;
+  for (const MaterialCase& mc : kMaterials) {
+    // J^(-2 beta) of the nearly incompressible law is nonlinear at 2 beta ln J ~ 5e-7 already:
+    // a thousand times smaller strain for it
+    const Mat3 H = mc.nu > 0.49 ? Mat3(1e-3 * H0) : H0;
+    const Mat3 eps = 0.5 * (H + H.transpose());
+    ElasticConstants k{5.6e6, mc.nu};
+    std::shared_ptr<const Material> m = make_material(mc.model, k);
+    Response3 r;
+    m->evaluate(H, false, r);
+    const Mat3 hooke = k.lambda() * eps.trace() * Mat3::Identity() + 2 * k.mu() * eps;
+    EXPECT_LT((r.P - hooke).norm(), 1e-8 * hooke.norm()) << mc.name;
+    // plane stress: sigma = E / (1 - nu^2) ((1 - nu) eps + nu tr(eps) I), with the thickness
+    // strain found to the same digits
+    auto model = make_plane_stress(m);
+    const Mat2 H2 = H.topLeftCorner<2, 2>(), eps2 = eps.topLeftCorner<2, 2>();
+    Response2 r2;
+    model->evaluate(H2, false, r2);
+    const Mat2 plane = k.E / (1 - mc.nu * mc.nu) * ((1 - mc.nu) * eps2 + mc.nu * eps2.trace() * Mat2::Identity());
+    EXPECT_LT((r2.P - plane).norm(), 1e-8 * plane.norm()) << mc.name << " plane stress";
+  }
 }
 
 namespace {
@@ -154,10 +181,10 @@ struct ElementEval {
       kernels::LocalVec Rq = kernels::LocalVec::Zero();
       if (fbar) {
         double s = std::sqrt(F0.determinant() / F.determinant());
-        model->evaluate(s * F, K != nullptr, r);
+        model->evaluate(s * F - Mat2::Identity(), K != nullptr, r);
         kernels::fbar_internal_force(cv.dN(q), centre.dN(0), F, F0, s, r, cv.JxW(q), Rq, K);
       } else {
-        model->evaluate(F, K != nullptr, r);
+        model->evaluate(F - Mat2::Identity(), K != nullptr, r);
         kernels::internal_force(cv.dN(q), r, cv.JxW(q), Rq, K);
       }
       if (R) *R += Rq;
