@@ -412,12 +412,15 @@ void Participant::complete_window_controller() {
   for (const auto& d : config_.data)
     if (std::count(d.readers.begin(), d.readers.end(), name_) && (!config_.serial() || d.writer == name_))
       read_[d.name] = controller_->input(d.name);
-  report_.records = controller_->records();
   {
     // One line per iteration for the orchestrator's live display and the coupling report.
-    const WindowRecord* recp = &report_.records.back();
-    for (const auto& r : report_.records)
-      if (r.window == window_) recp = &r;  // the window just decided, not the one it opened
+    const std::vector<WindowRecord>& records = controller_->records();
+    const WindowRecord* recp = &records.back();
+    for (auto r = records.rbegin(); r != records.rend(); ++r)
+      if (r->window == window_) {
+        recp = &*r;  // the window just decided, not the one it opened
+        break;
+      }
     const WindowRecord& rec = *recp;
     std::string res;
     for (const auto& m : rec.measures) {

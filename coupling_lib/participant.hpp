@@ -88,7 +88,12 @@ class Participant {
   double time() const { return t_; }
   int window() const { return window_; }
   int iteration() const { return iteration_; }
-  const ParticipantReport& report() const { return report_; }
+  // (The controller's window records are copied here when asked, not after every iteration:
+  // that copy grew with the run and was most of the coupling overhead of long runs.)
+  const ParticipantReport& report() const {
+    if (controller_) report_.records = controller_->records();
+    return report_;
+  }
   bool is_controller() const { return name_ == config_.controller_name(); }
   const std::string& name() const { return name_; }
 
@@ -118,7 +123,7 @@ class Participant {
   std::string cutback_reason_;
   double t_ = 0, window_start_ = 0, window_size_ = 0;
   int window_ = 0, iteration_ = 0;
-  ParticipantReport report_;
+  mutable ParticipantReport report_;
   double last_advance_end_ = -1;
   double iteration_solve_s_ = 0;                 // this participant's solver time in this iteration
   std::map<std::string, double> peer_solve_s_;   // controller: every participant's, this iteration
