@@ -391,10 +391,11 @@ kernels::Shape FluidField::shape(int c, const Vec2& p) const {
   return kernels::q1_shape(setup_.grid.lower(k), setup_.grid.upper(k), p);
 }
 
-std::vector<double> FluidField::gather(int c) const {
-  std::vector<double> x;
+std::array<double, 12> FluidField::gather(int c) const {
+  std::array<double, 12> x;
+  size_t i = 0;
   for (int n : setup_.grid.cell_nodes(host(c)))
-    for (int k = 0; k < 3; ++k) x.push_back(x_[size_t(3 * n + k)]);
+    for (int k = 0; k < 3; ++k) x[i++] = x_[size_t(3 * n + k)];
   return x;
 }
 
@@ -516,7 +517,7 @@ void FluidField::face_terms(int f, const T* x1, const T* x2, T* R) const {
 }
 
 void FluidField::cell_residual(int c, std::vector<double>& Re, std::vector<double>* Ke) const {
-  const std::vector<double> x = gather(c);
+  const std::array<double, 12> x = gather(c);
   Re.assign(12, 0.0);
   if (!Ke) {
     cell_terms(c, x.data(), Re.data());
@@ -532,8 +533,10 @@ void FluidField::cell_residual(int c, std::vector<double>& Re, std::vector<doubl
 
 void FluidField::face_residual(int f, std::vector<double>& Re, std::vector<double>* Ke) const {
   const cut::GridFace& gf = cut_.faces()[size_t(f)];
-  std::vector<double> x = gather(gf.first), x2 = gather(gf.second);
-  x.insert(x.end(), x2.begin(), x2.end());
+  std::array<double, 24> x;
+  const std::array<double, 12> x1 = gather(gf.first), x2 = gather(gf.second);
+  std::copy(x1.begin(), x1.end(), x.begin());
+  std::copy(x2.begin(), x2.end(), x.begin() + 12);
   Re.assign(24, 0.0);
   if (!Ke) {
     face_terms(f, x.data(), x.data() + 12, Re.data());

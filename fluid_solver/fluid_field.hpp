@@ -4,6 +4,7 @@
 // kernels (kernels.hpp) with exact AD tangents, solved by Newton with MUMPS. Elements entirely
 // outside the fluid carry no unknowns and are not integrated; re-cuts are skipped when no body
 // moved. Forces on each embedded body are the variationally consistent Nitsche tractions.
+#include <array>
 #include <functional>
 #include <memory>
 #include <string>
@@ -162,7 +163,7 @@ class FluidField final : public NonlinearProblem {
   void cell_terms(int c, const T* x, T* R) const;
   template <class T>
   void face_terms(int f, const T* x1, const T* x2, T* R) const;
-  std::vector<double> gather(int c) const;  // the unknowns of c's host cell
+  std::array<double, 12> gather(int c) const;  // the unknowns of c's host cell
   int host(int c) const { return host_.empty() ? c : host_[size_t(c)]; }
   std::vector<int> host_cells() const;  // per cell: the cell whose polynomial it uses
   kernels::Shape shape(int c, const Vec2& p) const;  // Q1 shape of c's (host's) polynomial at p

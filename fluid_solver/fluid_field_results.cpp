@@ -13,14 +13,14 @@ namespace asperity::fluid {
 
 Vec2 FluidField::velocity(const Vec2& p) const {
   const int c = setup_.grid.locate(p);
-  const std::vector<double> x = gather(c);
+  const std::array<double, 12> x = gather(c);
   const auto F = kernels::fields(x.data(), shape(c, p));
   return {F.u[0], F.u[1]};
 }
 
 double FluidField::pressure(const Vec2& p) const {
   const int c = setup_.grid.locate(p);
-  const std::vector<double> x = gather(c);
+  const std::array<double, 12> x = gather(c);
   return kernels::fields(x.data(), shape(c, p)).p;
 }
 
@@ -29,7 +29,7 @@ void FluidField::visit_traction_points(int b, const TractionVisitor& visit) cons
   for (int c = 0; c < g.n_cells(); ++c) {
     const cut::CellCut& cc = cut_.cell(c);
     if (cc.kind != cut::CellKind::cut) continue;
-    const std::vector<double> x = gather(c);
+    const std::array<double, 12> x = gather(c);
     for (const cut::InterfacePiece& piece : cc.interface) {
       if (piece.body != b) continue;
       for (double s : kGauss2) {
@@ -90,7 +90,7 @@ FlowErrors FluidField::errors() const {
                            kGauss3w[a] * kGauss3w[b] * half.prod(), c});
   }
   double p_shift = 0, area = 0;
-  std::vector<double> xc;
+  std::array<double, 12> xc{};
   int last = -1;
   auto eval = [&](const Sample& s) {
     if (s.c != last) xc = gather(s.c), last = s.c;
