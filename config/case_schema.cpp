@@ -383,6 +383,10 @@ SchemaPtr coupling_schema() {
        with_default("reuse", range(integer(), 0, 1000), "8", "IQN-ILS: past windows whose secants are kept"),
        with_default("filter", nonnegative(""), "1e-4", "IQN-ILS QR2 filter threshold"),
        with_default("max_columns", range(integer(), 1, 100000), "100", "IQN-ILS: most secant columns kept"),
+       with_default("drop_reused_above", nonnegative(""), "0",
+                    "IQN-ILS: when an iteration's residual grows more than this factor over the "
+                    "one before, the columns reused from earlier windows misled the step: they "
+                    "are dropped and the window goes on with its own secants; 0 = never"),
        with_default("data", list(string()), "[]",
                     "accelerated data; empty: serial = what the first participant reads, parallel = all"),
        with_default("scaling", choice({"none", "value"}), "value",

@@ -48,6 +48,13 @@ void IqnIls::forget_history() {
   have_prev_ = false;
 }
 
+void IqnIls::drop_reused() {
+  while (!cols_.empty() && cols_.back().window < window_) {
+    cols_.pop_back();
+    qr_.remove(qr_.cols() - 1);
+  }
+}
+
 void IqnIls::apply_filter() {
   // QR2: a column nearly in the span of the newer ones carries no new information.
   for (int j = 1; j < qr_.cols();) {
@@ -71,6 +78,9 @@ Eigen::VectorXd IqnIls::next(const Eigen::VectorXd& x, const Eigen::VectorXd& h)
   }
   Eigen::VectorXd r = h - x;
   if (have_prev_) {
+    // Secants of earlier windows describe another flow; when the step they shaped raised the
+    // residual many times over, the window goes on with its own.
+    if (drop_reused_above_ > 0 && r.norm() > drop_reused_above_ * prev_r_.norm()) drop_reused();
     Column c{r - prev_r_, h - prev_h_, window_};
     if (qr_.insert_front(c.v)) {
       cols_.push_front(std::move(c));
@@ -94,7 +104,7 @@ std::unique_ptr<Accelerator> make_accelerator(const AccelerationConfig& c) {
     case K::constant: return std::make_unique<ConstantRelaxation>(c.initial_relaxation);
     case K::aitken: return std::make_unique<Aitken>(c.initial_relaxation);
     case K::iqn_ils:
-      return std::make_unique<IqnIls>(c.initial_relaxation, c.reuse, c.filter, c.max_columns);
+      return std::make_unique<IqnIls>(c.initial_relaxation, c.reuse, c.filter, c.max_columns, c.drop_reused_above);
   }
   return nullptr;
 }

@@ -66,8 +66,9 @@ class Aitken final : public Accelerator {
 // columns are dropped by the QR2 filter (|R_jj| < filter |v_j|, oldest first).
 class IqnIls final : public Accelerator {
  public:
-  IqnIls(double omega0, int reuse, double filter, int max_columns)
-      : omega0_(omega0), reuse_(reuse), filter_(filter), max_columns_(max_columns) {}
+  IqnIls(double omega0, int reuse, double filter, int max_columns, double drop_reused_above = 0)
+      : omega0_(omega0), reuse_(reuse), filter_(filter), max_columns_(max_columns),
+        drop_reused_above_(drop_reused_above) {}
   void start_window(int window) override;
   Eigen::VectorXd next(const Eigen::VectorXd& x, const Eigen::VectorXd& h) override;
   void forget_history() override;
@@ -81,10 +82,12 @@ class IqnIls final : public Accelerator {
     int window;
   };
   void apply_filter();
+  void drop_reused();  // the columns of earlier windows
   double omega0_;
   int reuse_;
   double filter_;
   int max_columns_;
+  double drop_reused_above_;
   int window_ = 0;
   std::deque<Column> cols_;  // newest first, matching the QR's column order
   QrFactorization qr_;

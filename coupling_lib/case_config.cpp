@@ -48,6 +48,7 @@ CouplingConfig coupling_config_from_case(const cfg::CaseFile& c) {
   k.acceleration.reuse = a["reuse"].as<int>();
   k.acceleration.filter = a["filter"].as<double>();
   k.acceleration.max_columns = a["max_columns"].as<int>();
+  k.acceleration.drop_reused_above = a["drop_reused_above"].as<double>();
   for (const auto& d : a["data"]) k.acceleration.data.push_back(d.as<std::string>());
   k.acceleration.scaling = a["scaling"].as<std::string>() == "none" ? AccelerationConfig::Scaling::none
                                                                      : AccelerationConfig::Scaling::value;

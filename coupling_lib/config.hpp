@@ -44,6 +44,9 @@ struct AccelerationConfig {
   int reuse = 8;                    // IQN-ILS: past windows whose columns are kept
   double filter = 1e-4;             // IQN-ILS QR2 filter: drop columns with |R_jj| < eps ||v_j||
   int max_columns = 100;
+  // IQN-ILS: a residual growing more than this factor in one iteration drops the columns of
+  // earlier windows (0 = never)
+  double drop_reused_above = 0;
   // Accelerated data; empty = serial: the data the first participant reads; parallel: all.
   std::vector<std::string> data;
   enum class Scaling { none, value } scaling = Scaling::value;  // per-data-set preconditioning

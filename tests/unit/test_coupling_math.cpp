@@ -56,8 +56,8 @@ namespace {
 struct LinearMap {
   Eigen::MatrixXd A;
   Eigen::VectorXd b;
-  explicit LinearMap(int n) {
-    std::mt19937 rng(3);
+  explicit LinearMap(int n, unsigned seed = 3) {
+    std::mt19937 rng(seed);
     std::normal_distribution<double> g;
     A = Eigen::MatrixXd(n, n);
     b = Eigen::VectorXd(n);
@@ -109,6 +109,51 @@ TEST(IqnIls, ReusedColumnsSpeedUpTheNextWindow) {
   // The operator is the same in the second window: reused secants make it converge at once.
   EXPECT_LE(solve_window(reuse, 1, 2 * x0), 2);
   EXPECT_GT(solve_window(none, 1, 2 * x0), 3);
+}
+
+TEST(IqnIls, ColumnsOfEarlierWindowsAreDroppedWhenTheirStepRaisesTheResidual) {
+  // Window 0 learns H1; window 1 solves H2 with A2 - I = -12 (A1 - I) (another flow): the first
+  // quasi-Newton step from H1's secants, H1's Newton step, raises the residual 13-fold.
+  const int n = 6;
+  LinearMap H1(n), H2(n, 4);
+  const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(n, n);
+  H2.A = I - 12 * (H1.A - I);
+  struct Run {
+    int iterations = 0, columns_after_growth = -1;
+    double growth = 0;
+    bool converged = false;
+  };
+  auto solve = [&](double drop_above) {
+    IqnIls q(0.1, 4, 1e-12, 100, drop_above);
+    Run run;
+    Eigen::VectorXd x = Eigen::VectorXd::Ones(n);
+    q.start_window(0);
+    for (int its = 0; its < 50 && (H1(x) - x).norm() > 1e-10 * H1(x).norm(); ++its) x = q.next(x, H1(x));
+    q.start_window(1);
+    double prev = -1;
+    for (run.iterations = 1; run.iterations < 60; ++run.iterations) {
+      const Eigen::VectorXd h = H2(x);
+      const double r = (h - x).norm();
+      if (r <= 1e-10 * h.norm()) break;
+      const bool grew = prev > 0 && r > 10 * prev;
+      if (prev > 0) run.growth = std::max(run.growth, r / prev);
+      x = q.next(x, h);
+      if (grew && run.columns_after_growth < 0) run.columns_after_growth = q.columns();
+      prev = r;
+    }
+    run.converged = (x - H2.fixed_point()).norm() < 1e-8 * H2.fixed_point().norm();
+    return run;
+  };
+  const Run kept = solve(0), dropped = solve(10);
+  ASSERT_GT(kept.growth, 10) << "the test needs a misleading first step";
+  // the step after the growth used this window's single secant only
+  EXPECT_EQ(dropped.columns_after_growth, 1);
+  EXPECT_GT(kept.columns_after_growth, 1);
+  // with its own secants the window converges as a fresh one would (n + 2); H1's columns kept
+  // in the least-squares model, it did not converge in 60 iterations
+  EXPECT_TRUE(dropped.converged);
+  EXPECT_LE(dropped.iterations, n + 3);
+  EXPECT_FALSE(kept.converged);
 }
 
 TEST(Aitken, ConvergesOnAContraction) {
