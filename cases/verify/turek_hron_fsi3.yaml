@@ -73,6 +73,9 @@ coupling:
   # Once the flag flutters, a window whose first quasi-Newton steps (from earlier windows'
   # secants) went astray can stall; it is redone at half size with a fresh history.
   cutback_on_max_iterations: true
+  # Each window starts from the last two extrapolated: the flag moves by up to a third of its
+  # displacement per window in the flutter (docs/fsi.md: 12.6 instead of 17 iterations there).
+  extrapolation: 1
   meshes:
     - {name: wet, owner: flag, interface: wet}
   data:
@@ -84,4 +87,5 @@ coupling:
     - {data: wet_force, relative: 1.0e-6}
   # Columns of the last 3 windows: with the default 8, stale secants from windows whose flow was
   # different cost up to 33 iterations in single windows of the start-up (docs/fsi.md).
-  acceleration: {type: iqn-ils, initial_relaxation: 0.1, reuse: 3}
+  # A step shaped by those columns that raised the residual tenfold drops them.
+  acceleration: {type: iqn-ils, initial_relaxation: 0.1, reuse: 3, drop_reused_above: 10}

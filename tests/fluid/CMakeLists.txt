@@ -120,13 +120,15 @@ add_test(NAME fsi_fsi1_tolerance_table COMMAND ${ASPERITY_PYTHON} ${ASP_TOOLS}/c
 # Turek-Hron FSI3 start-up (rho_s / rho_f = 1, the added-mass stress test) on the half grid
 # (7k fluid unknowns, flag 140 x 8, aggregation and the faded ghost penalty of the case), dt = 0.01,
 # the first 0.5 s: IQN-ILS converges every window to 1e-6 with at most 10 iterations on average
-# (measured 4.72; Aitken and constant: docs/fsi.md).
+# (measured 4.68; Aitken and constant: docs/fsi.md). A coupling iteration here takes ~45 ms, of
+# which the coupling's exchange and IQN-ILS ~1.9 ms (mostly thread wake-ups under load: 4-6 % of
+# the wall, so the share is asserted on FSI1, 0.3 %); here its absolute size per iteration.
 add_test(NAME fsi_turek_hron_fsi3_startup COMMAND ${check} ${ASP_CASES}/verify/turek_hron_fsi3.yaml
   ${ASP_RUNS}/fsi_turek_hron_fsi3 --participants fluid,flag
   --set parameters.r=0.5 --set parameters.dt=0.01 --plots flag_uy_A.png,coupling_time.png
   --expect "summary['coupling']['converged_windows'] == 50"
   --expect "summary['coupling']['iterations_mean'] <= 10"
-  --expect "summary['coupling']['overhead_share'] < 0.05")
+  --expect "summary['coupling']['overhead_s'] / summary['coupling']['iterations_total'] < 0.01")
 asperity_failure_test(fluid_bad_standalone_fsi 2 "fsi_stiff_block.yaml:[0-9]+:[0-9]+: error: embedded body 'block' is the wetted boundary of a solid \\(fsi interface\\): the scene is coupled.*orchestrator run"
   ${fluid} ${ASP_CASES}/coupling/fsi_stiff_block.yaml --out ${ASP_RUNS}/fluid_bad_standalone_fsi)
 # A participant name that is no body of the solver's kind is refused with the bodies there are.
