@@ -116,6 +116,8 @@ Controller::Decision Controller::iterate(const std::map<std::string, Eigen::Vect
     double factor = cutback_factor > 0 ? cutback_factor : 0.5;
     size_ *= factor;
     inputs_ = window_start_inputs_;
+    // An extrapolated first iterate was for the larger window: extrapolate over the smaller one.
+    for (const auto& [name, rate] : rate_) inputs_[name] = previous_window_.at(name) + size_ * rate;
     if (accel_) accel_->forget_history();
     records_.pop_back();
     begin_window();
@@ -152,8 +154,10 @@ Controller::Decision Controller::iterate(const std::map<std::string, Eigen::Vect
     for (const auto& d : c_.data) {  // the next window's first iterate
       const Eigen::VectorXd& now = outputs.at(d.name);
       auto prev = previous_window_.find(d.name);
-      if (c_.extrapolation == 1 && prev != previous_window_.end())
-        inputs_[d.name] = now + (size_ / finished) * (now - prev->second);
+      if (c_.extrapolation == 1 && prev != previous_window_.end()) {
+        rate_[d.name] = (now - prev->second) / finished;
+        inputs_[d.name] = now + size_ * rate_[d.name];
+      }
       previous_window_[d.name] = now;
     }
     begin_window();

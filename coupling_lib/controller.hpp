@@ -71,6 +71,9 @@ class Controller {
   std::vector<std::string> accelerated_;
   std::map<std::string, Eigen::VectorXd> inputs_, window_start_inputs_;
   std::map<std::string, Eigen::VectorXd> previous_window_;  // converged values of the last window
+  // extrapolation: change per unit time over the last window, so a window of any size (a cut-back
+  // too) starts from previous_window_ + size * rate
+  std::map<std::string, Eigen::VectorXd> rate_;
   std::unique_ptr<Accelerator> accel_;
   Eigen::VectorXd weights_;  // per entry of the accelerated vector
   bool weights_set_ = false;

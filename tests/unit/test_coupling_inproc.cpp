@@ -392,3 +392,32 @@ TEST(CouplingApi, ExtrapolationStartsAWindowFromTheLastTwo) {
   }
   EXPECT_LT(total[1][0], total[0][0]);
 }
+
+TEST(CouplingApi, AWindowCutBackExtrapolatesOverItsSmallerSize) {
+  // Window 3 (start 0.5) is cut back to half in its first iteration: its new first iterate is
+  // the last converged value plus half the extrapolated change, not the full-size extrapolation
+  // (which overshoots the smaller window by as much again; FSI2's flag inverted on it).
+  CouplingConfig c = scalar_config();
+  c.window_size = 0.25;
+  c.end_time = 1.0;
+  c.extrapolation = 1;
+  double full = 0, cut = 0;
+  bool asked = false;
+  auto r = run_scalar(c, 1.0, [&](Participant& p, double x) {
+    if (p.window() == 2 && p.iteration() == 0) {
+      double y = 0;
+      p.read_data("point", "y", std::span<double>(&y, 1));
+      (p.max_time_step_size() > 0.2 ? full : cut) = y;
+    }
+    if (p.window() == 2 && !asked) {
+      p.request_window_cutback(0.5, "smaller, please");
+      asked = true;
+    }
+    return x;
+  });
+  ASSERT_EQ(r.error_a, "");
+  ASSERT_EQ(r.error_b, "");
+  const double y_last = 2 - 0.8 * (2 + 0.25) / 1.4;  // window 2's converged y
+  ASSERT_GT(std::abs(full - y_last), 1e-3);
+  EXPECT_NEAR(cut - y_last, 0.5 * (full - y_last), 1e-9);
+}
