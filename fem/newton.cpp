@@ -144,13 +144,10 @@ NewtonReport solve_newton(NonlinearProblem& problem, LinearSolver& solver,
         log_step(1, true);
         continue;
       }
-      // The old tangent no longer leads downhill: back, and a Newton step from a fresh one.
+      // The old tangent no longer leads downhill: back, and a Newton step from a fresh one
+      // (assembled at the top of the loop).
       problem.update(delta, -applied);
-      auto ta = std::chrono::steady_clock::now();
-      problem.assemble(true);
-      rep.assemble_s += seconds_since(ta);
-      fresh = true;
-      chord = false;
+      fresh = chord = false;
       continue;
     }
 
