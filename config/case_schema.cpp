@@ -349,7 +349,10 @@ SchemaPtr study_schema() {
 
 SchemaPtr output_schema() {
   return object({with_default("every", range(integer(), 0, 1e9), "1",
-                              "write fields every n steps (0 = only the final state)")},
+                              "write fields every n steps (0 = only the final state)"),
+              with_default("checkpoint_every", range(integer(), 0, 1e9), "100",
+                           "coupled runs: write the restart state every n windows and after the last "
+                           "one (0 = only after the last; `orchestrator run --restart-from`)")},
                 "Field output (HDF5 + XDMF).");
 }
 
@@ -404,6 +407,9 @@ SchemaPtr coupling_schema() {
        optional("first", string(), "serial schemes: who solves first"),
        optional("controller", string(), "parallel schemes: who accelerates (default: the last participant)"),
        required("window", positive("s"), "time window size"),
+       optional("start", nonnegative("s"),
+                "time of the first window (default 0; `orchestrator run --restart-from` sets it to the "
+                "checkpoint's time)"),
        optional("end", positive("s"), "end time (default: time.end)"),
        with_default("min_iterations", range(integer(), 1, 100000), "1", "iterations at least per window"),
        with_default("max_iterations", range(integer(), 1, 100000), "50", "iterations at most per window"),

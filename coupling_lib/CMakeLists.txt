@@ -32,7 +32,7 @@ add_library(asperity_coupling_toys examples/membranes.cpp)
 target_link_libraries(asperity_coupling_toys PUBLIC asperity_coupling)
 
 # The coupling section of case files (depends on the case schema).
-add_library(asperity_coupling_case body_binding.cpp case_config.cpp)
+add_library(asperity_coupling_case body_binding.cpp case_config.cpp restart_files.cpp)
 target_link_libraries(asperity_coupling_case PUBLIC asperity_coupling asperity_config)
 
 # Example participants: the membrane chain (linear, monolithic solution known) and the 1D

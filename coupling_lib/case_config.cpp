@@ -13,6 +13,7 @@ CouplingConfig coupling_config_from_case(const cfg::CaseFile& c) {
   if (n["first"]) k.first = n["first"].as<std::string>();
   if (n["controller"]) k.controller = n["controller"].as<std::string>();
   k.window_size = n["window"].as<double>();
+  if (n["start"]) k.start_time = n["start"].as<double>();
   k.end_time = n["end"] ? n["end"].as<double>() : c.root()["time"]["end"].as<double>();
   k.min_iterations = n["min_iterations"].as<int>();
   k.max_iterations = n["max_iterations"].as<int>();

@@ -76,6 +76,8 @@ void CouplingConfig::validate() const {
   }
   if (!(window_size > 0)) fail("window size must be > 0");
   if (!(end_time > 0)) fail("end time must be > 0");
+  if (!(start_time >= 0 && start_time < end_time))
+    fail("the start time (" + std::to_string(start_time) + ") must lie in [0, end time = " + std::to_string(end_time) + ")");
   if (min_iterations < 1 || max_iterations < min_iterations)
     fail("need 1 <= min_iterations <= max_iterations");
   std::set<std::string> mesh_names, data_names;
@@ -114,7 +116,7 @@ std::uint64_t CouplingConfig::digest() const {
   // FNV-1a over a canonical text of everything that must agree between participants.
   std::ostringstream s;
   s << to_string(scheme) << '|' << first << '|' << controller_name() << '|' << window_size << '|'
-    << end_time << '|' << min_iterations << '|' << max_iterations << '|' << extrapolation << '|';
+    << start_time << '|' << end_time << '|' << min_iterations << '|' << max_iterations << '|' << extrapolation << '|';
   for (const auto& p : participants) s << p << ',';
   for (const auto& m : meshes) s << m.name << ':' << m.owner << ':' << m.dim << ':' << m.interface << ',';
   for (const auto& d : data) {

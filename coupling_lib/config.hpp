@@ -60,6 +60,7 @@ struct CouplingConfig {
   std::string first;       // serial schemes: who solves first (the other one is the controller)
   std::string controller;  // parallel schemes: who accelerates (default: the last participant)
   double window_size = 0.1;
+  double start_time = 0;  // the first window starts here (a restart: the checkpoint's time)
   double end_time = 1.0;
   int min_iterations = 1;
   int max_iterations = 50;

@@ -22,7 +22,8 @@ Controller::Controller(const CouplingConfig& c, const std::map<std::string, int>
         if (!c_.serial() || d.writer != c_.first) accelerated_.push_back(d.name);
     accel_ = make_accelerator(c_.acceleration);
   }
-  size_ = std::min(c_.window_size, c_.end_time);
+  t_ = c_.start_time;
+  size_ = std::min(c_.window_size, c_.end_time - c_.start_time);
   begin_window();
 }
 

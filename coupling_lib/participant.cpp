@@ -174,7 +174,8 @@ void Participant::initialize() {
   try {
     channel_->announce();
     channel_->connect(peers());
-    window_size_ = std::min(config_.window_size, config_.end_time);
+    t_ = window_start_ = config_.start_time;
+    window_size_ = std::min(config_.window_size, config_.end_time - config_.start_time);
     if (is_controller()) controller_initialize();
     else member_initialize();
   } catch (const CouplingError& e) {

@@ -1,6 +1,6 @@
 # fluid_solver: CutFEM incompressible Navier-Stokes on a cut background grid.
 find_package(Boost REQUIRED)
-add_library(asperity_fluid coupled_fluid.cpp cut_geometry.cpp fluid_case.cpp fluid_field.cpp fluid_field_results.cpp manufactured.cpp monitors.cpp run_case.cpp)
+add_library(asperity_fluid coupled_fluid.cpp cut_geometry.cpp fluid_case.cpp fluid_field.cpp fluid_field_results.cpp fluid_restart.cpp manufactured.cpp monitors.cpp run_case.cpp)
 target_include_directories(asperity_fluid PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(asperity_fluid PUBLIC asperity_fem asperity_config Boost::headers PRIVATE asperity_coupling_case)
 # Boost 1.74 rescales coordinates to integers inside Booleans by default, which loses ~1e-9 of

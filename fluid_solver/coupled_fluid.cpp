@@ -9,6 +9,7 @@
 #include "coupling_lib/body_loop.hpp"
 #include "coupling_lib/case_config.hpp"
 #include "coupling_lib/participant.hpp"
+#include "coupling_lib/restart_files.hpp"
 #include "fem/log.hpp"
 #include "fem/text.hpp"
 #include "fluid_solver/fluid_case.hpp"
@@ -100,9 +101,11 @@ int run_coupled_fluid(const std::string& case_path, const std::vector<std::strin
       field.drive_body(b, x, d.velocity);
     };
     for (const auto& [b, d] : driven) drive(b);
-    field.initialize(0);
+    field.initialize(config.start_time);
+    const coupling::RestartFiles restart(c, name);
+    if (const std::optional<StateFile> state = restart.restart_state()) field.load_state(*state);
     std::unique_ptr<XdmfWriter> out = coupling::run_dir_writer(name, field.mesh());
-    if (out) out->write_step(0, field.output_fields());
+    if (out) out->write_step(field.time(), field.output_fields());
     auto read = [&](const BodyBinding& b, const std::vector<double>& values) {
       const int bi = body_of.at(b.boundary);
       Driven& d = driven[bi];
@@ -150,9 +153,11 @@ int run_coupled_fluid(const std::string& case_path, const std::vector<std::strin
                 std::to_string(cs.smallest_fraction) + "), " + std::to_string(cs.retained) + " retained, " +
                 std::to_string(cs.ghost_faces) + " ghost faces");
     };
+    int windows_done = 0;
     auto on_window = [&] {
       mlog.window(field.time(), values());
       if (out) out->write_step(field.time(), field.output_fields());
+      restart.window_done(++windows_done, !p.is_coupling_ongoing(), [&](StateFile& s) { field.save_state(s); });
     };
     const double step = c.root()["time"]["step"].as<double>();
     const int newton =

@@ -16,6 +16,7 @@
 #include "fem/log.hpp"
 #include "fem/mesh.hpp"
 #include "fem/newton.hpp"
+#include "fem/state_file.hpp"
 #include "fem/xdmf_writer.hpp"
 #include "fluid_solver/cut_geometry.hpp"
 #include "fluid_solver/kernels.hpp"
@@ -137,6 +138,11 @@ class FluidField final : public NonlinearProblem {
   };
   Checkpoint checkpoint() const;
   void restore(const Checkpoint& c);
+  // Restart files (fluid_restart.cpp): the accepted state. load_state (after initialize) takes it
+  // on the grid it was written on, or interpolates it onto this one (bilinearly, from the old
+  // cells whose nodes were all fluid); the driven bodies take their boundaries from the file.
+  void save_state(StateFile& s) const;
+  void load_state(const StateFile& s);
 
   // NonlinearProblem
   void assemble(bool with_jacobian) override;

@@ -18,15 +18,17 @@ const char* kUsage =
     "usage: orchestrator COMMAND ...\n"
     "  validate CASE [--set key=value]...     check a case; nothing is launched\n"
     "  plan CASE [--set key=value]...         the participants the scene needs (JSON)\n"
-    "  run CASE [--out DIR] [--set key=value]...\n"
-    "                                         run it; results, logs, plots in DIR\n"
+    "  run CASE [--out DIR] [--set key=value]... [--restart-from RUN_DIR]\n"
+    "                                         run it; results, logs, plots in DIR; a coupled run\n"
+    "                                         continues from the last restart state of RUN_DIR\n"
+    "                                         (the fluid's grid may differ: it is interpolated)\n"
     "  plot DIR                               (re)draw the plots and results.xdmf of a run\n"
     "  sweep CASE --set key=v1,v2,... [--set key2=a,b] [--fix key=value]... [--metric NAME] [--out DIR]\n"
     "                                         run every combination, collect sweep.csv, plot\n";
 
 struct Args {
   std::vector<std::string> positional, sets, fixed;
-  std::string out, metric;
+  std::string out, metric, restart_from;
 };
 
 Args parse(int argc, char** argv, int from) {
@@ -41,8 +43,9 @@ Args parse(int argc, char** argv, int from) {
     else if (s == "--fix") a.fixed.push_back(value());
     else if (s == "--out") a.out = value();
     else if (s == "--metric") a.metric = value();
+    else if (s == "--restart-from") a.restart_from = value();
     else if (!s.empty() && s[0] == '-')
-      throw UserError("unknown option '" + s + "'" + did_you_mean(s, {"--set", "--out", "--fix", "--metric"}));
+      throw UserError("unknown option '" + s + "'" + did_you_mean(s, {"--set", "--out", "--fix", "--metric", "--restart-from"}));
     else a.positional.push_back(s);
   }
   return a;
@@ -82,6 +85,7 @@ int main(int argc, char** argv) {
       o.case_path = need_case();
       o.out = a.out;
       o.overrides = a.sets;
+      o.restart_from = a.restart_from;
       return run_case(o).exit_code;
     }
     if (cmd == "plot") {

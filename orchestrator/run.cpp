@@ -21,6 +21,7 @@
 #include "orchestrator/launcher.hpp"
 #include "orchestrator/plan.hpp"
 #include "orchestrator/progress_view.hpp"
+#include "orchestrator/restart.hpp"
 
 #ifndef ASPERITY_SOURCE_DIR
 #define ASPERITY_SOURCE_DIR "."
@@ -150,11 +151,24 @@ int post_process(const std::string& run_dir) {
 RunOutcome run_case(const RunOptions& o) {
   RunOutcome out;
   const double t0 = now_s();
+  std::vector<std::string> overrides = o.overrides;
+  RestartPoint restart;
+  std::string env_restart;
   cfg::CaseFile c;
   Plan plan;
   try {
-    c = load_checked(o.case_path, o.overrides);
+    c = load_checked(o.case_path, overrides);
     plan = make_plan(c);
+    if (!o.restart_from.empty()) {
+      if (!plan.coupled) throw UserError("--restart-from: only coupled runs restart so far");
+      std::vector<std::string> names;
+      for (const auto& q : plan.participants) names.push_back(q.name);
+      restart = find_restart(o.restart_from, names);
+      char buf[64];
+      std::snprintf(buf, sizeof buf, "coupling.start=%.17g", restart.t);
+      overrides.push_back(buf);
+      c = load_checked(o.case_path, overrides);
+    }
   } catch (const UserError& e) {
     std::cerr << e.what() << "\n";
     out.exit_code = 2;
@@ -174,6 +188,16 @@ RunOutcome run_case(const RunOptions& o) {
     return out;
   }
   const std::string dir = fs::absolute(o.out.empty() ? default_out(c) : o.out).lexically_normal().string();
+  if (!o.restart_from.empty()) {
+    if (fs::path(restart.checkpoint_dir).parent_path() == fs::path(dir)) {
+      std::cerr << "orchestrator: --restart-from " << o.restart_from << " and --out are the same directory; the "
+                   "restarted run writes a new one (give --out another directory)\n";
+      out.exit_code = 2;
+      return out;
+    }
+    env_restart = restart.checkpoint_dir;
+    std::cout << "asperity: restarting at t = " << restart.t << " from " << restart.checkpoint_dir << "\n";
+  }
   RunDirectory run(dir);
   fs::create_directories(dir + "/reports");
   run.write_text("case.yaml", c.resolved_yaml());
@@ -189,6 +213,7 @@ RunOutcome run_case(const RunOptions& o) {
       {"OMPI_MCA_btl", "self"},
       {"OMPI_MCA_btl_tcp_if_include", "lo"},
       {"OMPI_MCA_oob_tcp_if_include", "lo"}};
+  if (!env_restart.empty()) env["ASPERITY_RESTART_DIR"] = env_restart;
   if (!std::getenv("CYCLONEDDS_URI"))
     env["CYCLONEDDS_URI"] = "file://" ASPERITY_SOURCE_DIR "/config/cyclonedds.xml";
   const std::string case_abs = fs::absolute(o.case_path).string();
@@ -214,7 +239,7 @@ RunOutcome run_case(const RunOptions& o) {
         args.insert(args.end(), {"--out", dir});
       }
       args.insert(args.end(), p.args.begin(), p.args.end());
-      for (const auto& s : o.overrides) args.insert(args.end(), {"--set", s});
+      for (const auto& s : overrides) args.insert(args.end(), {"--set", s});
       launcher.start(p.name, p.executable, args, env, dir + "/logs/" + p.name + ".log");
       const auto& ch = launcher.children().back();
       started.push_back({{"name", p.name}, {"executable", ch.executable}, {"pid", ch.pid}, {"args", args}});

@@ -11,6 +11,7 @@ struct RunOptions {
   std::string case_path, out;
   std::vector<std::string> overrides;
   bool post_process = true;  // plots and the combined XDMF
+  std::string restart_from;  // a run directory whose checkpoint/ the run starts from
 };
 
 struct RunOutcome {

@@ -7,6 +7,7 @@
 #include "coupling_lib/body_loop.hpp"
 #include "coupling_lib/case_config.hpp"
 #include "coupling_lib/participant.hpp"
+#include "coupling_lib/restart_files.hpp"
 #include "fem/log.hpp"
 #include "fem/text.hpp"
 #include "solid_solver/monitors.hpp"
@@ -33,13 +34,10 @@ int run_coupled_body(const std::string& case_path, const std::vector<std::string
     participant = std::make_unique<coupling::Participant>(name, config);
     coupling::Participant& p = *participant;
     coupling::set_owned_meshes(p, c, config, name, field.mesh());
-    p.initialize();
-    coupling::match_nodes(bindings, p, field.mesh(), name);
-    std::vector<Monitor> monitors = read_monitors(c, {&field}, true);
-    std::unique_ptr<XdmfWriter> out = coupling::run_dir_writer(name, field.mesh());
-    field.initialize(0);
-    if (out) out->write_step(0, field.output_fields());
-    const double step = c.root()["time"]["step"].as<double>();
+    field.initialize(config.start_time);
+    const coupling::RestartFiles restart(c, name);
+    const std::optional<StateFile> state = restart.restart_state();
+    if (state) field.load_state(*state);
     auto read = [&](const BodyBinding& b, const std::vector<double>& mine) {
       if (b.quantity == "displacement") field.set_interface_displacements(b.boundary, mine);
       else if (b.quantity == "force") field.set_interface_forces(b.boundary, mine);
@@ -57,6 +55,21 @@ int run_coupled_body(const std::string& case_path, const std::vector<std::string
       }
       throw UserError("solid_solver cannot write '" + b.quantity + "' (data '" + b.data + "')");
     };
+    if (state) {
+      // A restart: the peers start from this body's restored interface, its initial data (on the
+      // meshes it owns, known before initialize).
+      std::vector<BodyBinding> own;
+      for (const BodyBinding& b : bindings)
+        if (!b.read && config.mesh_config(b.mesh).owner == name) own.push_back(b);
+      coupling::match_nodes(own, p, field.mesh(), name);
+      for (const BodyBinding& b : own) coupling::write_binding(p, b, write(b));
+    }
+    p.initialize();
+    coupling::match_nodes(bindings, p, field.mesh(), name);
+    std::vector<Monitor> monitors = read_monitors(c, {&field}, true);
+    std::unique_ptr<XdmfWriter> out = coupling::run_dir_writer(name, field.mesh());
+    if (out) out->write_step(field.time(), field.output_fields());
+    const double step = c.root()["time"]["step"].as<double>();
     std::vector<std::string> monitor_names;
     for (const Monitor& m : monitors) monitor_names.push_back(m.name);
     coupling::MonitorLog mlog(name, monitor_names);
@@ -65,9 +78,11 @@ int run_coupled_body(const std::string& case_path, const std::vector<std::string
       for (const Monitor& m : monitors) v.push_back(monitor_value(m, field));
       return v;
     };
+    int windows_done = 0;
     auto on_window = [&] {
       mlog.window(field.time(), values());
       if (out) out->write_step(field.time(), field.output_fields());
+      restart.window_done(++windows_done, !p.is_coupling_ongoing(), [&](StateFile& s) { field.save_state(s); });
     };
     auto on_iteration = [&](int w, int i) { mlog.iteration(w, i, p.time() + p.max_time_step_size(), values()); };
     const int newton =

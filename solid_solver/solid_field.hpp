@@ -23,6 +23,7 @@
 #include "fem/linear_solver.hpp"
 #include "fem/mesh.hpp"
 #include "fem/newton.hpp"
+#include "fem/state_file.hpp"
 #include "fem/time_curve.hpp"
 #include "fem/xdmf_writer.hpp"
 #include "solid_solver/plane_model.hpp"
@@ -115,6 +116,10 @@ class SolidField final : public NonlinearProblem {
   };
   Checkpoint checkpoint() const { return {t_, u_old_, v_old_, g_old_}; }
   void restore(const Checkpoint& c);
+  // Restart files: the accepted state (as checkpoint()). load_state (after initialize) needs the
+  // mesh the state was written on.
+  void save_state(StateFile& s) const;
+  void load_state(const StateFile& s);
 
   // NonlinearProblem, at the trial state of the current step.
   void assemble(bool with_jacobian) override;

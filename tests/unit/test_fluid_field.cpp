@@ -425,3 +425,66 @@ TEST(FluidDriven, AStepRedoneSmallerForgetsTheRetainedCells) {
   ASSERT_TRUE(kept.solve_step(0.5).converged);
   EXPECT_EQ(kept.cut_mesh().statistics().retained, 0);
 }
+
+// Restart files: the block channel (dynamic) resumed from a state file on the same grid repeats
+// the uninterrupted run; on another grid a linear field is carried over exactly (bilinear
+// interpolation, and extrapolation at nodes that were inside the body on the old grid).
+TEST(FluidRestart, TheSameGridResumesTheRunExactly) {
+  auto setup = [] {
+    FluidSetup s = block_channel(0.52, 0.01);
+    s.steady = false;
+    return s;
+  };
+  const std::string path = ::testing::TempDir() + "/fluid_restart.state";
+  auto step = [](FluidField& f, int k) {
+    std::vector<Vec2> v = block(0.52 - 0.004 * k), w(v.size(), Vec2(0, -0.4));
+    f.drive_body(0, v, w);
+    ASSERT_TRUE(f.solve_step(0.01 * k).converged);
+    f.accept_step();
+  };
+  FluidField a(setup()), b(setup());
+  a.initialize(0);
+  for (int k = 1; k <= 2; ++k) step(a, k);
+  StateFile s;
+  a.save_state(s);
+  s.write(path);
+  for (int k = 3; k <= 4; ++k) step(a, k);
+  b.initialize(0.02);
+  b.load_state(StateFile::read(path));
+  EXPECT_DOUBLE_EQ(b.time(), 0.02);
+  for (int k = 3; k <= 4; ++k) step(b, k);
+  ASSERT_EQ(a.state().size(), b.state().size());
+  for (size_t i = 0; i < a.state().size(); ++i) EXPECT_DOUBLE_EQ(a.state()[i], b.state()[i]) << i;
+}
+
+TEST(FluidRestart, AnotherGridTakesALinearFieldExactly) {
+  auto linear = [](const Vec2& x) { return Eigen::Vector3d(0.3 + 0.7 * x.x() - 0.2 * x.y(), -0.1 + 0.5 * x.y(), 0.0); };
+  auto setup = [&](int n) {
+    FluidSetup s = block_channel(0.52, 0);
+    s.grid = grid(n);
+    s.steady = false;
+    for (SideCondition& c : s.sides)
+      if (c.type == SideCondition::Type::velocity)
+        c.value = [&](const Vec2& x, double) { return Vec2(linear(x).x(), linear(x).y()); };
+    return s;
+  };
+  FluidField coarse(setup(14));
+  coarse.initialize(0);
+  for (int n = 0; n < coarse.setup().grid.n_nodes(); ++n)
+    for (int k = 0; k < 3; ++k) coarse.state()[size_t(3 * n + k)] = linear(coarse.setup().grid.node_point(n))[k];
+  coarse.accept_step();
+  StateFile s;
+  coarse.save_state(s);
+  FluidField fine(setup(23));
+  fine.initialize(0);
+  fine.load_state(s);
+  const cut::BackgroundGrid& g = fine.setup().grid;
+  int checked = 0;
+  for (int n = 0; n < g.n_nodes(); ++n) {
+    const Vec2 p = g.node_point(n);
+    if (fine.state()[size_t(3 * n)] == 0 && fine.state()[size_t(3 * n + 1)] == 0) continue;  // not fluid
+    for (int k = 0; k < 2; ++k) EXPECT_NEAR(fine.state()[size_t(3 * n + k)], linear(p)[k], 1e-13) << p.transpose();
+    ++checked;
+  }
+  EXPECT_GT(checked, 400);
+}

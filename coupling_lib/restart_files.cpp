@@ -1,0 +1,45 @@
+#include "coupling_lib/restart_files.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+
+#include "fem/errors.hpp"
+
+namespace asperity::coupling {
+
+std::string state_path(const std::string& checkpoint_dir, const std::string& name, bool previous) {
+  return checkpoint_dir + "/" + name + (previous ? ".previous.state" : ".state");
+}
+
+RestartFiles::RestartFiles(const cfg::CaseFile& c, std::string name) : name_(std::move(name)) {
+  if (const char* run = std::getenv("ASPERITY_RUN_DIR")) dir_ = std::string(run) + "/checkpoint";
+  every_ = c.root()["output"]["checkpoint_every"].as<int>();
+  if (const char* r = std::getenv("ASPERITY_RESTART_DIR")) {
+    restart_dir_ = r;
+    const YAML::Node start = c.root()["coupling"]["start"];
+    if (!start) throw UserError("ASPERITY_RESTART_DIR is set but the case has no coupling.start");
+    restart_t_ = start.as<double>();
+  }
+}
+
+std::optional<StateFile> RestartFiles::restart_state() const {
+  if (restart_dir_.empty()) return std::nullopt;
+  for (bool previous : {false, true}) {
+    const std::string path = state_path(restart_dir_, name_, previous);
+    if (!std::filesystem::exists(path)) continue;
+    StateFile s = StateFile::read(path);
+    if (std::abs(s.scalar("t") - restart_t_) <= 1e-12 * std::max(1.0, std::abs(restart_t_))) return s;
+  }
+  throw UserError("no state of '" + name_ + "' at t = " + std::to_string(restart_t_) + " in " + restart_dir_ +
+                  " (looked for " + name_ + ".state and " + name_ + ".previous.state)");
+}
+
+void RestartFiles::write(const StateFile& s) const {
+  std::filesystem::create_directories(dir_);
+  const std::string latest = state_path(dir_, name_, false);
+  if (std::filesystem::exists(latest)) std::filesystem::rename(latest, state_path(dir_, name_, true));
+  s.write(latest);
+}
+
+}  // namespace asperity::coupling

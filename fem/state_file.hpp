@@ -1,0 +1,30 @@
+#pragma once
+// A field's state at one time, to restart a run from (`orchestrator run --restart-from`): named
+// arrays of doubles in a small binary file. Written to a temporary name and renamed, so that a
+// run killed while writing leaves the previous state file intact.
+#include <map>
+#include <string>
+#include <vector>
+
+namespace asperity {
+
+class StateFile {
+ public:
+  void put(const std::string& name, std::vector<double> values) { arrays_[name] = std::move(values); }
+  void put(const std::string& name, double value) { arrays_[name] = {value}; }
+  bool has(const std::string& name) const { return arrays_.count(name) > 0; }
+  // Throw UserError naming the file and the entry when it is missing (or not one number).
+  const std::vector<double>& get(const std::string& name) const;
+  double scalar(const std::string& name) const;
+  const std::string& path() const { return path_; }
+
+  void write(const std::string& path) const;
+  // Throws UserError: not found, not a state file, truncated.
+  static StateFile read(const std::string& path);
+
+ private:
+  std::map<std::string, std::vector<double>> arrays_;
+  std::string path_;
+};
+
+}  // namespace asperity

@@ -1,0 +1,138 @@
+// Restart files of the fluid (FluidField::save_state / load_state): the accepted state, on the
+// grid it was computed on or interpolated onto another one (grid sequencing: a periodic state
+// reached on a coarse grid continued on a finer one).
+#include <limits>
+
+#include "fem/errors.hpp"
+#include "fluid_solver/fluid_field.hpp"
+
+namespace asperity::fluid {
+namespace {
+
+std::vector<double> flatten(const std::vector<Vec2>& v) {
+  std::vector<double> out;
+  for (const Vec2& p : v) out.insert(out.end(), {p.x(), p.y()});
+  return out;
+}
+
+std::vector<Vec2> points(const std::vector<double>& v) {
+  std::vector<Vec2> out;
+  for (size_t k = 0; k + 1 < v.size(); k += 2) out.push_back({v[k], v[k + 1]});
+  return out;
+}
+
+std::vector<char> mask(const std::vector<double>& v) { return std::vector<char>(v.begin(), v.end()); }
+
+// The old solution (3 values per node of `grid`) at p: the bilinear field of the old cell
+// containing p if all its nodes were active, else that of the nearest such cell within two
+// cells, extrapolated (as the exposed-node extension does). False if there is none.
+bool sample(const cut::BackgroundGrid& grid, const std::vector<double>& x, const std::vector<char>& active_node,
+            const Vec2& p, double out[3]) {
+  auto usable = [&](int c) {
+    for (int n : grid.cell_nodes(c))
+      if (!active_node[size_t(n)]) return false;
+    return true;
+  };
+  const int home = grid.locate(p), hi = home % grid.nx(), hj = home / grid.nx();
+  int best = -1;
+  double best_d = std::numeric_limits<double>::infinity();
+  if (usable(home)) {
+    best = home;
+  } else {
+    for (int j = std::max(hj - 2, 0); j <= std::min(hj + 2, grid.ny() - 1); ++j)
+      for (int i = std::max(hi - 2, 0); i <= std::min(hi + 2, grid.nx() - 1); ++i) {
+        const int c = grid.cell(i, j);
+        const double d = (0.5 * (grid.lower(c) + grid.upper(c)) - p).norm();
+        if (usable(c) && d < best_d) best = c, best_d = d;
+      }
+  }
+  if (best < 0) return false;
+  const kernels::Shape sh = kernels::q1_shape(grid.lower(best), grid.upper(best), p);
+  const auto nodes = grid.cell_nodes(best);
+  for (int k = 0; k < 3; ++k) {
+    out[k] = 0;
+    for (int a = 0; a < 4; ++a) out[k] += sh.N[a] * x[size_t(3 * nodes[size_t(a)] + k)];
+  }
+  return true;
+}
+
+}  // namespace
+
+void FluidField::save_state(StateFile& s) const {
+  s.put("t", t_);
+  s.put("dt_old", dt_old_);
+  s.put("have_older", have_older_ ? 1.0 : 0.0);
+  s.put("grid_x", setup_.grid.xs);
+  s.put("grid_y", setup_.grid.ys);
+  s.put("x_old", x_old_);
+  s.put("x_older", x_older_);
+  s.put("active_node", std::vector<double>(accepted_active_node_.begin(), accepted_active_node_.end()));
+  s.put("active_cell", std::vector<double>(accepted_active_cell_.begin(), accepted_active_cell_.end()));
+  for (const EmbeddedBody& b : setup_.bodies) {
+    if (!b.driven) continue;  // a rigid body's motion is a function of time
+    s.put("body." + b.name + ".vertices", flatten(b.accepted_vertices));
+    std::vector<Vec2> w = b.driven_velocities;  // none before the body was first driven: at rest
+    if (w.size() != b.accepted_vertices.size()) w.assign(b.accepted_vertices.size(), Vec2::Zero());
+    s.put("body." + b.name + ".velocities", flatten(w));
+  }
+}
+
+void FluidField::load_state(const StateFile& s) {
+  for (EmbeddedBody& b : setup_.bodies) {
+    if (!b.driven) continue;
+    const std::string key = "body." + b.name + ".vertices";
+    if (!s.has(key))
+      throw UserError("state file '" + s.path() + "' has no boundary of the coupled body '" + b.name +
+                      "': it was written by another case");
+    std::vector<Vec2> v = points(s.get(key)), w = points(s.get("body." + b.name + ".velocities"));
+    if (w.size() != v.size())
+      throw UserError("state file '" + s.path() + "' is damaged: body '" + b.name + "' has " +
+                      std::to_string(v.size()) + " vertices but " + std::to_string(w.size()) + " velocities");
+    if (v.size() != b.vertices.size())
+      throw UserError("state file '" + s.path() + "': body '" + b.name + "' had " + std::to_string(v.size()) +
+                      " boundary vertices, it has " + std::to_string(b.vertices.size()) +
+                      " now; the coupled solid restarts on the mesh it stopped on");
+    b.vertices = b.accepted_vertices = v;
+    b.driven_velocities = w;
+  }
+  t_ = t_new_ = s.scalar("t");
+  dt_old_ = s.scalar("dt_old");
+  have_older_ = s.scalar("have_older") != 0;
+  forget_window();
+  iterate_from_ = iterate_to_ = -1;
+  update_geometry(t_);  // the active cells of this grid, cut by the bodies at t
+  cut::BackgroundGrid old{s.get("grid_x"), s.get("grid_y")};
+  const std::vector<double>& x_old = s.get("x_old");
+  const std::vector<double>& x_older = s.get("x_older");
+  const std::vector<char> old_node = mask(s.get("active_node"));
+  if (x_old.size() != size_t(3 * old.n_nodes()) || x_older.size() != x_old.size() ||
+      old_node.size() != size_t(old.n_nodes()))
+    throw UserError("state file '" + s.path() + "' is damaged: its arrays do not fit its grid");
+  if (old.xs == setup_.grid.xs && old.ys == setup_.grid.ys) {
+    x_old_ = x_old;
+    x_older_ = x_older;
+    accepted_active_node_ = old_node;
+    accepted_active_cell_ = mask(s.get("active_cell"));
+  } else {
+    const cut::BackgroundGrid& g = setup_.grid;
+    std::fill(x_old_.begin(), x_old_.end(), 0.0);
+    std::fill(x_older_.begin(), x_older_.end(), 0.0);
+    for (int n = 0; n < g.n_nodes(); ++n) {
+      if (!active_node_[size_t(n)]) continue;
+      double a[3], b[3];
+      const Vec2 p = g.node_point(n);
+      if (!sample(old, x_old, old_node, p, a) || !sample(old, x_older, old_node, p, b))
+        throw UserError("state file '" + s.path() + "': the fluid at node (" + std::to_string(p.x()) + ", " +
+                        std::to_string(p.y()) + ") of the new grid has no fluid cell of the old grid within two "
+                        "cells; the new grid must cover the old fluid domain");
+      for (int k = 0; k < 3; ++k) x_old_[size_t(3 * n + k)] = a[k], x_older_[size_t(3 * n + k)] = b[k];
+    }
+    accepted_active_node_ = active_node_;
+    accepted_active_cell_ = active_cell_;
+  }
+  x_ = x_old_;
+  set_dirichlet_values(t_);  // the boundary data of this grid's nodes at t
+  x_old_ = x_;
+}
+
+}  // namespace asperity::fluid
