@@ -33,6 +33,8 @@ int couple_body(Participant& p, Field& field, const std::vector<BodyBinding>& bi
       rep.failure = e.what();
     }
     newton += rep.iterations;
+    if constexpr (requires { field.oversized_motion(); })  // the fluid: solved, but not to end a window on
+      if (rep.converged && !field.oversized_motion().empty()) p.reject_if_converged(field.oversized_motion());
     // A coupling iterate can be far from the solution (an overshooting quasi-Newton step): the
     // window is redone at half size rather than the run lost; the controller stops the run once
     // the window's cut-backs (coupling.max_cutbacks) are used up, with this reason.

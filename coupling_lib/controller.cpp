@@ -102,7 +102,8 @@ std::string Controller::residual_text(const std::vector<MeasureResult>& m) const
 
 Controller::Decision Controller::iterate(const std::map<std::string, Eigen::VectorXd>& outputs,
                                          bool topology_changed, double cutback_factor,
-                                         const std::string& cutback_reason) {
+                                         const std::string& cutback_reason,
+                                         const std::string& unacceptable_reason) {
   using A = wire::Status;
   const int it = iteration_;
   WindowRecord& rec = records_.back();
@@ -183,6 +184,10 @@ Controller::Decision Controller::iterate(const std::map<std::string, Eigen::Vect
   }
   rec.measures = measures;
   if (all && it + 1 >= c_.min_iterations) {
+    // A participant could iterate on this iterate but not end the window with it.
+    if (!unacceptable_reason.empty())
+      return cut_back(std::string(where) + ": converged on an iterate that cannot end the window (" +
+                      unacceptable_reason + ")");
     finish_window(true);
     return {A::WINDOW_DONE, ""};
   }

@@ -151,6 +151,10 @@ void Participant::read_data(const std::string& mesh, const std::string& data,
 
 double Participant::max_time_step_size() const { return window_start_ + window_size_ - t_; }
 
+void Participant::reject_if_converged(const std::string& reason) {
+  if (unacceptable_reason_.empty()) unacceptable_reason_ = name_ + ": " + reason;
+}
+
 void Participant::request_window_cutback(double factor, const std::string& reason) {
   if (!(factor > 0 && factor < 1)) throw CouplingError("cut-back factor must be in (0, 1)");
   cutback_factor_ = cutback_factor_ > 0 ? std::min(cutback_factor_, factor) : factor;
@@ -269,6 +273,7 @@ wire::DataExchange Participant::my_exchange() {
   ex.set_topology_changed(topology_changed_);
   ex.set_cutback_factor(cutback_factor_);
   ex.set_cutback_reason(cutback_reason_);
+  ex.set_unacceptable_reason(unacceptable_reason_);
   ex.set_solve_s(iteration_solve_s_);
   return ex;
 }
@@ -294,6 +299,7 @@ void Participant::receive_first_data() {
   }
   topology_changed_ = topology_changed_ || ex.topology_changed();
   if (ex.cutback_factor() > 0) cutback_factor_ = ex.cutback_factor(), cutback_reason_ = ex.cutback_reason();
+  if (unacceptable_reason_.empty()) unacceptable_reason_ = ex.unacceptable_reason();
   peer_solve_s_[f] = ex.solve_s();
 }
 
@@ -363,7 +369,7 @@ void Participant::complete_window_controller() {
     }
   bool topology = topology_changed_;
   double cutback = cutback_factor_;
-  std::string cutback_reason = cutback_reason_;
+  std::string cutback_reason = cutback_reason_, unacceptable = unacceptable_reason_;
   if (config_.serial()) {
     for (const auto& [k, v] : member_outputs_) outputs[k] = v;
   } else {
@@ -387,11 +393,12 @@ void Participant::complete_window_controller() {
       peer_solve_s_[p] = ex.solve_s();
       if (ex.cutback_factor() > 0 && (cutback == 0 || ex.cutback_factor() < cutback))
         cutback = ex.cutback_factor(), cutback_reason = ex.cutback_reason();
+      if (unacceptable.empty()) unacceptable = ex.unacceptable_reason();
     }
   }
   peer_solve_s_[name_] = iteration_solve_s_;
   const double t_decide = now_s();
-  Controller::Decision dec = controller_->iterate(outputs, topology, cutback, cutback_reason);
+  Controller::Decision dec = controller_->iterate(outputs, topology, cutback, cutback_reason, unacceptable);
   const double accel_s = now_s() - t_decide;
   wire::Status s;
   s.set_window(uint64_t(window_));
@@ -461,6 +468,7 @@ void Participant::apply(const wire::Status& s) {
   topology_changed_ = false;
   cutback_factor_ = 0;
   cutback_reason_.clear();
+  unacceptable_reason_.clear();
   switch (s.action()) {
     case wire::Status::ITERATE:
       read_checkpoint_ = true;

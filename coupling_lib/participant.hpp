@@ -84,6 +84,10 @@ class Participant {
 
   void mark_topology_changed() { topology_changed_ = true; }
   void request_window_cutback(double factor, const std::string& reason);
+  // This iteration's solve is good enough to iterate on but not to end the window with (e.g. the
+  // fluid's interface moved more than a cell): should the window converge on it, it is redone at
+  // half size instead; otherwise the iterations go on as usual.
+  void reject_if_converged(const std::string& reason);
 
   double time() const { return t_; }
   int window() const { return window_; }
@@ -120,7 +124,7 @@ class Participant {
   bool write_checkpoint_ = false, read_checkpoint_ = false, window_complete_ = false;
   bool topology_changed_ = false;
   double cutback_factor_ = 0;
-  std::string cutback_reason_;
+  std::string cutback_reason_, unacceptable_reason_;
   double t_ = 0, window_start_ = 0, window_size_ = 0;
   int window_ = 0, iteration_ = 0;
   mutable ParticipantReport report_;

@@ -94,6 +94,7 @@ int run_coupled_fluid(const std::string& case_path, const std::vector<std::strin
     }
     FluidField field(std::move(setup));
     field.retain_cells_within_step(true);
+    field.set_motion_limit(2);
     auto drive = [&](int b) {
       Driven& d = driven[b];
       std::vector<Vec2> x(d.loop.size());

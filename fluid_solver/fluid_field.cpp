@@ -576,9 +576,11 @@ double FluidField::state_norm() const {
   return std::sqrt(s);
 }
 
-void FluidField::check_body_motion(double t_new) const {
+std::string FluidField::check_body_motion(double t_new) const {
   // A boundary may cross at most one cell per step: otherwise cells change from outside to
-  // fluid without ever being cut, and their nodes have no history to start from.
+  // fluid without ever being cut. Up to two cells their nodes still find history (the exposed-node
+  // extension looks two cells far), which serves a coupling iterate that overshoots; beyond
+  // motion_limit_cells_ the step is refused.
   double h_min = std::numeric_limits<double>::infinity();
   for (int c = 0; c < setup_.grid.n_cells(); ++c) h_min = std::min(h_min, setup_.grid.h(c));
   for (const EmbeddedBody& b : setup_.bodies) {
@@ -592,13 +594,15 @@ void FluidField::check_body_motion(double t_new) const {
                     "embedded body '%s' moves %.4g m in the step from t = %.6g to %.6g, more than one cell "
                     "(the smallest is %.4g m); reduce time.step below %.4g s",
                     b.name.c_str(), move, t_, t_new, h_min, (t_new - t_) * h_min / move);
-      throw StepTooLargeError(buf);
+      if (move > motion_limit_cells_ * h_min * (1 + 1e-9)) throw StepTooLargeError(buf);
+      return buf;
     }
   }
+  return "";
 }
 
 NewtonReport FluidField::solve_step(double t_new) {
-  check_body_motion(t_new);
+  oversized_motion_ = check_body_motion(t_new);
   // The step redone with another size (a coupling cut-back): what earlier, larger iterates
   // covered is no business of the smaller step.
   if (solved_in_step_ && t_new != step_target_) forget_window();

@@ -125,6 +125,11 @@ class FluidField final : public NonlinearProblem {
   // stays so (a covered cell as a ghost-only cell) until the step is accepted: both sets then
   // only grow, and the coupling iterations see no operator flipping back and forth (docs/fsi.md).
   void retain_cells_within_step(bool on) { retain_in_window_ = on; }
+  // Coupled runs: a step whose bodies move more than one cell (up to `cells`) is still solved, and
+  // oversized_motion() says so, for the coupling not to end a window on it (a quasi-Newton iterate
+  // may overshoot where the converged motion does not). Default 1: refused.
+  void set_motion_limit(double cells) { motion_limit_cells_ = cells; }
+  const std::string& oversized_motion() const { return oversized_motion_; }
   // 2-norm condition number of the Jacobian at the current state (dense SVD; small grids).
   double condition_number();
 
@@ -158,7 +163,7 @@ class FluidField final : public NonlinearProblem {
   std::vector<double>& state() { return x_; }
 
  private:
-  void check_body_motion(double t_new) const;
+  std::string check_body_motion(double t_new) const;  // what moved more than a cell, or ""
   void update_geometry(double t);
   void rebuild_topology();
   void extend_to_exposed_nodes();
@@ -205,6 +210,8 @@ class FluidField final : public NonlinearProblem {
   int exposed_nodes_ = 0;                        // nodes that joined the fluid so far
   int topology_rebuilds_ = 0;                    // dof map and pattern rebuilt (active set changed)
   bool retain_in_window_ = false;                // see retain_cells_within_step
+  double motion_limit_cells_ = 1;                // see set_motion_limit
+  std::string oversized_motion_;                 // of the last solve_step
   std::vector<char> window_cells_;               // cells active in some iteration of this step
   std::vector<double> window_ghost_;             // per face: its largest ghost weight in a solve of it
   std::vector<int> window_host_;                 // per cell: its host in a solve of it, or -1

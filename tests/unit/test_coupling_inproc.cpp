@@ -421,3 +421,31 @@ TEST(CouplingApi, AWindowCutBackExtrapolatesOverItsSmallerSize) {
   ASSERT_GT(std::abs(full - y_last), 1e-3);
   EXPECT_NEAR(cut - y_last, 0.5 * (full - y_last), 1e-9);
 }
+
+TEST(CouplingApi, AnIterateThatCannotEndTheWindowIsIteratedOnButNotAccepted) {
+  // a marks iterates of window 1 as not acceptable to end it with (the fluid when its interface
+  // moved more than a cell). Marked iterates before the converging one change nothing; when the
+  // converging one is marked, the window is redone at half size.
+  auto plain = run_scalar(scalar_config(), 1.0);
+  ASSERT_EQ(plain.error_a, "");
+  const int n = plain.report_b.records.at(0).iterations;
+  ASSERT_GE(n, 3);
+  auto marking = [](int from, int to) {
+    return [from, to](Participant& p, double x) {
+      if (p.window() == 0 && p.max_time_step_size() > 0.3 && p.iteration() >= from && p.iteration() < to)
+        p.reject_if_converged("moved more than a cell");
+      return x;
+    };
+  };
+  auto early = run_scalar(scalar_config(), 1.0, marking(0, n - 1));
+  ASSERT_EQ(early.error_a, "");
+  EXPECT_EQ(early.report_b.records.at(0).cutbacks, 0);
+  EXPECT_EQ(early.report_b.records.at(0).iterations, n);
+  EXPECT_DOUBLE_EQ(early.report_b.records.at(0).size, 0.5);
+  auto last = run_scalar(scalar_config(), 1.0, marking(n - 1, n));
+  ASSERT_EQ(last.error_a, "");
+  ASSERT_EQ(last.error_b, "");
+  EXPECT_EQ(last.report_b.records.at(0).cutbacks, 1);
+  EXPECT_DOUBLE_EQ(last.report_b.records.at(0).size, 0.25);
+  EXPECT_TRUE(last.report_b.records.at(0).converged);
+}

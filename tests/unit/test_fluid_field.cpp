@@ -6,6 +6,7 @@
 #include <functional>
 #include <random>
 
+#include "fem/errors.hpp"
 #include "fluid_solver/fluid_field.hpp"
 #include "fluid_solver/manufactured.hpp"
 
@@ -487,4 +488,44 @@ TEST(FluidRestart, AnotherGridTakesALinearFieldExactly) {
     ++checked;
   }
   EXPECT_GT(checked, 400);
+}
+
+TEST(FluidDriven, MotionOfOneToTwoCellsIsSolvedAndReportedWhenAllowed) {
+  // The block's edge moves 1.4 cells (h = 0.05) in one step: refused by default; with the coupled
+  // runs' limit of two cells solved (the exposed nodes find history) and reported, so that the
+  // coupling does not end a window on it; beyond two cells refused again.
+  auto moved = [](double dy) {
+    std::vector<Vec2> v = block(0.52 + dy), w(v.size(), Vec2(0, dy / 0.01));
+    return std::make_pair(v, w);
+  };
+  auto setup = [] {
+    FluidSetup s = block_channel(0.52, 0.01);
+    s.steady = false;
+    return s;
+  };
+  auto start = [&](FluidField& f) {  // one step at rest: the body's accepted position is known
+    f.initialize(0);
+    auto [v0, w0] = moved(0);
+    f.drive_body(0, v0, w0);
+    ASSERT_TRUE(f.solve_step(0.01).converged);
+    f.accept_step();
+  };
+  FluidField plain(setup());
+  start(plain);
+  auto [v, w] = moved(-0.07);
+  plain.drive_body(0, v, w);
+  EXPECT_THROW(plain.solve_step(0.02), StepTooLargeError);
+  FluidField coupled(setup());
+  coupled.set_motion_limit(2);
+  start(coupled);
+  coupled.drive_body(0, v, w);
+  EXPECT_TRUE(coupled.solve_step(0.02).converged);
+  EXPECT_NE(coupled.oversized_motion().find("moves 0.07 m"), std::string::npos) << coupled.oversized_motion();
+  auto [v2, w2] = moved(-0.03);
+  coupled.drive_body(0, v2, w2);  // another iterate of the same step
+  EXPECT_TRUE(coupled.solve_step(0.02).converged);
+  EXPECT_EQ(coupled.oversized_motion(), "");
+  auto [v3, w3] = moved(-0.11);
+  coupled.drive_body(0, v3, w3);
+  EXPECT_THROW(coupled.solve_step(0.02), StepTooLargeError);
 }
