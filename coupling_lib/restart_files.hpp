@@ -1,6 +1,7 @@
 #pragma once
 // Restart files of a coupled participant under the orchestrator. Every `output.checkpoint_every`
-// completed windows, and after the last one, the participant's accepted state goes to
+// completed windows, after the last one and when the coupling stops on a failure, the
+// participant's accepted state goes to
 // $ASPERITY_RUN_DIR/checkpoint/<name>.state (the one before is kept as <name>.previous.state, so
 // that a run stopped while its participants write still has a set of one time).
 // `orchestrator run --restart-from DIR` sets ASPERITY_RESTART_DIR and coupling.start; the
@@ -23,6 +24,15 @@ class RestartFiles {
   template <class Save>
   void window_done(int count, bool last, Save save) const {
     if (dir_.empty() || !(last || (every_ > 0 && count % every_ == 0))) return;
+    StateFile s;
+    save(s);
+    write(s);
+  }
+  // The run stops in a window that did not converge: the last accepted state, so that it can be
+  // continued from there (with other settings) instead of from the last periodic checkpoint.
+  template <class Save>
+  void run_failed(Save save) const {
+    if (dir_.empty()) return;
     StateFile s;
     save(s);
     write(s);

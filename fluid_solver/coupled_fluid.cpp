@@ -8,6 +8,7 @@
 #include "config/case_schema.hpp"
 #include "coupling_lib/body_loop.hpp"
 #include "coupling_lib/case_config.hpp"
+#include "coupling_lib/errors.hpp"
 #include "coupling_lib/participant.hpp"
 #include "coupling_lib/restart_files.hpp"
 #include "fem/log.hpp"
@@ -161,8 +162,13 @@ int run_coupled_fluid(const std::string& case_path, const std::vector<std::strin
       restart.window_done(++windows_done, !p.is_coupling_ongoing(), [&](StateFile& s) { field.save_state(s); });
     };
     const double step = c.root()["time"]["step"].as<double>();
-    const int newton =
-        coupling::couple_body(p, field, bindings, step, "fluid '" + name + "'", read, write, on_window, on_iteration);
+    int newton = 0;
+    try {
+      newton = coupling::couple_body(p, field, bindings, step, "fluid '" + name + "'", read, write, on_window, on_iteration);
+    } catch (const coupling::ConvergenceError&) {  // the coupling stopped: keep the last accepted window
+      restart.run_failed([&](StateFile& s) { field.save_state(s); });
+      throw;
+    }
     p.finalize();
     std::map<std::string, double> extra = {{"dofs", field.n_free_dofs()}, {"newton_iterations", newton},
                                            {"cut_cells", field.cut_mesh().statistics().cut},

@@ -6,6 +6,7 @@
 #include "config/case_schema.hpp"
 #include "coupling_lib/body_loop.hpp"
 #include "coupling_lib/case_config.hpp"
+#include "coupling_lib/errors.hpp"
 #include "coupling_lib/participant.hpp"
 #include "coupling_lib/restart_files.hpp"
 #include "fem/log.hpp"
@@ -85,8 +86,13 @@ int run_coupled_body(const std::string& case_path, const std::vector<std::string
       restart.window_done(++windows_done, !p.is_coupling_ongoing(), [&](StateFile& s) { field.save_state(s); });
     };
     auto on_iteration = [&](int w, int i) { mlog.iteration(w, i, p.time() + p.max_time_step_size(), values()); };
-    const int newton =
-        coupling::couple_body(p, field, bindings, step, "body '" + name + "'", read, write, on_window, on_iteration);
+    int newton = 0;
+    try {
+      newton = coupling::couple_body(p, field, bindings, step, "body '" + name + "'", read, write, on_window, on_iteration);
+    } catch (const coupling::ConvergenceError&) {  // the coupling stopped: keep the last accepted window
+      restart.run_failed([&](StateFile& s) { field.save_state(s); });
+      throw;
+    }
     p.finalize();
     std::map<std::string, double> extra = {{"dofs", field.n_free_dofs()}, {"newton_iterations", newton}};
     coupling::write_body_report(report, p, name,

@@ -10,7 +10,9 @@ window ends one step later) and its MONITOR agrees with the straight run's at ev
 coupling tolerance (1e-5 of the largest |MONITOR|). With --regrid overrides (another fluid grid)
 the restart runs too, and the fluid's force (--force, a fluid monitor) in its first window is
 within 1.5 % of that grid's straight run. Then the errors a user can make: no checkpoint
-there, --out the same directory, a participant's state missing, a damaged state file.
+there, --out the same directory, a participant's state missing, a damaged state file. A run
+that fails on the coupling leaves its last accepted state (restarted with max_iterations = 2,
+then continued from the failed run).
 """
 import argparse
 import csv
@@ -95,6 +97,16 @@ def main():
             err, old = abs(r[t] / f[t] - 1), abs(c[t] / f[t] - 1)
             expect(err < 0.015, f"{a.force} of the regridded restart at t = {t:g}: {err:.2%} off the new grid's "
                    f"straight run (the old grid's: {old:.2%})")
+
+    # A run that stops on a coupling failure keeps its last accepted window: restarted from the
+    # first part with too few iterations allowed it fails in its first window, and a run with the
+    # right settings continues from the failed one's state.
+    failed = run(a.orchestrator, a.case, d("failed"), sets + [f"time.end={a.t2}", "coupling.max_iterations=2"],
+                 d("first"))
+    expect(failed.returncode == 1, f"a restart with max_iterations = 2 fails: exit {failed.returncode}")
+    again = run(a.orchestrator, a.case, d("again"), sets + [f"time.end={a.t2}"], d("failed"))
+    expect(again.returncode == 0 and f"restarting at t = {a.t1:g}" in again.stdout,
+           "the failed run left its last accepted state, and a run continues from it")
 
     # What a user can get wrong.
     end = [f"time.end={a.t2}"]
