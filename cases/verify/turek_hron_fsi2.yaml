@@ -30,6 +30,10 @@ bodies:
         - {to: 0.3, cells: 32*r}
         - {to: H, cells: 10*r, grading: 4}
     fluid: {viscosity: 1.0, density: 1000}
+    # As in FSI3: slivers aggregated, the ghost penalty faded in (docs/fluid.md). On the half grid
+    # they moved the periodic state from -10 % / -3.0 % (amplitude / frequency) to -6.4 % / -0.5 %.
+    cut: {aggregate_fraction: 0.01}
+    stabilisation: {ghost_full_below: 0.5}
     embedded:
       - {name: cylinder, circle: {centre: [0.2, 0.2], radius: 0.05, segments: 512}}
     boundary_conditions:
@@ -63,6 +67,10 @@ coupling:
   first: fluid
   window: dt
   max_iterations: 40
+  # As in FSI3 (docs/fsi.md): a window that stalls is redone at half size with a fresh history;
+  # each window starts from the last two extrapolated.
+  cutback_on_max_iterations: true
+  extrapolation: 1
   meshes:
     - {name: wet, owner: flag, interface: wet}
   data:
@@ -74,4 +82,4 @@ coupling:
     - {data: wet_force, relative: 1.0e-6}
   # Columns of the last 3 windows: with the default 8, stale secants from windows whose flow was
   # different cost up to 33 iterations in single windows of the start-up (docs/fsi.md).
-  acceleration: {type: iqn-ils, initial_relaxation: 0.1, reuse: 3}
+  acceleration: {type: iqn-ils, initial_relaxation: 0.1, reuse: 3, drop_reused_above: 10}
