@@ -1,12 +1,15 @@
 #!/usr/bin/python3
 """Amplitude and frequency of uy_A in a long FSI run, also one that was stopped before its end.
 
-  bench/fsi/periodic_state.py RUN_DIR [--window 0.25] [--from T] [--plot OUT.png --reference A]
+  bench/fsi/periodic_state.py RUN_DIR [RESTARTED_RUN_DIR...] [--window 0.25] [--from T]
+                              [--plot OUT.png --reference A]
 
 Reads RUN_DIR/flag_monitors.csv (written while the run goes) and prints, per window of the given
 length, the amplitude (max - min) / 2, the mean and the period (mean spacing of the upward
 crossings of the mean), the same rules as the `amplitude` and `period` metrics; with --from, one
-line for [T, end] as well. Whether the state is periodic can be read off the windows.
+line for [T, end] as well. Whether the state is periodic can be read off the windows. Several
+run directories (a run and the runs restarted from it, `orchestrator run --restart-from`) are
+read as one time series.
 """
 import argparse
 import csv
@@ -32,15 +35,24 @@ def line(label, r):
 
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("run")
+    ap.add_argument("run", nargs="+", help="run directory; a restarted run after the run it continues")
     ap.add_argument("--window", type=float, default=0.25)
     ap.add_argument("--from", dest="start", type=float)
     ap.add_argument("--plot")
     ap.add_argument("--reference", type=float, help="reference amplitude, drawn as dashed lines")
     a = ap.parse_args()
-    rows = list(csv.DictReader(open(os.path.join(a.run, "flag_monitors.csv"))))
-    t = [float(r["t"]) for r in rows]
-    u = [float(r["uy_A"]) for r in rows]
+    # A restarted run continues its parent: each run's rows replace the earlier runs' from its
+    # first time on.
+    t, u = [], []
+    for run in a.run:
+        rows = list(csv.DictReader(open(os.path.join(run, "flag_monitors.csv"))))
+        if not rows:
+            continue
+        t0 = float(rows[0]["t"])
+        keep = [i for i, x in enumerate(t) if x < t0 - 1e-12]
+        t, u = [t[i] for i in keep], [u[i] for i in keep]
+        t += [float(r["t"]) for r in rows]
+        u += [float(r["uy_A"]) for r in rows]
     k = t[0]
     while k < t[-1]:
         r = stats(t, u, k, min(k + a.window, t[-1]))
