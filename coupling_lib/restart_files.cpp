@@ -1,5 +1,6 @@
 #include "coupling_lib/restart_files.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -7,6 +8,8 @@
 #include "fem/errors.hpp"
 
 namespace asperity::coupling {
+
+bool same_time(double a, double b) { return std::abs(a - b) <= 1e-12 * std::max(1.0, std::abs(a)); }
 
 std::string state_path(const std::string& checkpoint_dir, const std::string& name, bool previous) {
   return checkpoint_dir + "/" + name + (previous ? ".previous.state" : ".state");
@@ -29,7 +32,7 @@ std::optional<StateFile> RestartFiles::restart_state() const {
     const std::string path = state_path(restart_dir_, name_, previous);
     if (!std::filesystem::exists(path)) continue;
     StateFile s = StateFile::read(path);
-    if (std::abs(s.scalar("t") - restart_t_) <= 1e-12 * std::max(1.0, std::abs(restart_t_))) return s;
+    if (same_time(s.scalar("t"), restart_t_)) return s;
   }
   throw UserError("no state of '" + name_ + "' at t = " + std::to_string(restart_t_) + " in " + restart_dir_ +
                   " (looked for " + name_ + ".state and " + name_ + ".previous.state)");

@@ -5,11 +5,12 @@
 // $ASPERITY_RUN_DIR/checkpoint/<name>.state (the one before is kept as <name>.previous.state, so
 // that a run stopped while its participants write still has a set of one time).
 // `orchestrator run --restart-from DIR` sets ASPERITY_RESTART_DIR and coupling.start; the
-// participant then starts from the state of that time.
+// participant then starts from the state of that time. Field: save_state(StateFile&) const.
 #include <optional>
 #include <string>
 
 #include "config/case_file.hpp"
+#include "coupling_lib/errors.hpp"
 #include "fem/state_file.hpp"
 
 namespace asperity::coupling {
@@ -19,33 +20,41 @@ class RestartFiles {
   RestartFiles(const cfg::CaseFile& c, std::string name);
   // The state this run starts from, or none (not a restart).
   std::optional<StateFile> restart_state() const;
-  // After a completed window (count = windows completed so far, last = the run's final one):
-  // calls save(state) and writes it when a checkpoint is due.
-  template <class Save>
-  void window_done(int count, bool last, Save save) const {
-    if (dir_.empty() || !(last || (every_ > 0 && count % every_ == 0))) return;
-    StateFile s;
-    save(s);
-    write(s);
+  // After every completed window (last: the run's final one): writes the state when it is due.
+  template <class Field>
+  void window_done(const Field& field, bool last) {
+    ++windows_;
+    if (last || (every_ > 0 && windows_ % every_ == 0)) save(field);
   }
-  // The run stops in a window that did not converge: the last accepted state, so that it can be
-  // continued from there (with other settings) instead of from the last periodic checkpoint.
-  template <class Save>
-  void run_failed(Save save) const {
-    if (dir_.empty()) return;
-    StateFile s;
-    save(s);
-    write(s);
+  // Runs the coupling loop; should the coupling stop on a failure (a window not converged), the
+  // last accepted state is written first, so that the run can be continued from there.
+  template <class Field, class Loop>
+  auto keep_state_on_failure(const Field& field, Loop loop) const {
+    try {
+      return loop();
+    } catch (const ConvergenceError&) {
+      save(field);
+      throw;
+    }
   }
 
  private:
+  template <class Field>
+  void save(const Field& field) const {
+    if (dir_.empty()) return;
+    StateFile s;
+    field.save_state(s);
+    write(s);
+  }
   void write(const StateFile& s) const;
   std::string name_, dir_, restart_dir_;
   double restart_t_ = 0;
-  int every_ = 0;
+  int every_ = 0, windows_ = 0;
 };
 
 // The state files of participant `name` in a checkpoint directory, latest first.
 std::string state_path(const std::string& checkpoint_dir, const std::string& name, bool previous);
+// Two participants' state times of the same window (equal to round-off).
+bool same_time(double a, double b);
 
 }  // namespace asperity::coupling

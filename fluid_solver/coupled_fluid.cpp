@@ -8,7 +8,6 @@
 #include "config/case_schema.hpp"
 #include "coupling_lib/body_loop.hpp"
 #include "coupling_lib/case_config.hpp"
-#include "coupling_lib/errors.hpp"
 #include "coupling_lib/participant.hpp"
 #include "coupling_lib/restart_files.hpp"
 #include "fem/log.hpp"
@@ -104,7 +103,7 @@ int run_coupled_fluid(const std::string& case_path, const std::vector<std::strin
     };
     for (const auto& [b, d] : driven) drive(b);
     field.initialize(config.start_time);
-    const coupling::RestartFiles restart(c, name);
+    coupling::RestartFiles restart(c, name);
     if (const std::optional<StateFile> state = restart.restart_state()) field.load_state(*state);
     std::unique_ptr<XdmfWriter> out = coupling::run_dir_writer(name, field.mesh());
     if (out) out->write_step(field.time(), field.output_fields());
@@ -155,20 +154,15 @@ int run_coupled_fluid(const std::string& case_path, const std::vector<std::strin
                 std::to_string(cs.smallest_fraction) + "), " + std::to_string(cs.retained) + " retained, " +
                 std::to_string(cs.ghost_faces) + " ghost faces");
     };
-    int windows_done = 0;
     auto on_window = [&] {
       mlog.window(field.time(), values());
       if (out) out->write_step(field.time(), field.output_fields());
-      restart.window_done(++windows_done, !p.is_coupling_ongoing(), [&](StateFile& s) { field.save_state(s); });
+      restart.window_done(field, !p.is_coupling_ongoing());
     };
     const double step = c.root()["time"]["step"].as<double>();
-    int newton = 0;
-    try {
-      newton = coupling::couple_body(p, field, bindings, step, "fluid '" + name + "'", read, write, on_window, on_iteration);
-    } catch (const coupling::ConvergenceError&) {  // the coupling stopped: keep the last accepted window
-      restart.run_failed([&](StateFile& s) { field.save_state(s); });
-      throw;
-    }
+    const int newton = restart.keep_state_on_failure(field, [&] {
+      return coupling::couple_body(p, field, bindings, step, "fluid '" + name + "'", read, write, on_window, on_iteration);
+    });
     p.finalize();
     std::map<std::string, double> extra = {{"dofs", field.n_free_dofs()}, {"newton_iterations", newton},
                                            {"cut_cells", field.cut_mesh().statistics().cut},

@@ -23,11 +23,10 @@ std::vector<Vec2> points(const std::vector<double>& v) {
 
 std::vector<char> mask(const std::vector<double>& v) { return std::vector<char>(v.begin(), v.end()); }
 
-// The old solution (3 values per node of `grid`) at p: the bilinear field of the old cell
-// containing p if all its nodes were active, else that of the nearest such cell within two
-// cells, extrapolated (as the exposed-node extension does). False if there is none.
-bool sample(const cut::BackgroundGrid& grid, const std::vector<double>& x, const std::vector<char>& active_node,
-            const Vec2& p, double out[3]) {
+// The old cell whose bilinear field gives the old solution at p: the one containing p if all its
+// nodes were active, else the nearest such cell within two cells (extrapolated, as the
+// exposed-node extension does); -1 if there is none.
+int source_cell(const cut::BackgroundGrid& grid, const std::vector<char>& active_node, const Vec2& p) {
   auto usable = [&](int c) {
     for (int n : grid.cell_nodes(c))
       if (!active_node[size_t(n)]) return false;
@@ -46,14 +45,7 @@ bool sample(const cut::BackgroundGrid& grid, const std::vector<double>& x, const
         if (usable(c) && d < best_d) best = c, best_d = d;
       }
   }
-  if (best < 0) return false;
-  const kernels::Shape sh = kernels::q1_shape(grid.lower(best), grid.upper(best), p);
-  const auto nodes = grid.cell_nodes(best);
-  for (int k = 0; k < 3; ++k) {
-    out[k] = 0;
-    for (int a = 0; a < 4; ++a) out[k] += sh.N[a] * x[size_t(3 * nodes[size_t(a)] + k)];
-  }
-  return true;
+  return best;
 }
 
 }  // namespace
@@ -119,13 +111,20 @@ void FluidField::load_state(const StateFile& s) {
     std::fill(x_older_.begin(), x_older_.end(), 0.0);
     for (int n = 0; n < g.n_nodes(); ++n) {
       if (!active_node_[size_t(n)]) continue;
-      double a[3], b[3];
       const Vec2 p = g.node_point(n);
-      if (!sample(old, x_old, old_node, p, a) || !sample(old, x_older, old_node, p, b))
+      const int c = source_cell(old, old_node, p);
+      if (c < 0)
         throw UserError("state file '" + s.path() + "': the fluid at node (" + std::to_string(p.x()) + ", " +
                         std::to_string(p.y()) + ") of the new grid has no fluid cell of the old grid within two "
                         "cells; the new grid must cover the old fluid domain");
-      for (int k = 0; k < 3; ++k) x_old_[size_t(3 * n + k)] = a[k], x_older_[size_t(3 * n + k)] = b[k];
+      const kernels::Shape sh = kernels::q1_shape(old.lower(c), old.upper(c), p);
+      const auto nodes = old.cell_nodes(c);
+      for (int k = 0; k < 3; ++k)
+        for (int a = 0; a < 4; ++a) {
+          const size_t i = size_t(3 * nodes[size_t(a)] + k);
+          x_old_[size_t(3 * n + k)] += sh.N[a] * x_old[i];
+          x_older_[size_t(3 * n + k)] += sh.N[a] * x_older[i];
+        }
     }
     accepted_active_node_ = active_node_;
     accepted_active_cell_ = active_cell_;

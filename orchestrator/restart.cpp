@@ -1,7 +1,5 @@
 #include "orchestrator/restart.hpp"
 
-#include <algorithm>
-#include <cmath>
 #include <filesystem>
 #include <set>
 
@@ -33,10 +31,10 @@ RestartPoint find_restart(const std::string& run_dir, const std::vector<std::str
     if (k == 0) {
       common = times;
     } else {
-      std::set<double> both;  // the same window: equal to round-off
+      std::set<double> both;
       for (double t : common)
         for (double u : times)
-          if (std::abs(t - u) <= 1e-12 * std::max(1.0, std::abs(t))) both.insert(t);
+          if (coupling::same_time(t, u)) both.insert(t);
       common = both;
     }
   }

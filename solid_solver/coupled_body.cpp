@@ -6,7 +6,6 @@
 #include "config/case_schema.hpp"
 #include "coupling_lib/body_loop.hpp"
 #include "coupling_lib/case_config.hpp"
-#include "coupling_lib/errors.hpp"
 #include "coupling_lib/participant.hpp"
 #include "coupling_lib/restart_files.hpp"
 #include "fem/log.hpp"
@@ -36,7 +35,7 @@ int run_coupled_body(const std::string& case_path, const std::vector<std::string
     coupling::Participant& p = *participant;
     coupling::set_owned_meshes(p, c, config, name, field.mesh());
     field.initialize(config.start_time);
-    const coupling::RestartFiles restart(c, name);
+    coupling::RestartFiles restart(c, name);
     const std::optional<StateFile> state = restart.restart_state();
     if (state) field.load_state(*state);
     auto read = [&](const BodyBinding& b, const std::vector<double>& mine) {
@@ -79,20 +78,15 @@ int run_coupled_body(const std::string& case_path, const std::vector<std::string
       for (const Monitor& m : monitors) v.push_back(monitor_value(m, field));
       return v;
     };
-    int windows_done = 0;
     auto on_window = [&] {
       mlog.window(field.time(), values());
       if (out) out->write_step(field.time(), field.output_fields());
-      restart.window_done(++windows_done, !p.is_coupling_ongoing(), [&](StateFile& s) { field.save_state(s); });
+      restart.window_done(field, !p.is_coupling_ongoing());
     };
     auto on_iteration = [&](int w, int i) { mlog.iteration(w, i, p.time() + p.max_time_step_size(), values()); };
-    int newton = 0;
-    try {
-      newton = coupling::couple_body(p, field, bindings, step, "body '" + name + "'", read, write, on_window, on_iteration);
-    } catch (const coupling::ConvergenceError&) {  // the coupling stopped: keep the last accepted window
-      restart.run_failed([&](StateFile& s) { field.save_state(s); });
-      throw;
-    }
+    const int newton = restart.keep_state_on_failure(field, [&] {
+      return coupling::couple_body(p, field, bindings, step, "body '" + name + "'", read, write, on_window, on_iteration);
+    });
     p.finalize();
     std::map<std::string, double> extra = {{"dofs", field.n_free_dofs()}, {"newton_iterations", newton}};
     coupling::write_body_report(report, p, name,
