@@ -17,6 +17,7 @@ list(APPEND CMAKE_MODULE_PATH ${CMAKE_SOURCE_DIR}/cmake)
 include(Dependencies)
 
 enable_testing()
+add_subdirectory(base)
 add_subdirectory(fem)
 add_subdirectory(config)
 add_subdirectory(coupling_lib)

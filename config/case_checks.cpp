@@ -5,7 +5,7 @@
 
 #include "config/case_mesh.hpp"
 #include "config/case_schema.hpp"
-#include "fem/text.hpp"
+#include "base/text.hpp"
 
 namespace asperity::cfg {
 

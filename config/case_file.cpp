@@ -4,8 +4,8 @@
 #include <fstream>
 
 #include "config/schema.hpp"
-#include "fem/errors.hpp"
-#include "fem/text.hpp"
+#include "base/errors.hpp"
+#include "base/text.hpp"
 
 namespace asperity::cfg {
 

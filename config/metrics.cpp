@@ -2,7 +2,7 @@
 
 #include "config/case_file.hpp"
 #include "fem/expression.hpp"
-#include "fem/text.hpp"
+#include "base/text.hpp"
 
 #include <algorithm>
 #include <cmath>

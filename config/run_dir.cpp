@@ -3,7 +3,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "fem/errors.hpp"
+#include "base/errors.hpp"
 
 namespace asperity {
 

@@ -3,9 +3,9 @@
 #include <cmath>
 #include <sstream>
 
-#include "fem/errors.hpp"
+#include "base/errors.hpp"
 #include "fem/expression.hpp"
-#include "fem/text.hpp"
+#include "base/text.hpp"
 
 namespace asperity::cfg {
 

@@ -10,8 +10,9 @@
 
 #include "config/case_schema.hpp"
 #include "config/metrics.hpp"
-#include "fem/log.hpp"
-#include "fem/text.hpp"
+#include "base/log.hpp"
+#include "base/text.hpp"
+#include "base/run_context.hpp"
 
 namespace asperity::cfg {
 namespace {
@@ -87,7 +88,7 @@ int standalone_main(int argc, char** argv, const SolverProgram& program) {
     return 2;
   }
   // Under the orchestrator stderr already goes to logs/<solver>.log.
-  if (!std::getenv("ASPERITY_ORCHESTRATED")) LogSinks::set_file(dir->path("logs/" + me + ".log"));
+  if (!RunContext::get().orchestrated) LogSinks::set_file(dir->path("logs/" + me + ".log"));
   Logger log(program.tag);
   auto fail = [&](const std::string& why, int code) {
     log.error(why);

@@ -6,8 +6,8 @@
 #include <cstdio>
 #include <string>
 
-#include "fem/log.hpp"
-#include "fem/progress.hpp"
+#include "base/log.hpp"
+#include "base/progress.hpp"
 
 namespace asperity::cfg {
 

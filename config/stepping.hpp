@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "fem/errors.hpp"
-#include "fem/log.hpp"
+#include "base/log.hpp"
 #include "fem/newton.hpp"
 
 namespace asperity::cfg {

@@ -13,9 +13,11 @@
 #include "config/metrics.hpp"
 #include "config/run_dir.hpp"
 #include "contact_broker/mortar.hpp"
-#include "coupling_lib/case_config.hpp"
-#include "coupling_lib/participant.hpp"
-#include "fem/log.hpp"
+#include "coupling_lib/binding/case_config.hpp"
+#include "coupling_lib/core/participant.hpp"
+#include "base/log.hpp"
+#include "base/run_context.hpp"
+#include "coupling_lib/binding/progress_observer.hpp"
 
 namespace asperity::contact {
 namespace {
@@ -114,6 +116,7 @@ int run_broker(const std::string& case_path, const std::vector<std::string>& ove
     }
     if (pairs.empty()) throw UserError("the case has no contact interface: no broker is needed");
     participant = std::make_unique<coupling::Participant>(name, config);
+    coupling::report_progress(*participant);
     coupling::Participant& part = *participant;
     part.initialize();
     // The surfaces as received (reference configuration): sane, and not already inside each other.
@@ -164,7 +167,7 @@ int run_broker(const std::string& case_path, const std::vector<std::string>& ove
         std::vector<double> fn(lambda.size(), 0.0);  // fluid pressure offset: none without fluid
         std::vector<char> before = p.active;
         int ch = update_multipliers(mc, p.c_n, fn, lambda, p.active);
-        if (std::getenv("ASPERITY_CONTACT_TRACE"))
+        if (RunContext::get().contact_trace)
           std::fprintf(stderr, "trace window %d iteration %d: %d active, %d changed\n", part.window() + 1,
                        part.iteration() + 1, int(std::count(p.active.begin(), p.active.end(), 1)), ch);
         if (before.size() != p.active.size()) ch = int(std::count(p.active.begin(), p.active.end(), 1));
@@ -235,7 +238,8 @@ int run_broker(const std::string& case_path, const std::vector<std::string>& ove
                         {"wall_s", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()}};
     j["extra"] = nlohmann::json::object();
     for (const auto& [k, s] : series) j["extra"][k] = series_final(s);
-    if (const char* run = std::getenv("ASPERITY_RUN_DIR")) {
+    const std::string run = RunContext::get().run_dir;
+    if (!run.empty()) {
       std::vector<std::string> cols{"t"};
       for (const auto& [k, s] : series) cols.push_back(k);
       TimeSeriesWriter w(std::string(run) + "/contact_monitors.csv", cols);
@@ -246,7 +250,7 @@ int run_broker(const std::string& case_path, const std::vector<std::string>& ove
         w.row(row);
       }
     }
-    if (const char* run = std::getenv("ASPERITY_RUN_DIR"))
+    if (!run.empty())
       for (const auto& [pair, csv] : last_state) std::ofstream(std::string(run) + "/contact_" + pair + ".csv") << csv;
     if (!report.empty()) std::ofstream(report) << j.dump(2) << "\n";
     return 0;

@@ -1,5 +1,7 @@
-# coupling_lib: participants over ZeroMQ + Protobuf, discovery over Cyclone DDS, coupling schemes
-# and acceleration.
+# coupling_lib: the coupling core (participants over ZeroMQ + Protobuf, discovery over Cyclone DDS,
+# coupling schemes and acceleration; it knows no mesh, case file or FE type) and the binding layer
+# (the case file's coupling section, field bodies' data on their boundaries, restart files,
+# progress lines), then the example participants.
 set(gen ${CMAKE_CURRENT_BINARY_DIR}/generated)
 file(MAKE_DIRECTORY ${gen})
 add_custom_command(
@@ -10,38 +12,44 @@ add_custom_command(
   COMMENT "protoc coupling.proto")
 add_custom_command(
   OUTPUT ${gen}/announcement.c ${gen}/announcement.h
-  COMMAND ${ASPERITY_IDLC} -l c -o ${gen} ${CMAKE_CURRENT_SOURCE_DIR}/announcement.idl
-  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/announcement.idl
+  COMMAND ${ASPERITY_IDLC} -l c -o ${gen} ${CMAKE_CURRENT_SOURCE_DIR}/core/announcement.idl
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/announcement.idl
   COMMENT "idlc announcement.idl")
-
-add_library(asperity_wire ${gen}/coupling.pb.cc codec.cpp)
-target_include_directories(asperity_wire PUBLIC ${gen} ${CMAKE_SOURCE_DIR})
-target_link_libraries(asperity_wire PUBLIC asperity::protobuf asperity_fem_text)
 # Generated code is not ours to lint.
 set_source_files_properties(${gen}/coupling.pb.cc ${gen}/announcement.c PROPERTIES COMPILE_OPTIONS "-w")
 
+# The core. Its public headers (participant, config, records, errors, and the transport and
+# discovery interfaces) include no protobuf, ZeroMQ or DDS header; those stay private.
 add_library(asperity_coupling
-  acceleration.cpp channel.cpp config.cpp controller.cpp dds_discovery.cpp inproc_transport.cpp
-  participant.cpp qr.cpp zmq_transport.cpp ${gen}/announcement.c)
-target_include_directories(asperity_coupling PUBLIC ${CMAKE_SOURCE_DIR} ${gen})
-target_link_libraries(asperity_coupling PUBLIC asperity_wire asperity::eigen
-                      PRIVATE asperity::zmq asperity::dds)
+  core/acceleration.cpp core/channel.cpp core/codec.cpp core/config.cpp core/controller.cpp
+  core/dds_discovery.cpp core/inproc_transport.cpp core/participant.cpp core/qr.cpp
+  core/zmq_transport.cpp ${gen}/coupling.pb.cc ${gen}/announcement.c)
+target_include_directories(asperity_coupling
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}> $<INSTALL_INTERFACE:include/asperity>
+  PRIVATE ${gen})
+target_link_libraries(asperity_coupling PUBLIC asperity_base asperity::eigen
+                      PRIVATE asperity::protobuf asperity::zmq asperity::dds)
+set_target_properties(asperity_coupling PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# The wire format for tests and benches that look at messages themselves.
+add_library(asperity_coupling_wire INTERFACE)
+target_include_directories(asperity_coupling_wire INTERFACE ${gen})
+target_link_libraries(asperity_coupling_wire INTERFACE asperity_coupling asperity::protobuf)
+
+# The binding layer: mesh-aware glue between a field solver and the core.
+add_library(asperity_coupling_binding
+  binding/body_binding.cpp binding/case_config.cpp binding/progress_observer.cpp binding/restart_files.cpp)
+target_link_libraries(asperity_coupling_binding PUBLIC asperity_coupling asperity_config)
 
 # Toy participants with known monolithic solutions (tests, examples).
 add_library(asperity_coupling_toys examples/membranes.cpp)
 target_link_libraries(asperity_coupling_toys PUBLIC asperity_coupling)
-
-# The coupling section of case files (depends on the case schema).
-add_library(asperity_coupling_case body_binding.cpp case_config.cpp restart_files.cpp)
-target_link_libraries(asperity_coupling_case PUBLIC asperity_coupling asperity_config)
-
 # Example participants: the membrane chain (linear, monolithic solution known) and the 1D
 # elastic tube of Degroote et al. (2009).
 add_library(asperity_coupling_examples examples/example_main.cpp)
-target_link_libraries(asperity_coupling_examples PUBLIC asperity_coupling_case asperity::json)
+target_link_libraries(asperity_coupling_examples PUBLIC asperity_coupling_binding asperity::json)
 add_executable(membrane_participant examples/membrane_participant.cpp)
 target_link_libraries(membrane_participant PRIVATE asperity_coupling_examples asperity_coupling_toys asperity_fem)
 add_executable(tube_participant examples/elastic_tube/tube_participant.cpp examples/elastic_tube/tube.cpp)
 target_link_libraries(tube_participant PRIVATE asperity_coupling_examples asperity_fem)
 add_executable(tube_solid_alt examples/elastic_tube/tube_solid_alt.cpp)
-target_link_libraries(tube_solid_alt PRIVATE asperity_coupling_case)
+target_link_libraries(tube_solid_alt PRIVATE asperity_coupling_binding)

@@ -1,10 +1,7 @@
 # fem: the shared finite-element core (meshes, Q1, quadrature, dofs, assembly, Newton, output).
-# Text, logging and error helpers without numerical dependencies (coupling_lib uses them too).
-add_library(asperity_fem_text log.cpp progress.cpp text.cpp)
-target_include_directories(asperity_fem_text PUBLIC ${CMAKE_SOURCE_DIR})
 add_library(asperity_fem
   assembler.cpp dof_map.cpp expression.cpp gmsh_reader.cpp interface_mesh.cpp linear_solver.cpp mesh.cpp newton.cpp
   petsc.cpp quadrature.cpp state_file.cpp structured_mesh.cpp time_curve.cpp xdmf_writer.cpp)
 target_include_directories(asperity_fem PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(asperity_fem PUBLIC asperity_fem_text asperity::eigen asperity::petsc
+target_link_libraries(asperity_fem PUBLIC asperity_base asperity::eigen asperity::petsc
                       PRIVATE asperity::hdf5)

@@ -5,7 +5,7 @@
 #include <cstdlib>
 
 #include "fem/jet.hpp"
-#include "fem/text.hpp"
+#include "base/text.hpp"
 
 namespace asperity {
 

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "fem/linear_solver.hpp"
-#include "fem/log.hpp"
+#include "base/log.hpp"
 
 namespace asperity {
 

@@ -2,7 +2,7 @@
 find_package(Boost REQUIRED)
 add_library(asperity_fluid coupled_fluid.cpp cut_geometry.cpp fluid_case.cpp fluid_field.cpp fluid_field_results.cpp fluid_restart.cpp manufactured.cpp monitors.cpp run_case.cpp)
 target_include_directories(asperity_fluid PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(asperity_fluid PUBLIC asperity_fem asperity_config Boost::headers PRIVATE asperity_coupling_case)
+target_link_libraries(asperity_fluid PUBLIC asperity_fem asperity_config Boost::headers PRIVATE asperity_coupling_binding)
 # Boost 1.74 rescales coordinates to integers inside Booleans by default, which loses ~1e-9 of
 # the bounding box: cut fractions below that vanish (tested). Exact floating-point overlay instead.
 target_compile_definitions(asperity_fluid PUBLIC BOOST_GEOMETRY_NO_ROBUSTNESS)

@@ -6,14 +6,15 @@
 #include <numeric>
 
 #include "config/case_schema.hpp"
-#include "coupling_lib/body_loop.hpp"
-#include "coupling_lib/case_config.hpp"
-#include "coupling_lib/participant.hpp"
-#include "coupling_lib/restart_files.hpp"
-#include "fem/log.hpp"
-#include "fem/text.hpp"
+#include "coupling_lib/binding/body_loop.hpp"
+#include "coupling_lib/binding/case_config.hpp"
+#include "coupling_lib/core/participant.hpp"
+#include "coupling_lib/binding/restart_files.hpp"
+#include "base/log.hpp"
+#include "base/text.hpp"
 #include "fluid_solver/fluid_case.hpp"
 #include "fluid_solver/monitors.hpp"
+#include "coupling_lib/binding/progress_observer.hpp"
 
 namespace asperity::fluid {
 namespace {
@@ -66,6 +67,7 @@ int run_coupled_fluid(const std::string& case_path, const std::vector<std::strin
     FluidSetup setup = fluid_setup_from_case(c, body);
     std::vector<BodyBinding> bindings = coupling::body_bindings(c, config, name);
     participant = std::make_unique<coupling::Participant>(name, config);
+    coupling::report_progress(*participant);
     coupling::Participant& p = *participant;
     p.initialize();  // the fluid owns no coupling mesh: it receives the solids' boundaries
     // Driven bodies: reference vertices in boundary order from the solid's interface mesh.

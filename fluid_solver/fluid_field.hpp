@@ -13,7 +13,7 @@
 #include "fem/assembler.hpp"
 #include "fem/dof_map.hpp"
 #include "fem/linear_solver.hpp"
-#include "fem/log.hpp"
+#include "base/log.hpp"
 #include "fem/mesh.hpp"
 #include "fem/newton.hpp"
 #include "fem/state_file.hpp"

@@ -1,6 +1,6 @@
 #include "fluid_solver/monitors.hpp"
 
-#include "fem/text.hpp"
+#include "base/text.hpp"
 
 namespace asperity::fluid {
 namespace {

@@ -11,7 +11,7 @@
 #include <filesystem>
 #include <thread>
 
-#include "fem/errors.hpp"
+#include "base/errors.hpp"
 
 namespace asperity::orchestrator {
 namespace {

@@ -4,8 +4,8 @@
 #include <vector>
 
 #include "config/case_schema.hpp"
-#include "fem/errors.hpp"
-#include "fem/text.hpp"
+#include "base/errors.hpp"
+#include "base/text.hpp"
 #include "orchestrator/plan.hpp"
 #include "orchestrator/run.hpp"
 #include "orchestrator/sweep.hpp"

@@ -3,7 +3,7 @@
 #include <map>
 #include <set>
 
-#include "fem/text.hpp"
+#include "base/text.hpp"
 
 namespace asperity::orchestrator {
 namespace {

@@ -3,10 +3,10 @@
 #include <filesystem>
 #include <set>
 
-#include "coupling_lib/restart_files.hpp"
-#include "fem/errors.hpp"
+#include "coupling_lib/binding/restart_files.hpp"
+#include "base/errors.hpp"
 #include "fem/state_file.hpp"
-#include "fem/text.hpp"
+#include "base/text.hpp"
 
 namespace asperity::orchestrator {
 namespace fs = std::filesystem;

@@ -16,12 +16,13 @@
 #include "config/case_checks.hpp"
 #include "config/case_schema.hpp"
 #include "config/run_dir.hpp"
-#include "coupling_lib/case_config.hpp"
+#include "coupling_lib/binding/case_config.hpp"
 #include "orchestrator/coupled_report.hpp"
 #include "orchestrator/launcher.hpp"
 #include "orchestrator/plan.hpp"
 #include "orchestrator/progress_view.hpp"
 #include "orchestrator/restart.hpp"
+#include "base/run_context.hpp"
 
 #ifndef ASPERITY_SOURCE_DIR
 #define ASPERITY_SOURCE_DIR "."
@@ -206,14 +207,14 @@ RunOutcome run_case(const RunOptions& o) {
   out.run_dir = dir;
 
   std::map<std::string, std::string> env = {
-      {"ASPERITY_RUN_ID", random_id()},
-      {"ASPERITY_RUN_DIR", dir},
-      {"ASPERITY_PROGRESS_FILE", progress},
-      {"ASPERITY_ORCHESTRATED", "1"},
+      {env::run_id, random_id()},
+      {env::run_dir, dir},
+      {env::progress_file, progress},
+      {env::orchestrated, "1"},
       {"OMPI_MCA_btl", "self"},
       {"OMPI_MCA_btl_tcp_if_include", "lo"},
       {"OMPI_MCA_oob_tcp_if_include", "lo"}};
-  if (!env_restart.empty()) env["ASPERITY_RESTART_DIR"] = env_restart;
+  if (!env_restart.empty()) env[env::restart_dir] = env_restart;
   if (!std::getenv("CYCLONEDDS_URI"))
     env["CYCLONEDDS_URI"] = "file://" ASPERITY_SOURCE_DIR "/config/cyclonedds.xml";
   const std::string case_abs = fs::absolute(o.case_path).string();

@@ -5,7 +5,7 @@
 #include <iostream>
 #include <set>
 
-#include "fem/errors.hpp"
+#include "base/errors.hpp"
 #include "orchestrator/run.hpp"
 
 #ifndef ASPERITY_SOURCE_DIR

@@ -4,12 +4,13 @@
 #include <iostream>
 
 #include "config/case_schema.hpp"
-#include "coupling_lib/body_loop.hpp"
-#include "coupling_lib/case_config.hpp"
-#include "fem/log.hpp"
-#include "fem/text.hpp"
+#include "coupling_lib/binding/body_loop.hpp"
+#include "coupling_lib/binding/case_config.hpp"
+#include "base/log.hpp"
+#include "base/text.hpp"
 #include "poro_solver/monitors.hpp"
 #include "poro_solver/poro_case.hpp"
+#include "coupling_lib/binding/progress_observer.hpp"
 
 namespace asperity::poro {
 using coupling::BodyBinding;
@@ -64,6 +65,7 @@ int run_coupled_layer(const std::string& case_path, const std::vector<std::strin
     setup.name = name;
     PoroField field(std::move(setup));
     participant = std::make_unique<coupling::Participant>(name, config);
+    coupling::report_progress(*participant);
     coupling::Participant& p = *participant;
     coupling::set_owned_meshes(p, c, config, name, field.mesh());
     p.initialize();

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "fem/text.hpp"
+#include "base/text.hpp"
 
 namespace asperity::poro {
 

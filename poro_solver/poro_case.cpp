@@ -3,7 +3,7 @@
 #include "config/case_checks.hpp"
 #include "config/case_mesh.hpp"
 #include "config/case_values.hpp"
-#include "fem/text.hpp"
+#include "base/text.hpp"
 
 namespace asperity::poro {
 namespace {

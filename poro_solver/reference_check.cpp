@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "config/metrics.hpp"
-#include "fem/text.hpp"
+#include "base/text.hpp"
 #include "poro_solver/analytic.hpp"
 
 namespace asperity::poro {

@@ -8,7 +8,7 @@
 #include "config/step_report.hpp"
 #include "config/stepping.hpp"
 #include "config/time_grid.hpp"
-#include "fem/log.hpp"
+#include "base/log.hpp"
 #include "poro_solver/coupled_layer.hpp"
 #include "poro_solver/monitors.hpp"
 #include "poro_solver/poro_case.hpp"

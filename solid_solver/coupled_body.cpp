@@ -4,14 +4,15 @@
 #include <iostream>
 
 #include "config/case_schema.hpp"
-#include "coupling_lib/body_loop.hpp"
-#include "coupling_lib/case_config.hpp"
-#include "coupling_lib/participant.hpp"
-#include "coupling_lib/restart_files.hpp"
-#include "fem/log.hpp"
-#include "fem/text.hpp"
+#include "coupling_lib/binding/body_loop.hpp"
+#include "coupling_lib/binding/case_config.hpp"
+#include "coupling_lib/core/participant.hpp"
+#include "coupling_lib/binding/restart_files.hpp"
+#include "base/log.hpp"
+#include "base/text.hpp"
 #include "solid_solver/monitors.hpp"
 #include "solid_solver/solid_case.hpp"
+#include "coupling_lib/binding/progress_observer.hpp"
 
 namespace asperity::solid {
 using coupling::BodyBinding;
@@ -32,6 +33,7 @@ int run_coupled_body(const std::string& case_path, const std::vector<std::string
     setup.name = name;
     SolidField field(std::move(setup));
     participant = std::make_unique<coupling::Participant>(name, config);
+    coupling::report_progress(*participant);
     coupling::Participant& p = *participant;
     coupling::set_owned_meshes(p, c, config, name, field.mesh());
     field.initialize(config.start_time);

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "fem/text.hpp"
+#include "base/text.hpp"
 
 namespace asperity::solid {
 

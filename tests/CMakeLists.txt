@@ -14,7 +14,7 @@ add_executable(asperity_fluid_tests unit/test_cut_geometry.cpp unit/test_fluid_f
 target_link_libraries(asperity_fluid_tests PRIVATE asperity_fluid GTest::gtest_main)
 gtest_discover_tests(asperity_fluid_tests DISCOVERY_TIMEOUT 60)
 add_executable(asperity_coupling_tests unit/test_coupling_math.cpp unit/test_coupling_inproc.cpp)
-target_link_libraries(asperity_coupling_tests PRIVATE asperity_coupling_toys GTest::gtest_main)
+target_link_libraries(asperity_coupling_tests PRIVATE asperity_coupling_toys asperity_coupling_wire GTest::gtest_main)
 include(GoogleTest)
 gtest_discover_tests(asperity_unit_tests DISCOVERY_TIMEOUT 60)
 gtest_discover_tests(asperity_coupling_tests DISCOVERY_TIMEOUT 60)

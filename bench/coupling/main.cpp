@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
-#include "coupling_lib/acceleration.hpp"
-#include "coupling_lib/codec.hpp"
-#include "coupling_lib/transport.hpp"
+#include "coupling_lib/core/acceleration.hpp"
+#include "coupling_lib/core/codec.hpp"
+#include "coupling_lib/core/transport.hpp"
 
 using namespace asperity::coupling;
 namespace wire = asperity::wire;

@@ -9,7 +9,7 @@
 #include <string>
 
 #include "config/case_schema.hpp"
-#include "fem/log.hpp"
+#include "base/log.hpp"
 #include "fluid_solver/run_case.hpp"
 
 using namespace asperity;

@@ -9,7 +9,7 @@
 #include <string>
 
 #include "config/case_schema.hpp"
-#include "fem/log.hpp"
+#include "base/log.hpp"
 #include "fem/structured_mesh.hpp"
 #include "poro_solver/poro_field.hpp"
 #include "poro_solver/run_case.hpp"

@@ -7,14 +7,15 @@
 #include <iostream>
 
 #include "config/case_schema.hpp"
-#include "coupling_lib/case_config.hpp"
+#include "coupling_lib/binding/case_config.hpp"
+#include "base/run_context.hpp"
+#include "coupling_lib/binding/progress_observer.hpp"
 
 namespace asperity::coupling::examples {
 
 std::string results_dir() {
-  const char* d = std::getenv("ASPERITY_RUN_DIR");
-  if (!d || !*d) return "";
-  std::string r = std::string(d) + "/results";
+  const std::string r = RunContext::get().path("results");
+  if (r.empty()) return "";
   std::filesystem::create_directories(r);
   return r;
 }
@@ -48,6 +49,7 @@ int run_example(int argc, char** argv, const std::string& program,
     cfg::CaseFile c = cfg::CaseFile::load(a.case_path, a.overrides, cfg::case_schema());
     CouplingConfig config = coupling_config_from_case(c);
     Participant p(a.participant, config);
+    report_progress(p);
     nlohmann::json extra = nlohmann::json::object();
     try {
       body(c, p, extra);

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "config/case_file.hpp"
-#include "coupling_lib/participant.hpp"
+#include "coupling_lib/core/participant.hpp"
 
 namespace asperity::coupling::examples {
 

@@ -48,7 +48,7 @@ std::vector<Eigen::VectorXd> monolithic_interfaces(const std::vector<PatchSpec>&
 
 }  // namespace asperity::coupling::toy
 
-#include "coupling_lib/participant.hpp"
+#include "coupling_lib/core/participant.hpp"
 
 namespace asperity::coupling::toy {
 

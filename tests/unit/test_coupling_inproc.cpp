@@ -6,7 +6,7 @@
 #include <functional>
 #include <thread>
 
-#include "coupling_lib/errors.hpp"
+#include "coupling_lib/core/errors.hpp"
 #include "coupling_lib/examples/membranes.hpp"
 
 using namespace asperity::coupling;

@@ -4,10 +4,10 @@
 
 #include <random>
 
-#include "coupling_lib/acceleration.hpp"
-#include "coupling_lib/codec.hpp"
-#include "coupling_lib/errors.hpp"
-#include "coupling_lib/qr.hpp"
+#include "coupling_lib/core/acceleration.hpp"
+#include "coupling_lib/core/codec.hpp"
+#include "coupling_lib/core/errors.hpp"
+#include "coupling_lib/core/qr.hpp"
 
 using namespace asperity::coupling;
 namespace wire = asperity::wire;

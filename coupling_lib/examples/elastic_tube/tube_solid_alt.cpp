@@ -9,8 +9,9 @@
 #include <vector>
 
 #include "config/case_schema.hpp"
-#include "coupling_lib/case_config.hpp"
-#include "coupling_lib/participant.hpp"
+#include "coupling_lib/binding/case_config.hpp"
+#include "coupling_lib/core/participant.hpp"
+#include "coupling_lib/binding/progress_observer.hpp"
 
 using namespace asperity;
 
@@ -34,6 +35,7 @@ int main(int argc, char** argv) {
     const double L = param("length", 10), E = param("E", 10000), r0 = 1 / std::sqrt(M_PI);
     const double c2 = E / (2 * r0), p0 = 0;
     coupling::Participant p(name, coupling::coupling_config_from_case(c));
+    coupling::report_progress(p);  // the orchestrator counts windows from these lines
     std::vector<double> x(static_cast<size_t>(n)), area(static_cast<size_t>(n), M_PI * r0 * r0),
         pressure(static_cast<size_t>(n), 0.0);
     for (int i = 0; i < n; ++i) x[size_t(i)] = (i + 0.5) * L / n;

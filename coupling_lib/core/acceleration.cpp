@@ -1,4 +1,4 @@
-#include "coupling_lib/acceleration.hpp"
+#include "coupling_lib/core/acceleration.hpp"
 
 namespace asperity::coupling {
 

@@ -1,4 +1,4 @@
-#include "fem/text.hpp"
+#include "base/text.hpp"
 
 #include <algorithm>
 

@@ -1,7 +1,7 @@
 #pragma once
 // The coupling configuration from a case file's `coupling:` section.
 #include "config/case_file.hpp"
-#include "coupling_lib/config.hpp"
+#include "coupling_lib/core/config.hpp"
 
 namespace asperity::coupling {
 

@@ -18,18 +18,20 @@
 // Beyond preCICE: mark_topology_changed() (e.g. the contact active set changed in this
 // iteration: the quasi-Newton secants spanning it are dropped) and request_window_cutback()
 // (restart the window with a smaller size).
-#include <Eigen/Dense>
-
+//
+// The header shows no transport, wire format or FE type: the library's own users see only this
+// file, config.hpp, records.hpp and errors.hpp.
 #include <array>
+#include <functional>
 #include <map>
 #include <memory>
 #include <span>
 #include <string>
 #include <vector>
 
-#include "coupling_lib/channel.hpp"
-#include "coupling_lib/config.hpp"
-#include "coupling_lib/controller.hpp"
+#include "coupling_lib/core/config.hpp"
+#include "coupling_lib/core/errors.hpp"
+#include "coupling_lib/core/records.hpp"
 
 namespace asperity::coupling {
 
@@ -56,6 +58,17 @@ struct ParticipantReport {
   std::size_t bytes_sent = 0;
 };
 
+// One coupling iteration as the controller decided it (see Participant::set_iteration_observer).
+struct IterationEvent {
+  bool window_done = false;  // the window converged (or the scheme is explicit)
+  bool converged = false;    // ... without a warning (allow_unconverged windows are not)
+  int window = 0, iteration = 0;  // 1-based
+  double t = 0, end = 0;  // the window's end when done, else its start; the run's end time
+  std::vector<std::pair<std::string, double>> residuals;  // per measured data: |change| / |value|
+  std::map<std::string, double> solve_s;  // every participant's solve time in this iteration
+  double acceleration_s = 0, wall_s = 0;   // the acceleration; the wall time since the last decision
+};
+
 class Participant {
  public:
   Participant(std::string name, CouplingConfig config, ParticipantOptions options = {});
@@ -69,11 +82,11 @@ class Participant {
   // After initialize: every mesh, own or received.
   const MeshView& mesh(const std::string& name) const;
 
-  bool is_coupling_ongoing() const { return ongoing_; }
+  bool is_coupling_ongoing() const;
   double max_time_step_size() const;
-  bool is_time_window_complete() const { return window_complete_; }
-  bool requires_writing_checkpoint() const { return write_checkpoint_; }
-  bool requires_reading_checkpoint() const { return read_checkpoint_; }
+  bool is_time_window_complete() const;
+  bool requires_writing_checkpoint() const;
+  bool requires_reading_checkpoint() const;
 
   void write_data(const std::string& mesh, const std::string& data, std::span<const double> values);
   void read_data(const std::string& mesh, const std::string& data, std::span<double> values) const;
@@ -82,57 +95,28 @@ class Participant {
   // Ends the coupling because this participant failed; peers stop with `reason`.
   void abort(const std::string& reason);
 
-  void mark_topology_changed() { topology_changed_ = true; }
+  void mark_topology_changed();
   void request_window_cutback(double factor, const std::string& reason);
   // This iteration's solve is good enough to iterate on but not to end the window with (e.g. the
   // fluid's interface moved more than a cell): should the window converge on it, it is redone at
   // half size instead; otherwise the iterations go on as usual.
   void reject_if_converged(const std::string& reason);
 
-  double time() const { return t_; }
-  int window() const { return window_; }
-  int iteration() const { return iteration_; }
+  double time() const;
+  int window() const;
+  int iteration() const;
   // (The controller's window records are copied here when asked, not after every iteration:
   // that copy grew with the run and was most of the coupling overhead of long runs.)
-  const ParticipantReport& report() const {
-    if (controller_) report_.records = controller_->records();
-    return report_;
-  }
-  bool is_controller() const { return name_ == config_.controller_name(); }
-  const std::string& name() const { return name_; }
+  const ParticipantReport& report() const;
+  bool is_controller() const;
+  const std::string& name() const;
+  // Called on the controller after every decision (other participants never call it): where a
+  // driver shows progress. The library itself writes nothing but its log.
+  void set_iteration_observer(std::function<void(const IterationEvent&)> observer);
 
  private:
-  const DataConfig& checked_data(const std::string& mesh, const std::string& data) const;
-  std::vector<std::string> peers() const;
-  void controller_initialize();
-  void member_initialize();
-  void complete_window_controller();
-  void complete_window_member();
-  void apply(const wire::Status& s);
-  void receive_first_data();  // serial controller: the first participant's outputs
-  wire::DataExchange my_exchange();
-
-  std::string name_;
-  CouplingConfig config_;
-  ParticipantOptions options_;
-  std::unique_ptr<Channel> channel_;
-  std::unique_ptr<Controller> controller_;
-  std::map<std::string, MeshView> meshes_;
-  std::map<std::string, Eigen::VectorXd> read_, written_;
-  std::map<std::string, Eigen::VectorXd> member_outputs_;  // serial controller: first's outputs
-  bool initialized_ = false, finalized_ = false, ongoing_ = true;
-  bool write_checkpoint_ = false, read_checkpoint_ = false, window_complete_ = false;
-  bool topology_changed_ = false;
-  double cutback_factor_ = 0;
-  std::string cutback_reason_, unacceptable_reason_;
-  double t_ = 0, window_start_ = 0, window_size_ = 0;
-  int window_ = 0, iteration_ = 0;
-  mutable ParticipantReport report_;
-  double last_advance_end_ = -1;
-  double iteration_solve_s_ = 0;                 // this participant's solver time in this iteration
-  std::map<std::string, double> peer_solve_s_;   // controller: every participant's, this iteration
-  double last_decision_ = -1;                    // controller: when the previous iteration was decided
-  Logger log_;
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
 };
 
 // A run id for this process's coupled run: $ASPERITY_RUN_ID, or an error telling how to set it.

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "coupling_lib/body_binding.hpp"
+#include "coupling_lib/binding/body_binding.hpp"
 #include "fem/errors.hpp"
 #include "fem/newton.hpp"
 

@@ -1,6 +1,6 @@
-#include "coupling_lib/case_config.hpp"
+#include "coupling_lib/binding/case_config.hpp"
 
-#include "coupling_lib/errors.hpp"
+#include "coupling_lib/core/errors.hpp"
 
 namespace asperity::coupling {
 

@@ -1,6 +1,6 @@
-#include "coupling_lib/codec.hpp"
+#include "coupling_lib/core/codec.hpp"
 
-#include "coupling_lib/errors.hpp"
+#include "coupling_lib/core/errors.hpp"
 
 namespace asperity::coupling {
 

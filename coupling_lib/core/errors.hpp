@@ -1,7 +1,7 @@
 #pragma once
 // Errors of the coupling library. All are user-facing: they name the participant, data set,
 // window and iteration involved.
-#include "fem/errors.hpp"
+#include "base/errors.hpp"
 
 namespace asperity::coupling {
 

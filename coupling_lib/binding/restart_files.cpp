@@ -1,11 +1,12 @@
-#include "coupling_lib/restart_files.hpp"
+#include "coupling_lib/binding/restart_files.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 
-#include "fem/errors.hpp"
+#include "base/errors.hpp"
+#include "base/run_context.hpp"
 
 namespace asperity::coupling {
 
@@ -16,10 +17,11 @@ std::string state_path(const std::string& checkpoint_dir, const std::string& nam
 }
 
 RestartFiles::RestartFiles(const cfg::CaseFile& c, std::string name) : name_(std::move(name)) {
-  if (const char* run = std::getenv("ASPERITY_RUN_DIR")) dir_ = std::string(run) + "/checkpoint";
+  const RunContext& run = RunContext::get();
+  dir_ = run.path("checkpoint");
   every_ = c.root()["output"]["checkpoint_every"].as<int>();
-  if (const char* r = std::getenv("ASPERITY_RESTART_DIR")) {
-    restart_dir_ = r;
+  if (!run.restart_dir.empty()) {
+    restart_dir_ = run.restart_dir;
     const YAML::Node start = c.root()["coupling"]["start"];
     if (!start) throw UserError("ASPERITY_RESTART_DIR is set but the case has no coupling.start");
     restart_t_ = start.as<double>();

@@ -1,4 +1,5 @@
-#include "fem/progress.hpp"
+#include "base/progress.hpp"
+#include "base/run_context.hpp"
 
 #include <cstdio>
 #include <cstdlib>
@@ -9,8 +10,8 @@ namespace asperity {
 void Progress::write(const std::string& json_object) {
   static std::mutex m;
   static std::FILE* f = [] {
-    const char* path = std::getenv("ASPERITY_PROGRESS_FILE");
-    return path && *path ? std::fopen(path, "a") : nullptr;
+    const std::string& path = RunContext::get().progress_file;
+    return path.empty() ? nullptr : std::fopen(path.c_str(), "a");
   }();
   if (!f) return;
   std::lock_guard<std::mutex> lock(m);

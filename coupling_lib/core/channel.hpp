@@ -9,9 +9,9 @@
 #include <string>
 
 #include "coupling.pb.h"
-#include "coupling_lib/discovery.hpp"
-#include "coupling_lib/transport.hpp"
-#include "fem/log.hpp"
+#include "coupling_lib/core/discovery.hpp"
+#include "coupling_lib/core/transport.hpp"
+#include "base/log.hpp"
 
 namespace asperity::coupling {
 

@@ -10,7 +10,7 @@
 #include <string>
 
 #include "config/case_file.hpp"
-#include "coupling_lib/errors.hpp"
+#include "coupling_lib/core/errors.hpp"
 #include "fem/state_file.hpp"
 
 namespace asperity::coupling {

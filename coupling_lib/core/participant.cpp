@@ -1,4 +1,4 @@
-#include "coupling_lib/participant.hpp"
+#include "coupling_lib/core/participant.hpp"
 
 #include <unistd.h>
 
@@ -7,10 +7,12 @@
 #include <cmath>
 #include <cstdlib>
 
-#include "coupling_lib/codec.hpp"
-#include "coupling_lib/errors.hpp"
-#include "fem/progress.hpp"
-#include "fem/text.hpp"
+#include "coupling_lib/core/channel.hpp"
+#include "coupling_lib/core/codec.hpp"
+#include "coupling_lib/core/controller.hpp"
+#include "coupling_lib/core/errors.hpp"
+#include "base/text.hpp"
+#include "base/run_context.hpp"
 
 namespace asperity::coupling {
 
@@ -45,15 +47,88 @@ Eigen::VectorXd values_of(const wire::DataField& f) {
 }
 }  // namespace
 
+struct Participant::Impl {
+  Impl(std::string name, CouplingConfig config, ParticipantOptions options);
+  ~Impl();
+
+  void set_mesh(const std::string& mesh, std::span<const double> coords, std::span<const std::array<int, 2>> segments);
+  const MeshView& mesh(const std::string& name) const;
+  void initialize();
+  double max_time_step_size() const { return window_start_ + window_size_ - t_; }
+  void write_data(const std::string& mesh, const std::string& data, std::span<const double> values);
+  void read_data(const std::string& mesh, const std::string& data, std::span<double> values) const;
+  void advance(double dt);
+  void finalize();
+  void abort(const std::string& reason);
+  void request_window_cutback(double factor, const std::string& reason);
+  void reject_if_converged(const std::string& reason);
+  bool is_controller() const { return name_ == config_.controller_name(); }
+
+  const DataConfig& checked_data(const std::string& mesh, const std::string& data) const;
+  std::vector<std::string> peers() const;
+  void controller_initialize();
+  void member_initialize();
+  void complete_window_controller();
+  void complete_window_member();
+  // The named steps of complete_window_controller.
+  struct IterationOutputs {
+    std::map<std::string, Eigen::VectorXd> values;  // every data set as written in this iteration
+    bool topology_changed = false;
+    double cutback = 0;
+    std::string cutback_reason, unacceptable;
+  };
+  IterationOutputs gather_outputs();
+  wire::Status tell_peers(const Controller::Decision& dec);  // the decision and the next inputs
+  void observe(const Controller::Decision& dec, double accel_s);
+  void apply(const wire::Status& s);
+  void receive_first_data();  // serial controller: the first participant's outputs
+  wire::DataExchange my_exchange();
+
+  std::string name_;
+  CouplingConfig config_;
+  ParticipantOptions options_;
+  std::unique_ptr<Channel> channel_;
+  std::unique_ptr<Controller> controller_;
+  std::function<void(const IterationEvent&)> observer_;
+  std::map<std::string, MeshView> meshes_;
+  std::map<std::string, Eigen::VectorXd> read_, written_;
+  std::map<std::string, Eigen::VectorXd> member_outputs_;  // serial controller: first's outputs
+  bool initialized_ = false, finalized_ = false, ongoing_ = true;
+  bool write_checkpoint_ = false, read_checkpoint_ = false, window_complete_ = false;
+  bool topology_changed_ = false;
+  double cutback_factor_ = 0;
+  std::string cutback_reason_, unacceptable_reason_;
+  double t_ = 0, window_start_ = 0, window_size_ = 0;
+  int window_ = 0, iteration_ = 0;
+  mutable ParticipantReport report_;
+  double last_advance_end_ = -1;
+  double iteration_solve_s_ = 0;                 // this participant's solver time in this iteration
+  std::map<std::string, double> peer_solve_s_;   // controller: every participant's, this iteration
+  double last_decision_ = -1;                    // controller: when the previous iteration was decided
+  Logger log_;
+};
+
+namespace {
+wire::Status::Action to_wire(Controller::Action a) {
+  switch (a) {
+    case Controller::Action::iterate: return wire::Status::ITERATE;
+    case Controller::Action::window_done: return wire::Status::WINDOW_DONE;
+    case Controller::Action::cutback: return wire::Status::CUTBACK;
+    case Controller::Action::abort: return wire::Status::ABORT;
+  }
+  return wire::Status::ABORT;
+}
+}  // namespace
+
 std::string run_id_from_environment() {
-  const char* id = std::getenv("ASPERITY_RUN_ID");
-  if (!id || !*id)
+  const std::string& id = RunContext::get().run_id;
+  if (id.empty())
     throw CouplingError("no run id: set ASPERITY_RUN_ID to the same value for every participant "
                         "of a run (the orchestrator does this)");
   return id;
 }
 
-Participant::Participant(std::string name, CouplingConfig config, ParticipantOptions options)
+Participant::Impl::Impl(std::string name, CouplingConfig config, ParticipantOptions options)
     : name_(std::move(name)),
       config_(std::move(config)),
       options_(std::move(options)),
@@ -67,12 +142,12 @@ Participant::Participant(std::string name, CouplingConfig config, ParticipantOpt
   if (options_.run_id.empty()) options_.run_id = run_id_from_environment();
 }
 
-Participant::~Participant() {
+Participant::Impl::~Impl() {
   if (channel_ && !finalized_)
     channel_->close(true, "participant '" + name_ + "' stopped before finalize() (it failed)");
 }
 
-void Participant::set_mesh(const std::string& mesh, std::span<const double> coords,
+void Participant::Impl::set_mesh(const std::string& mesh, std::span<const double> coords,
                            std::span<const std::array<int, 2>> segments) {
   const MeshConfig& mc = config_.mesh_config(mesh);
   if (mc.owner != name_)
@@ -95,7 +170,7 @@ void Participant::set_mesh(const std::string& mesh, std::span<const double> coor
   meshes_[mesh] = std::move(m);
 }
 
-const MeshView& Participant::mesh(const std::string& name) const {
+const MeshView& Participant::Impl::mesh(const std::string& name) const {
   auto it = meshes_.find(name);
   if (it == meshes_.end())
     throw CouplingError("mesh '" + name + "' is not known to '" + name_ +
@@ -103,7 +178,7 @@ const MeshView& Participant::mesh(const std::string& name) const {
   return it->second;
 }
 
-std::vector<std::string> Participant::peers() const {
+std::vector<std::string> Participant::Impl::peers() const {
   if (!is_controller()) return {config_.controller_name()};
   std::vector<std::string> out;
   for (const auto& p : config_.participants)
@@ -111,14 +186,14 @@ std::vector<std::string> Participant::peers() const {
   return out;
 }
 
-const DataConfig& Participant::checked_data(const std::string& mesh, const std::string& data) const {
+const DataConfig& Participant::Impl::checked_data(const std::string& mesh, const std::string& data) const {
   const DataConfig& d = config_.data_config(data);
   if (d.mesh != mesh)
     throw CouplingError("data '" + data + "' lives on mesh '" + d.mesh + "', not on '" + mesh + "'");
   return d;
 }
 
-void Participant::write_data(const std::string& mesh, const std::string& data,
+void Participant::Impl::write_data(const std::string& mesh, const std::string& data,
                              std::span<const double> values) {
   const DataConfig& d = checked_data(mesh, data);
   if (d.writer != name_)
@@ -136,7 +211,7 @@ void Participant::write_data(const std::string& mesh, const std::string& data,
   written_[data] = Eigen::Map<const Eigen::VectorXd>(values.data(), Eigen::Index(n));
 }
 
-void Participant::read_data(const std::string& mesh, const std::string& data,
+void Participant::Impl::read_data(const std::string& mesh, const std::string& data,
                             std::span<double> values) const {
   const DataConfig& d = checked_data(mesh, data);
   if (std::find(d.readers.begin(), d.readers.end(), name_) == d.readers.end())
@@ -149,19 +224,17 @@ void Participant::read_data(const std::string& mesh, const std::string& data,
   std::copy(it->second.data(), it->second.data() + it->second.size(), values.begin());
 }
 
-double Participant::max_time_step_size() const { return window_start_ + window_size_ - t_; }
-
-void Participant::reject_if_converged(const std::string& reason) {
+void Participant::Impl::reject_if_converged(const std::string& reason) {
   if (unacceptable_reason_.empty()) unacceptable_reason_ = name_ + ": " + reason;
 }
 
-void Participant::request_window_cutback(double factor, const std::string& reason) {
+void Participant::Impl::request_window_cutback(double factor, const std::string& reason) {
   if (!(factor > 0 && factor < 1)) throw CouplingError("cut-back factor must be in (0, 1)");
   cutback_factor_ = cutback_factor_ > 0 ? std::min(cutback_factor_, factor) : factor;
   cutback_reason_ = name_ + ": " + reason;
 }
 
-void Participant::initialize() {
+void Participant::Impl::initialize() {
   if (initialized_) throw CouplingError("initialize() called twice");
   for (const auto& m : config_.meshes)
     if (m.owner == name_ && !meshes_.count(m.name))
@@ -196,7 +269,7 @@ void Participant::initialize() {
             ", connected to " + peers_text + " (run " + options_.run_id + ")");
 }
 
-void Participant::member_initialize() {
+void Participant::Impl::member_initialize() {
   wire::Envelope hello;
   wire::Hello* h = hello.mutable_hello();
   h->set_pid(getpid());
@@ -213,7 +286,7 @@ void Participant::member_initialize() {
   for (const auto& f : w.welcome().read_data()) read_[f.name()] = values_of(f);
 }
 
-void Participant::controller_initialize() {
+void Participant::Impl::controller_initialize() {
   std::map<std::string, Eigen::VectorXd> initial = written_;
   for (const auto& p : peers()) {
     wire::Envelope m = channel_->receive(p, "its hello");
@@ -259,7 +332,7 @@ void Participant::controller_initialize() {
   if (config_.serial()) receive_first_data();
 }
 
-wire::DataExchange Participant::my_exchange() {
+wire::DataExchange Participant::Impl::my_exchange() {
   wire::DataExchange ex;
   ex.set_window(uint64_t(window_));
   ex.set_iteration(uint32_t(iteration_));
@@ -278,7 +351,7 @@ wire::DataExchange Participant::my_exchange() {
   return ex;
 }
 
-void Participant::receive_first_data() {
+void Participant::Impl::receive_first_data() {
   const std::string& f = config_.first;
   char what[96];
   std::snprintf(what, sizeof what, "its data of window %d, iteration %d", window_ + 1, iteration_ + 1);
@@ -303,7 +376,7 @@ void Participant::receive_first_data() {
   peer_solve_s_[f] = ex.solve_s();
 }
 
-void Participant::advance(double dt) {
+void Participant::Impl::advance(double dt) {
   if (!initialized_) throw CouplingError("advance() before initialize()");
   if (!ongoing_) throw CouplingError("advance() after the coupling ended");
   if (!(dt > 0)) throw CouplingError("advance(dt): dt must be positive, got " + std::to_string(dt));
@@ -339,7 +412,7 @@ void Participant::advance(double dt) {
   report_.bytes_sent = channel_->bytes_sent();
 }
 
-void Participant::complete_window_member() {
+void Participant::Impl::complete_window_member() {
   wire::Envelope m;
   *m.mutable_data() = my_exchange();
   const std::string& c = config_.controller_name();
@@ -358,52 +431,71 @@ void Participant::complete_window_member() {
   apply(s.status());
 }
 
-void Participant::complete_window_controller() {
-  std::map<std::string, Eigen::VectorXd> outputs;
+Participant::Impl::IterationOutputs Participant::Impl::gather_outputs() {
+  IterationOutputs o;
   for (const auto& d : config_.data)
     if (d.writer == name_) {
       auto it = written_.find(d.name);
       if (it == written_.end())
         throw CouplingError("'" + name_ + "' did not write data '" + d.name + "' before advance()");
-      outputs[d.name] = it->second;
+      o.values[d.name] = it->second;
     }
-  bool topology = topology_changed_;
-  double cutback = cutback_factor_;
-  std::string cutback_reason = cutback_reason_, unacceptable = unacceptable_reason_;
+  o.topology_changed = topology_changed_;
+  o.cutback = cutback_factor_;
+  o.cutback_reason = cutback_reason_;
+  o.unacceptable = unacceptable_reason_;
   if (config_.serial()) {
-    for (const auto& [k, v] : member_outputs_) outputs[k] = v;
-  } else {
-    for (const auto& p : peers()) {
-      char what[96];
-      std::snprintf(what, sizeof what, "its data of window %d, iteration %d", window_ + 1, iteration_ + 1);
-      wire::Envelope m = channel_->receive(p, what);
-      if (!m.has_data()) throw ProtocolError("expected data from '" + p + "'");
-      const wire::DataExchange& ex = m.data();
-      if (int(ex.window()) != window_ || int(ex.iteration()) != iteration_)
-        throw ProtocolError("'" + p + "' is at window " + std::to_string(ex.window() + 1) + " iteration " +
-                            std::to_string(ex.iteration() + 1) + ", the controller at window " +
-                            std::to_string(window_ + 1) + " iteration " + std::to_string(iteration_ + 1));
-      for (const auto& f : ex.fields()) {
-        if (config_.data_config(f.name()).writer != p)
-          throw ProtocolError("'" + p + "' sent data '" + f.name() + "' it does not write");
-        check_field_size(f, size_t(controller_->input(f.name()).size()), p);
-        outputs[f.name()] = values_of(f);
-      }
-      topology = topology || ex.topology_changed();
-      peer_solve_s_[p] = ex.solve_s();
-      if (ex.cutback_factor() > 0 && (cutback == 0 || ex.cutback_factor() < cutback))
-        cutback = ex.cutback_factor(), cutback_reason = ex.cutback_reason();
-      if (unacceptable.empty()) unacceptable = ex.unacceptable_reason();
-    }
+    for (const auto& [k, v] : member_outputs_) o.values[k] = v;
+    return o;
   }
+  for (const auto& p : peers()) {
+    char what[96];
+    std::snprintf(what, sizeof what, "its data of window %d, iteration %d", window_ + 1, iteration_ + 1);
+    wire::Envelope m = channel_->receive(p, what);
+    if (!m.has_data()) throw ProtocolError("expected data from '" + p + "'");
+    const wire::DataExchange& ex = m.data();
+    if (int(ex.window()) != window_ || int(ex.iteration()) != iteration_)
+      throw ProtocolError("'" + p + "' is at window " + std::to_string(ex.window() + 1) + " iteration " +
+                          std::to_string(ex.iteration() + 1) + ", the controller at window " +
+                          std::to_string(window_ + 1) + " iteration " + std::to_string(iteration_ + 1));
+    for (const auto& f : ex.fields()) {
+      if (config_.data_config(f.name()).writer != p)
+        throw ProtocolError("'" + p + "' sent data '" + f.name() + "' it does not write");
+      check_field_size(f, size_t(controller_->input(f.name()).size()), p);
+      o.values[f.name()] = values_of(f);
+    }
+    o.topology_changed = o.topology_changed || ex.topology_changed();
+    peer_solve_s_[p] = ex.solve_s();
+    if (ex.cutback_factor() > 0 && (o.cutback == 0 || ex.cutback_factor() < o.cutback))
+      o.cutback = ex.cutback_factor(), o.cutback_reason = ex.cutback_reason();
+    if (o.unacceptable.empty()) o.unacceptable = ex.unacceptable_reason();
+  }
+  return o;
+}
+
+void Participant::Impl::complete_window_controller() {
+  const IterationOutputs o = gather_outputs();
   peer_solve_s_[name_] = iteration_solve_s_;
   const double t_decide = now_s();
-  Controller::Decision dec = controller_->iterate(outputs, topology, cutback, cutback_reason, unacceptable);
+  const Controller::Decision dec =
+      controller_->iterate(o.values, o.topology_changed, o.cutback, o.cutback_reason, o.unacceptable);
   const double accel_s = now_s() - t_decide;
+  const wire::Status s = tell_peers(dec);
+  // Parallel: the controller reads what the controller decided, like everyone. Serial: only its own
+  // data comes back this way; the first participant's data arrive with its next exchange.
+  for (const auto& d : config_.data)
+    if (std::count(d.readers.begin(), d.readers.end(), name_) && (!config_.serial() || d.writer == name_))
+      read_[d.name] = controller_->input(d.name);
+  observe(dec, accel_s);
+  apply(s);
+  if (config_.serial() && ongoing_) receive_first_data();
+}
+
+wire::Status Participant::Impl::tell_peers(const Controller::Decision& dec) {
   wire::Status s;
   s.set_window(uint64_t(window_));
   s.set_iteration(uint32_t(iteration_));
-  s.set_action(dec.action);
+  s.set_action(to_wire(dec.action));
   s.set_reason(dec.reason);
   s.set_coupling_done(controller_->done());
   s.set_next_window_size(controller_->window_size());
@@ -415,56 +507,38 @@ void Participant::complete_window_controller() {
         add_field(m.mutable_status()->mutable_fields(), d.name, controller_->input(d.name));
     channel_->send(p, m);
   }
-  // Parallel: the controller reads what the controller decided, like everyone. Serial: only its own
-  // data comes back this way; the first participant's data arrive with its next exchange.
-  for (const auto& d : config_.data)
-    if (std::count(d.readers.begin(), d.readers.end(), name_) && (!config_.serial() || d.writer == name_))
-      read_[d.name] = controller_->input(d.name);
-  {
-    // One line per iteration for the orchestrator's live display and the coupling report.
-    const std::vector<WindowRecord>& records = controller_->records();
-    const WindowRecord* recp = &records.back();
-    for (auto r = records.rbegin(); r != records.rend(); ++r)
-      if (r->window == window_) {
-        recp = &*r;  // the window just decided, not the one it opened
-        break;
-      }
-    const WindowRecord& rec = *recp;
-    std::string res;
-    for (const auto& m : rec.measures) {
-      char r[128];
-      std::snprintf(r, sizeof r, "%s\"%s\": %.3e", res.empty() ? "" : ", ", m.data.c_str(),
-                    m.norm > 0 ? m.change / m.norm : m.change);
-      res += r;
-    }
-    // Times of this iteration: every participant's solve, the acceleration, and the wall time
-    // since the previous decision (serial: the solves run one after the other within it).
-    std::string solves;
-    for (const auto& [who, s_] : peer_solve_s_) {
-      char r[128];
-      std::snprintf(r, sizeof r, "%s\"%s\": %.6f", solves.empty() ? "" : ", ", who.c_str(), s_);
-      solves += r;
-    }
-    const double now = now_s();
-    const double wall = now - last_decision_;
-    last_decision_ = now;
-    const bool done = dec.action == wire::Status::WINDOW_DONE;
-    std::string line(1024 + res.size() + solves.size(), '\0');
-    const int len = std::snprintf(line.data(), line.size(),
-                  "{\"kind\": \"%s\", \"window\": %d, \"iteration\": %d, \"t\": %.9g, "
-                  "\"end\": %.9g, \"converged\": %s, \"residuals\": {%s}, \"solve_s\": {%s}, "
-                  "\"acceleration_s\": %.6f, \"wall_s\": %.6f}",
-                  done ? "window" : "iteration", window_ + 1, iteration_ + 1,
-                  done ? window_start_ + window_size_ : window_start_, config_.end_time,
-                  done && dec.reason.empty() ? "true" : "false", res.c_str(), solves.c_str(), accel_s, wall);
-    line.resize(size_t(std::max(0, len)));
-    Progress::write(line);
-  }
-  apply(s);
-  if (config_.serial() && ongoing_) receive_first_data();
+  return s;
 }
 
-void Participant::apply(const wire::Status& s) {
+void Participant::Impl::observe(const Controller::Decision& dec, double accel_s) {
+  const double now = now_s();
+  const double wall = now - last_decision_;
+  last_decision_ = now;
+  if (!observer_) return;
+  const std::vector<WindowRecord>& records = controller_->records();
+  const WindowRecord* rec = &records.back();
+  for (auto r = records.rbegin(); r != records.rend(); ++r)
+    if (r->window == window_) {
+      rec = &*r;  // the window just decided, not the one it opened
+      break;
+    }
+  IterationEvent e;
+  e.window_done = dec.action == Controller::Action::window_done;
+  e.converged = e.window_done && dec.reason.empty();
+  e.window = window_ + 1;
+  e.iteration = iteration_ + 1;
+  e.t = e.window_done ? window_start_ + window_size_ : window_start_;
+  e.end = config_.end_time;
+  for (const auto& m : rec->measures) e.residuals.emplace_back(m.data, m.norm > 0 ? m.change / m.norm : m.change);
+  // Times of this iteration: every participant's solve, the acceleration, and the wall time
+  // since the previous decision (serial: the solves run one after the other within it).
+  e.solve_s = peer_solve_s_;
+  e.acceleration_s = accel_s;
+  e.wall_s = wall;
+  observer_(e);
+}
+
+void Participant::Impl::apply(const wire::Status& s) {
   topology_changed_ = false;
   cutback_factor_ = 0;
   cutback_reason_.clear();
@@ -510,7 +584,7 @@ void Participant::apply(const wire::Status& s) {
   }
 }
 
-void Participant::finalize() {
+void Participant::Impl::finalize() {
   if (finalized_) return;
   finalized_ = true;
   char buf[200];
@@ -524,10 +598,53 @@ void Participant::finalize() {
   if (channel_) channel_->close(false, "finished");
 }
 
-void Participant::abort(const std::string& reason) {
+void Participant::Impl::abort(const std::string& reason) {
   if (finalized_) return;
   finalized_ = true;
   if (channel_) channel_->close(true, name_ + ": " + reason);
+}
+
+
+// The public API forwards to the implementation.
+Participant::Participant(std::string name, CouplingConfig config, ParticipantOptions options)
+    : impl_(std::make_unique<Impl>(std::move(name), std::move(config), std::move(options))) {}
+Participant::~Participant() = default;
+void Participant::set_mesh(const std::string& mesh, std::span<const double> coords,
+                           std::span<const std::array<int, 2>> segments) {
+  impl_->set_mesh(mesh, coords, segments);
+}
+void Participant::initialize() { impl_->initialize(); }
+const MeshView& Participant::mesh(const std::string& name) const { return impl_->mesh(name); }
+bool Participant::is_coupling_ongoing() const { return impl_->ongoing_; }
+double Participant::max_time_step_size() const { return impl_->max_time_step_size(); }
+bool Participant::is_time_window_complete() const { return impl_->window_complete_; }
+bool Participant::requires_writing_checkpoint() const { return impl_->write_checkpoint_; }
+bool Participant::requires_reading_checkpoint() const { return impl_->read_checkpoint_; }
+void Participant::write_data(const std::string& mesh, const std::string& data, std::span<const double> values) {
+  impl_->write_data(mesh, data, values);
+}
+void Participant::read_data(const std::string& mesh, const std::string& data, std::span<double> values) const {
+  impl_->read_data(mesh, data, values);
+}
+void Participant::advance(double dt) { impl_->advance(dt); }
+void Participant::finalize() { impl_->finalize(); }
+void Participant::abort(const std::string& reason) { impl_->abort(reason); }
+void Participant::mark_topology_changed() { impl_->topology_changed_ = true; }
+void Participant::request_window_cutback(double factor, const std::string& reason) {
+  impl_->request_window_cutback(factor, reason);
+}
+void Participant::reject_if_converged(const std::string& reason) { impl_->reject_if_converged(reason); }
+double Participant::time() const { return impl_->t_; }
+int Participant::window() const { return impl_->window_; }
+int Participant::iteration() const { return impl_->iteration_; }
+const ParticipantReport& Participant::report() const {
+  if (impl_->controller_) impl_->report_.records = impl_->controller_->records();
+  return impl_->report_;
+}
+bool Participant::is_controller() const { return impl_->is_controller(); }
+const std::string& Participant::name() const { return impl_->name_; }
+void Participant::set_iteration_observer(std::function<void(const IterationEvent&)> observer) {
+  impl_->observer_ = std::move(observer);
 }
 
 }  // namespace asperity::coupling

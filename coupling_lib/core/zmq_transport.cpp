@@ -4,8 +4,8 @@
 #include <map>
 #include <zmq.hpp>
 
-#include "coupling_lib/errors.hpp"
-#include "coupling_lib/transport.hpp"
+#include "coupling_lib/core/errors.hpp"
+#include "coupling_lib/core/transport.hpp"
 
 namespace asperity::coupling {
 namespace {

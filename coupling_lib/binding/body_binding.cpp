@@ -1,4 +1,4 @@
-#include "coupling_lib/body_binding.hpp"
+#include "coupling_lib/binding/body_binding.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,9 +7,10 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "fem/errors.hpp"
-#include "fem/text.hpp"
+#include "base/errors.hpp"
+#include "base/text.hpp"
 #include "fem/interface_mesh.hpp"
+#include "base/run_context.hpp"
 
 namespace asperity::coupling {
 
@@ -97,9 +98,8 @@ void write_binding(Participant& p, const BodyBinding& b, const std::vector<doubl
 }
 
 std::unique_ptr<XdmfWriter> run_dir_writer(const std::string& name, const Mesh<2>& mesh) {
-  const char* run = std::getenv("ASPERITY_RUN_DIR");
-  if (!run) return nullptr;
-  const std::string dir = std::string(run) + "/results";
+  const std::string dir = RunContext::get().path("results");
+  if (dir.empty()) return nullptr;
   std::filesystem::create_directories(dir);
   return std::make_unique<XdmfWriter>(dir + "/" + name + ".h5", dir + "/" + name + ".xdmf", mesh, name);
 }
@@ -117,13 +117,13 @@ YAML::Node case_body(const cfg::CaseFile& c, const std::string& name, const std:
 }
 
 MonitorLog::MonitorLog(const std::string& name, const std::vector<std::string>& monitors) {
-  const char* run = std::getenv("ASPERITY_RUN_DIR");
-  if (!run || monitors.empty()) return;
+  const std::string run = RunContext::get().run_dir;
+  if (run.empty() || monitors.empty()) return;
   std::vector<std::string> cols{"t"};
   cols.insert(cols.end(), monitors.begin(), monitors.end());
-  windows_ = std::make_unique<TimeSeriesWriter>(std::string(run) + "/" + name + "_monitors.csv", cols);
+  windows_ = std::make_unique<TimeSeriesWriter>(run + "/" + name + "_monitors.csv", cols);
   cols.insert(cols.begin(), {"window", "iteration"});
-  iterations_ = std::make_unique<TimeSeriesWriter>(std::string(run) + "/" + name + "_iterations.csv", cols);
+  iterations_ = std::make_unique<TimeSeriesWriter>(run + "/" + name + "_iterations.csv", cols);
 }
 
 void MonitorLog::iteration(int window, int iteration, double t, const std::vector<double>& values) {

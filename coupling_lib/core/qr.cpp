@@ -1,4 +1,4 @@
-#include "coupling_lib/qr.hpp"
+#include "coupling_lib/core/qr.hpp"
 
 #include <cmath>
 

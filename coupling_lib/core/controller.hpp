@@ -6,36 +6,20 @@
 
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
-#include "coupling.pb.h"
-#include "coupling_lib/acceleration.hpp"
-#include "coupling_lib/config.hpp"
+#include "coupling_lib/core/acceleration.hpp"
+#include "coupling_lib/core/config.hpp"
+#include "coupling_lib/core/records.hpp"
 
 namespace asperity::coupling {
 
-struct MeasureResult {
-  std::string data;
-  double change = 0, norm = 0;  // ||h - x|| and ||h||
-  bool satisfied = false;
-};
-
-struct WindowRecord {
-  int window = 0;
-  double t_start = 0, size = 0;
-  int iterations = 0;
-  bool converged = false;
-  int cutbacks = 0;
-  int backtracks = 0;  // iterates moved back after a participant could not solve them
-  int columns = 0;  // IQN-ILS columns at the end of the window
-  std::vector<MeasureResult> measures;  // of the last iteration
-  double acceleration_s = 0;
-};
-
 class Controller {
  public:
-  using Action = wire::Status::Action;
+  // What every participant does next (the wire's Status.Action carries it).
+  enum class Action { iterate, window_done, cutback, abort };
   struct Decision {
     Action action;
     std::string reason;
@@ -67,6 +51,17 @@ class Controller {
   void scatter(const Eigen::VectorXd& x);
   void update_weights(const std::map<std::string, Eigen::VectorXd>& outputs);
   std::string residual_text(const std::vector<MeasureResult>& m) const;
+  std::string where() const;  // "window 3 (t = 0.2), iteration 2", for messages
+  // The named steps of iterate().
+  Decision backtrack_or_cut_back(double factor, const std::string& reason);
+  Decision cut_back(const std::string& why, double factor);
+  std::optional<Decision> check_finite(const std::map<std::string, Eigen::VectorXd>& outputs);
+  std::vector<MeasureResult> measure(const std::map<std::string, Eigen::VectorXd>& outputs) const;
+  void finish_window(const std::map<std::string, Eigen::VectorXd>& outputs, bool converged);
+  Decision out_of_iterations(const std::map<std::string, Eigen::VectorXd>& outputs,
+                             const std::vector<MeasureResult>& measures);
+  Decision accelerate(const std::map<std::string, Eigen::VectorXd>& outputs, bool topology_changed,
+                      const std::vector<MeasureResult>& measures);
 
   CouplingConfig c_;
   std::map<std::string, int> sizes_;

@@ -1,11 +1,11 @@
-#include "coupling_lib/config.hpp"
+#include "coupling_lib/core/config.hpp"
 
 #include <algorithm>
 #include <set>
 #include <sstream>
 
-#include "coupling_lib/errors.hpp"
-#include "fem/text.hpp"
+#include "coupling_lib/core/errors.hpp"
+#include "base/text.hpp"
 
 namespace asperity::coupling {
 

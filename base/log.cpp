@@ -1,4 +1,5 @@
-#include "fem/log.hpp"
+#include "base/log.hpp"
+#include "base/run_context.hpp"
 
 #include <chrono>
 #include <cstdlib>
@@ -13,7 +14,7 @@ struct Sinks {
   // ASPERITY_DEBUG=1 puts debug lines (Newton iterations, ...) into the run's log file, or, in a
   // process without one (a coupled participant, whose stderr the orchestrator keeps in logs/), on
   // stderr
-  bool debug = std::getenv("ASPERITY_DEBUG") != nullptr;
+  bool debug = RunContext::get().debug;
   LogLevel file_level = debug ? LogLevel::debug : LogLevel::info;
   std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
 };

@@ -1,13 +1,13 @@
-#include "coupling_lib/channel.hpp"
+#include "coupling_lib/core/channel.hpp"
 
 #include <unistd.h>
 
 #include <chrono>
 #include <thread>
 
-#include "coupling_lib/codec.hpp"
-#include "coupling_lib/errors.hpp"
-#include "fem/text.hpp"
+#include "coupling_lib/core/codec.hpp"
+#include "coupling_lib/core/errors.hpp"
+#include "base/text.hpp"
 
 namespace asperity::coupling {
 

@@ -9,8 +9,9 @@
 #include <vector>
 
 #include "announcement.h"
-#include "coupling_lib/discovery.hpp"
-#include "coupling_lib/errors.hpp"
+#include "coupling_lib/core/discovery.hpp"
+#include "coupling_lib/core/errors.hpp"
+#include "base/run_context.hpp"
 
 namespace asperity::coupling {
 
@@ -42,7 +43,7 @@ class DdsDiscovery final : public Discovery {
  public:
   explicit DdsDiscovery(std::string run_id) : run_id_(std::move(run_id)), host_(this_host()) {
     dds_domainid_t domain = DDS_DOMAIN_DEFAULT;
-    if (const char* d = std::getenv("ASPERITY_DDS_DOMAIN")) domain = dds_domainid_t(std::atoi(d));
+    if (const auto d = RunContext::get().dds_domain) domain = dds_domainid_t(*d);
     participant_ = dds_create_participant(domain, nullptr, nullptr);
     check(participant_, "creating a participant");
     topic_ = dds_create_topic(participant_, &asperity_discovery_Announcement_desc,

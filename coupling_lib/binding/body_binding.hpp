@@ -9,8 +9,8 @@
 
 #include "config/case_file.hpp"
 #include "config/run_dir.hpp"
-#include "coupling_lib/config.hpp"
-#include "coupling_lib/participant.hpp"
+#include "coupling_lib/core/config.hpp"
+#include "coupling_lib/core/participant.hpp"
 #include "fem/mesh.hpp"
 #include "fem/xdmf_writer.hpp"
 

@@ -7,8 +7,8 @@
 #include <deque>
 #include <memory>
 
-#include "coupling_lib/config.hpp"
-#include "coupling_lib/qr.hpp"
+#include "coupling_lib/core/config.hpp"
+#include "coupling_lib/core/qr.hpp"
 
 namespace asperity::coupling {
 
