@@ -372,7 +372,9 @@ SchemaPtr coupling_schema() {
                       with_default("components", range(integer(), 1, 9), "1", "values per node"),
                       required("from", string(), "the participant that writes it"),
                       required("to", list(string(), 1), "the participants that read it"),
-                      optional("quantity", string(),
+                      optional("quantity",
+                               choice({"displacement", "position", "velocity", "force", "fluid_force", "seepage",
+                                       "porosity", "permeability", "pressure", "active", "multiplier"}),
                                "meaning for field solvers: displacement, velocity, position, "
                                "force; poro layers also fluid_force, active (contact flags from the "
                                "broker), seepage, porosity, permeability, pressure; the broker: "

@@ -37,7 +37,8 @@ target_link_libraries(asperity_coupling_wire INTERFACE asperity_coupling asperit
 
 # The binding layer: mesh-aware glue between a field solver and the core.
 add_library(asperity_coupling_binding
-  binding/body_binding.cpp binding/case_config.cpp binding/progress_observer.cpp binding/restart_files.cpp)
+  binding/body_binding.cpp binding/case_config.cpp binding/progress_observer.cpp binding/quantity.cpp
+  binding/restart_files.cpp)
 target_link_libraries(asperity_coupling_binding PUBLIC asperity_coupling asperity_config)
 
 # Toy participants with known monolithic solutions (tests, examples).

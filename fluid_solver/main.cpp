@@ -1,14 +1,5 @@
-// fluid_solver: CutFEM incompressible Navier-Stokes of the fluid body of a case.
-#include <exception>
-#include <iostream>
+// fluid_solver: CutFEM incompressible Navier-Stokes of the fluid body of a case, standalone or as
+// a coupling participant (app/standalone_main.hpp).
+#include "fluid_solver/fluid_adapter.hpp"
 
-#include "fluid_solver/run_case.hpp"
-
-int main(int argc, char** argv) {
-  try {
-    return asperity::fluid::fluid_main(argc, argv);
-  } catch (const std::exception& e) {
-    std::cerr << "fluid_solver: internal error: " << e.what() << "\n";
-    return 3;
-  }
-}
+int main(int argc, char** argv) { return asperity::fluid::fluid_main(argc, argv); }

@@ -5,22 +5,20 @@
 #include <vector>
 
 #include "config/case_file.hpp"
-#include "config/metrics.hpp"
+#include "config/monitor_spec.hpp"
 #include "fluid_solver/fluid_field.hpp"
 
 namespace asperity::fluid {
 
 struct FluidMonitor {
-  std::string name, type, component;
+  cfg::MonitorSpec spec;
   int body = -1;  // embedded body (force)
   Vec2 point = Vec2::Zero(), to = Vec2::Zero();
-  std::string quantity;
-  double scale = 1;
-  TimeSeries series;
 };
 
 // The case's monitors on this fluid body; wrong ones fail with the case line.
 std::vector<FluidMonitor> read_monitors(const cfg::CaseFile& c, const FluidField& f);
 double monitor_value(const FluidMonitor& m, const FluidField& f);
+std::vector<std::string> monitor_names(const std::vector<FluidMonitor>& monitors);
 
 }  // namespace asperity::fluid

@@ -1,10 +1,10 @@
 #pragma once
-// fluid_solver's standalone run of a case (the run directory of DESIGN.md section 3).
-#include "config/standalone.hpp"
+// fluid_solver's standalone run of a case (app::run_fields): the fluid body with its embedded
+// rigid or prescribed bodies.
+#include "app/standalone_main.hpp"
 
 namespace asperity::fluid {
 
-cfg::RunResult simulate_case(const cfg::CaseFile& c, const RunDirectory& dir, const std::string& prefix);
-int fluid_main(int argc, char** argv);
+app::RunResult simulate_case(const cfg::CaseFile& c, const RunDirectory& dir, const std::string& prefix);
 
 }  // namespace asperity::fluid

@@ -26,8 +26,8 @@ RestartPoint find_restart(const std::string& run_dir, const std::vector<std::str
     }
     if (times.empty())
       throw UserError("--restart-from " + run_dir + ": no state of participant '" + participants[k] + "' in " +
-                      r.checkpoint_dir + " (fluid_solver and solid_solver write restart states; the other "
-                      "participants cannot restart yet)");
+                      r.checkpoint_dir + " (the solvers and the contact broker write restart states; a program swapped in "
+                      "for one may not)");
     if (k == 0) {
       common = times;
     } else {

@@ -1,14 +1,5 @@
-// poro_solver: standalone finite-deformation poroelasticity of the poro layers of a case.
-#include <exception>
-#include <iostream>
+// poro_solver: finite-deformation poroelasticity of the poro layers of a case, standalone or as a
+// coupling participant (app/standalone_main.hpp).
+#include "poro_solver/poro_adapter.hpp"
 
-#include "poro_solver/run_case.hpp"
-
-int main(int argc, char** argv) {
-  try {
-    return asperity::poro::poro_main(argc, argv);
-  } catch (const std::exception& e) {
-    std::cerr << "poro_solver: internal error: " << e.what() << "\n";
-    return 3;
-  }
-}
+int main(int argc, char** argv) { return asperity::poro::poro_main(argc, argv); }

@@ -20,6 +20,7 @@
 #include "fem/linear_solver.hpp"
 #include "fem/mesh.hpp"
 #include "fem/newton.hpp"
+#include "fem/state_file.hpp"
 #include "fem/xdmf_writer.hpp"
 #include "poro_solver/kernels.hpp"
 
@@ -130,6 +131,10 @@ class PoroField final : public NonlinearProblem {
   };
   Checkpoint checkpoint() const { return {t_, x_old_, vs_old_, G_old_, Jphi_old_}; }
   void restore(const Checkpoint& c);
+  // Restart files (poro_restart.cpp): the accepted state and its mesh. load_state (after
+  // initialize) takes a state of this mesh only.
+  void save_state(StateFile& s) const;
+  void load_state(const StateFile& s);
 
   // NonlinearProblem (scaled unknowns and equations).
   void assemble(bool with_jacobian) override;

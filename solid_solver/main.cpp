@@ -1,14 +1,5 @@
-// solid_solver: standalone nonlinear elastodynamics of the solid bodies of a case.
-#include <exception>
-#include <iostream>
+// solid_solver: nonlinear elastodynamics of the solid bodies of a case, standalone or as a
+// coupling participant (app/standalone_main.hpp).
+#include "solid_solver/solid_adapter.hpp"
 
-#include "solid_solver/run_case.hpp"
-
-int main(int argc, char** argv) {
-  try {
-    return asperity::solid::solid_main(argc, argv);
-  } catch (const std::exception& e) {
-    std::cerr << "solid_solver: internal error: " << e.what() << "\n";
-    return 3;
-  }
-}
+int main(int argc, char** argv) { return asperity::solid::solid_main(argc, argv); }

@@ -1,23 +1,19 @@
 #pragma once
-// Monitored quantities of solid bodies (time series and the metrics derived from them), shared by
-// the standalone run and the coupled participant.
-#include <memory>
-#include <map>
+// Monitored quantities of solid bodies: nodal displacement, velocity or position, reactions and
+// energy; shared by the standalone run and the coupled participant.
 #include <string>
 #include <vector>
 
 #include "config/case_file.hpp"
-#include "config/metrics.hpp"
+#include "config/monitor_spec.hpp"
 #include "solid_solver/solid_field.hpp"
 
 namespace asperity::solid {
 
 struct Monitor {
-  std::string name;
-  std::string type, quantity, component, boundary;
-  int body = 0, node = -1;
-  double scale = 1;
-  TimeSeries series;
+  cfg::MonitorSpec spec;
+  int node = -1;
+  std::string boundary;
 };
 
 // Monitors of the case whose body is one of `fields` (others are skipped when `skip_others`,
@@ -25,8 +21,6 @@ struct Monitor {
 std::vector<Monitor> read_monitors(const cfg::CaseFile& c, const std::vector<const SolidField*>& fields,
                                    bool skip_others = false);
 double monitor_value(const Monitor& m, const SolidField& f);
-// Final values of the monitors and the case's derived metrics of them.
-void derive_metrics(const cfg::CaseFile& c, const std::vector<Monitor>& monitors,
-                    std::map<std::string, double>& metrics);
+std::vector<std::string> monitor_names(const std::vector<Monitor>& monitors);
 
 }  // namespace asperity::solid

@@ -41,7 +41,7 @@ int main(int argc, char** argv) {
       try {
         cfg::CaseFile c = cfg::CaseFile::load(case_path, set, cfg::case_schema());
         RunDirectory dir((std::filesystem::temp_directory_path() / "bench_fluid_run").string());
-        cfg::RunResult r = fluid::simulate_case(c, dir, "");
+        app::RunResult r = fluid::simulate_case(c, dir, "");
         std::printf("%5d %-12s %9ld %8.2f %8.2f %8.2f %8.2f %10.2e %10.2e %10.2e\n", n, solver, r.dofs, r.wall_s,
                     r.metrics["geometry_s"], r.assemble_s, r.solve_s, r.metrics["drag_rel_error"],
                     r.metrics["lift_rel_error"], r.metrics["dp_rel_error"]);

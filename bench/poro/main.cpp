@@ -83,7 +83,7 @@ int main(int argc, char** argv) {
     RunDirectory dir(dir_path);
     auto t0 = Clock::now();
     try {
-      cfg::RunResult r = simulate_case(c, dir, "");
+      app::RunResult r = simulate_case(c, dir, "");
       std::printf("%-10s %8.3f %7d %8ld %10d %10.2f %14.3e\n", v.cells, v.dt, r.steps, r.dofs, r.newton_iterations,
                   r.wall_s, r.metrics["leak_rel_err_max"]);
     } catch (const std::exception& e) {

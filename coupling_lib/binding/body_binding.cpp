@@ -3,14 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
-#include <filesystem>
-#include <fstream>
-#include <nlohmann/json.hpp>
 
 #include "base/errors.hpp"
 #include "base/text.hpp"
 #include "fem/interface_mesh.hpp"
-#include "base/run_context.hpp"
 
 namespace asperity::coupling {
 
@@ -36,7 +32,8 @@ std::vector<BodyBinding> body_bindings(const cfg::CaseFile& c, const CouplingCon
     if (mc.interface.empty())
       throw UserError("coupling mesh '" + d.mesh + "' names no interface: a body participant needs "
                       "'interface:' to know which of its boundaries it is");
-    out.push_back({d.name, d.mesh, interface_side(c, mc.interface, body), d.meaning(), d.components, reads, {}});
+    out.push_back({d.name, d.mesh, interface_side(c, mc.interface, body), quantity_from_string(d.meaning(), d.name),
+                   d.components, reads, {}});
   }
   return out;
 }
@@ -55,6 +52,7 @@ void set_owned_meshes(Participant& p, const cfg::CaseFile& c, const CouplingConf
 void match_nodes(std::vector<BodyBinding>& bindings, const Participant& p, const Mesh<2>& mesh,
                  const std::string& body) {
   for (auto& b : bindings) {
+    if (!p.knows_mesh(b.mesh)) continue;
     const auto& im = p.mesh(b.mesh);
     auto nodes = mesh.boundary_nodes(b.boundary);
     if (im.n_nodes() != int(nodes.size()))
@@ -90,18 +88,11 @@ void write_binding(Participant& p, const BodyBinding& b, const std::vector<doubl
   const size_t nc = size_t(b.components);
   if (mine.size() != nc * b.to_mesh.size())
     throw UserError("data '" + b.data + "' has " + std::to_string(b.components) + " components per node, "
-                    "but '" + b.quantity + "' has " + std::to_string(mine.size() / std::max<size_t>(1, b.to_mesh.size())));
+                    "but '" + std::string(to_string(b.quantity)) + "' has " + std::to_string(mine.size() / std::max<size_t>(1, b.to_mesh.size())));
   std::vector<double> mesh_values(mine.size());
   for (size_t j = 0; j < b.to_mesh.size(); ++j)
     for (size_t i = 0; i < nc; ++i) mesh_values[nc * size_t(b.to_mesh[j]) + i] = mine[nc * j + i];
   p.write_data(b.mesh, b.data, mesh_values);
-}
-
-std::unique_ptr<XdmfWriter> run_dir_writer(const std::string& name, const Mesh<2>& mesh) {
-  const std::string dir = RunContext::get().path("results");
-  if (dir.empty()) return nullptr;
-  std::filesystem::create_directories(dir);
-  return std::make_unique<XdmfWriter>(dir + "/" + name + ".h5", dir + "/" + name + ".xdmf", mesh, name);
 }
 
 YAML::Node case_body(const cfg::CaseFile& c, const std::string& name, const std::string& type,
@@ -116,40 +107,14 @@ YAML::Node case_body(const cfg::CaseFile& c, const std::string& name, const std:
                   " bodies: " + (names.empty() ? std::string("none") : join(names)) + ")");
 }
 
-MonitorLog::MonitorLog(const std::string& name, const std::vector<std::string>& monitors) {
-  const std::string run = RunContext::get().run_dir;
-  if (run.empty() || monitors.empty()) return;
-  std::vector<std::string> cols{"t"};
-  cols.insert(cols.end(), monitors.begin(), monitors.end());
-  windows_ = std::make_unique<TimeSeriesWriter>(run + "/" + name + "_monitors.csv", cols);
-  cols.insert(cols.begin(), {"window", "iteration"});
-  iterations_ = std::make_unique<TimeSeriesWriter>(run + "/" + name + "_iterations.csv", cols);
-}
-
-void MonitorLog::iteration(int window, int iteration, double t, const std::vector<double>& values) {
-  if (!iterations_) return;
-  std::vector<double> row{double(window + 1), double(iteration + 1), t};
-  row.insert(row.end(), values.begin(), values.end());
-  iterations_->row(row);
-}
-
-void MonitorLog::window(double t, const std::vector<double>& values) {
-  if (!windows_) return;
-  std::vector<double> row{t};
-  row.insert(row.end(), values.begin(), values.end());
-  windows_->row(row);
-}
-
-void write_body_report(const std::string& path, const Participant& p, const std::string& name, double wall_s,
-                       const std::map<std::string, double>& extra) {
-  if (path.empty()) return;
-  const auto& r = p.report();
-  nlohmann::json j = {{"participant", name}, {"windows", r.windows}, {"iterations", r.iterations},
-                      {"iterations_total", r.iterations_total}, {"iterations_max", r.iterations_max},
-                      {"coupling_s", r.coupling_s}, {"solver_s", r.solver_s}, {"wall_s", wall_s}};
-  j["extra"] = nlohmann::json::object();
-  for (const auto& [k, v] : extra) j["extra"][k] = v;
-  std::ofstream(path) << j.dump(2) << "\n";
+void check_quantities(const std::vector<BodyBinding>& bindings, const std::string& program,
+                      const std::vector<Quantity>& reads, const std::vector<Quantity>& writes) {
+  for (const BodyBinding& b : bindings) {
+    const std::vector<Quantity>& can = b.read ? reads : writes;
+    if (std::find(can.begin(), can.end(), b.quantity) != can.end()) continue;
+    throw UserError(program + " cannot " + (b.read ? "read '" : "write '") + to_string(b.quantity) + "' (data '" +
+                    b.data + "' on '" + b.boundary + "'); it " + (b.read ? "reads " : "writes ") + names(can));
+  }
 }
 
 }  // namespace asperity::coupling

@@ -8,16 +8,16 @@
 #include <vector>
 
 #include "config/case_file.hpp"
-#include "config/run_dir.hpp"
+#include "coupling_lib/binding/quantity.hpp"
 #include "coupling_lib/core/config.hpp"
 #include "coupling_lib/core/participant.hpp"
 #include "fem/mesh.hpp"
-#include "fem/xdmf_writer.hpp"
 
 namespace asperity::coupling {
 
 struct BodyBinding {
-  std::string data, mesh, boundary, quantity;
+  std::string data, mesh, boundary;
+  Quantity quantity = Quantity::displacement;
   int components = 2;
   bool read = false;
   std::vector<int> to_mesh;  // boundary node j (mesh.boundary_nodes order) -> interface mesh node
@@ -35,31 +35,16 @@ std::vector<BodyBinding> body_bindings(const cfg::CaseFile& c, const CouplingCon
 // Defines the coupling meshes `body` owns (before Participant::initialize).
 void set_owned_meshes(Participant& p, const cfg::CaseFile& c, const CouplingConfig& config,
                       const std::string& body, const Mesh<2>& mesh);
-// Maps boundary nodes to interface-mesh nodes (after initialize); throws for non-matching meshes.
+// Maps boundary nodes to interface-mesh nodes for the bindings whose mesh `p` knows (own meshes
+// before initialize, all after); throws for non-matching meshes.
 void match_nodes(std::vector<BodyBinding>& bindings, const Participant& p, const Mesh<2>& mesh,
                  const std::string& body);
+// Every quantity a body reads (writes) is one its field offers, or a UserError naming `program`,
+// the data set and what it can read (write).
+void check_quantities(const std::vector<BodyBinding>& bindings, const std::string& program,
+                      const std::vector<Quantity>& reads, const std::vector<Quantity>& writes);
 // Values of a read binding in boundary-node order, and the inverse for writing.
 std::vector<double> read_binding(const Participant& p, const BodyBinding& b);
 void write_binding(Participant& p, const BodyBinding& b, const std::vector<double>& mine);
-
-// Field output of a body under the orchestrator (ASPERITY_RUN_DIR/results/<name>.*), else null.
-std::unique_ptr<XdmfWriter> run_dir_writer(const std::string& name, const Mesh<2>& mesh);
-// Monitored values of a coupled body under the orchestrator: per window into
-// $ASPERITY_RUN_DIR/<name>_monitors.csv (plotted; the orchestrator derives the case's metrics from
-// it) and per coupling iteration into <name>_iterations.csv (how the fixed point was reached).
-// Without a run directory nothing is written.
-class MonitorLog {
- public:
-  MonitorLog(const std::string& name, const std::vector<std::string>& monitors);
-  void iteration(int window, int iteration, double t, const std::vector<double>& values);
-  void window(double t, const std::vector<double>& values);
-
- private:
-  std::unique_ptr<TimeSeriesWriter> windows_, iterations_;
-};
-
-// The participant's report for the orchestrator: iterations, times, and `extra` numbers.
-void write_body_report(const std::string& path, const Participant& p, const std::string& name, double wall_s,
-                       const std::map<std::string, double>& extra);
 
 }  // namespace asperity::coupling

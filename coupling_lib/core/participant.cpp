@@ -615,6 +615,7 @@ void Participant::set_mesh(const std::string& mesh, std::span<const double> coor
 }
 void Participant::initialize() { impl_->initialize(); }
 const MeshView& Participant::mesh(const std::string& name) const { return impl_->mesh(name); }
+bool Participant::knows_mesh(const std::string& name) const { return impl_->meshes_.count(name) > 0; }
 bool Participant::is_coupling_ongoing() const { return impl_->ongoing_; }
 double Participant::max_time_step_size() const { return impl_->max_time_step_size(); }
 bool Participant::is_time_window_complete() const { return impl_->window_complete_; }

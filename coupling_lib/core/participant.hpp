@@ -79,8 +79,9 @@ class Participant {
   void set_mesh(const std::string& mesh, std::span<const double> coords,
                 std::span<const std::array<int, 2>> segments = {});
   void initialize();
-  // After initialize: every mesh, own or received.
+  // After initialize: every mesh, own or received (before: the own ones set so far).
   const MeshView& mesh(const std::string& name) const;
+  bool knows_mesh(const std::string& name) const;
 
   bool is_coupling_ongoing() const;
   double max_time_step_size() const;

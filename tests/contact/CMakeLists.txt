@@ -4,13 +4,13 @@ set(orch $<TARGET_FILE:orchestrator>)
 set(check ${ASPERITY_PYTHON} ${ASP_TOOLS}/check_run.py ${orch})
 add_test(NAME contact_patch_test COMMAND ${check} ${ASP_CASES}/verify/contact_patch.yaml ${ASP_RUNS}/contact_patch
   --participants lower,upper,contact
-  --expect "summary['metrics']['contact_touch_pressure_spread'] <= 1e-6"
-  --expect "abs(summary['metrics']['contact_touch_peak_pressure'] / (1000 * 0.002 / (1 - 0.3**2)) - 1) < 0.01")
+  --expect "summary['metrics']['touch_pressure_spread'] <= 1e-6"
+  --expect "abs(summary['metrics']['touch_peak_pressure'] / (1000 * 0.002 / (1 - 0.3**2)) - 1) < 0.01")
 add_test(NAME contact_two_pairs_one_broker COMMAND ${check} ${ASP_CASES}/verify/contact_pairs.yaml ${ASP_RUNS}/contact_pairs
   --participants lower_a,upper_a,lower_b,upper_b,contact
-  --expect "summary['metrics']['contact_a_pressure_spread'] <= 1e-6"
-  --expect "summary['metrics']['contact_b_pressure_spread'] <= 1e-6"
-  --expect "abs(summary['metrics']['contact_b_peak_pressure'] / summary['metrics']['contact_a_peak_pressure'] - 2) < 0.01")
+  --expect "summary['metrics']['a_pressure_spread'] <= 1e-6"
+  --expect "summary['metrics']['b_pressure_spread'] <= 1e-6"
+  --expect "abs(summary['metrics']['b_peak_pressure'] / summary['metrics']['a_peak_pressure'] - 2) < 0.01")
 add_test(NAME contact_hertz_run COMMAND ${check} ${ASP_CASES}/verify/hertz.yaml ${ASP_RUNS}/contact_hertz
   --participants block,cylinder,contact)
 set_tests_properties(contact_hertz_run PROPERTIES FIXTURES_SETUP hertz)
@@ -36,3 +36,9 @@ add_test(NAME contact_monolithic_hertz_against_theory
 set_tests_properties(contact_monolithic_hertz_against_theory PROPERTIES FIXTURES_REQUIRED hertz_mono)
 asperity_failure_test(contact_bad_interpenetrating 1 "interface 'touch': 'lower' and 'upper' interpenetrate at the start by up to 0.02"
   ${orch} run ${ASP_CASES}/bad/contact/interpenetrating.yaml --out ${ASP_RUNS}/contact_bad_interpenetrating)
+# The broker restarts like every participant: lift-off continued from its state at full load
+# (t = 1, contact active) gives the uninterrupted run's contact force and active width.
+add_test(NAME contact_restart_equals_straight_run
+  COMMAND ${ASPERITY_PYTHON} ${ASP_TOOLS}/check_restart_equal.py ${orch} ${ASP_CASES}/verify/contact_liftoff.yaml
+          ${ASP_RUNS}/contact_restart --t1 1.0 --t2 1.5 --participants block,cylinder,contact
+          --monitor contact:touch_force --monitor contact:touch_active_width --rtol 1e-6)

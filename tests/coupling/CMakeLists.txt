@@ -67,3 +67,10 @@ set_tests_properties(coupling_tied_blocks_partitioned PROPERTIES FIXTURES_SETUP 
 add_test(NAME coupling_tied_blocks_equal_monolithic COMMAND ${ASPERITY_PYTHON} -c
   "import json,sys; a=json.load(open('${ASP_RUNS}/tied_blocks/summary.json'))['metrics']; b=json.load(open('${ASP_RUNS}/coupling_tied_blocks_monolithic_reference/summary.json'))['metrics']; d=max(abs(a['tip_'+k]-b['tip_'+k])/abs(b['tip_'+k]) for k in ('ux','uy')); print('partitioned vs monolithic tip displacement, relative difference', d); sys.exit(0 if d < 1e-8 else 1)")
 set_tests_properties(coupling_tied_blocks_equal_monolithic PROPERTIES FIXTURES_REQUIRED "tied_mono;tied_part")
+# What a field solver cannot exchange is refused before it meets its peers, naming what it can.
+asperity_failure_test(coupling_bad_solid_reads_porosity 1
+  "solid_solver cannot read 'porosity' \\(data 'glue_force' on 'top'\\). it reads displacement, force"
+  $<TARGET_FILE:solid_solver> ${ASP_CASES}/bad/coupling/solid_reads_porosity.yaml --participant lower)
+asperity_failure_test(coupling_bad_misspelt_quantity 2
+  "misspelt_quantity.yaml:[0-9]+:[0-9]+: error: 'displacment' is not a valid value .*did you mean 'displacement'"
+  $<TARGET_FILE:orchestrator> validate ${ASP_CASES}/bad/coupling/misspelt_quantity.yaml)

@@ -58,7 +58,13 @@ add_test(NAME poro_layer_on_substrate_coupled COMMAND ${check} ${ASP_CASES}/coup
   --expect "summary['coupling']['converged_windows'] == 12")
 set_tests_properties(poro_layer_on_substrate_coupled PROPERTIES FIXTURES_SETUP layer_on_substrate)
 add_test(NAME poro_layer_on_substrate_equals_standalone COMMAND ${ASPERITY_PYTHON} -c
-  "import csv,json,sys; a=json.load(open('${ASP_RUNS}/poro_layer_on_substrate/summary.json'))['metrics']['layer_leak_rate']; b=[float(r['leak_rate']) for r in csv.DictReader(open('${ASP_RUNS}/poro_layer_squeeze/leak_curve.csv')) if float(r['t']) == 3][0]; d=abs(a/b-1); print('coupled vs standalone leak rate at 45 kPa:', a, b, 'relative difference', d); sys.exit(0 if d < 2e-4 else 1)")
+  "import csv,json,sys; a=json.load(open('${ASP_RUNS}/poro_layer_on_substrate/summary.json'))['metrics']['leak_rate']; b=[float(r['leak_rate']) for r in csv.DictReader(open('${ASP_RUNS}/poro_layer_squeeze/leak_curve.csv')) if float(r['t']) == 3][0]; d=abs(a/b-1); print('coupled vs standalone leak rate at 45 kPa:', a, b, 'relative difference', d); sys.exit(0 if d < 2e-4 else 1)")
 set_tests_properties(poro_layer_on_substrate_equals_standalone PROPERTIES FIXTURES_REQUIRED "layer_squeeze;layer_on_substrate")
 asperity_failure_test(poro_bad_odd_alpha 2 "odd_alpha.yaml:[0-9]+:[0-9]+: error: alpha = 7 is odd.*hint: use an even alpha"
   $<TARGET_FILE:poro_solver> ${ASP_CASES}/bad/poro/odd_alpha.yaml --out ${ASP_RUNS}/poro_bad_odd_alpha)
+# The layer restarts like every participant: the tied layer continued from its state at 1.5
+# levels gives the uninterrupted run's leak rate and settlement.
+add_test(NAME poro_restart_equals_straight_run
+  COMMAND ${ASPERITY_PYTHON} ${ASP_TOOLS}/check_restart_equal.py $<TARGET_FILE:orchestrator>
+          ${ASP_CASES}/coupling/layer_on_substrate.yaml ${ASP_RUNS}/poro_restart --t1 1.5 --t2 2.5
+          --participants substrate,layer --monitor layer:leak_rate --monitor substrate:glue_settlement --rtol 1e-7)

@@ -211,3 +211,34 @@ TEST(PoroCoupling, InterfaceForcesOnTheSkeletonActLikeTheEquivalentTraction) {
   EXPECT_THROW(b.set_contact_flags("top", std::vector<double>(3, 1.0)), UserError);
   EXPECT_THROW(b.set_interface_forces("top", "x", PoroField::Phase::fluid, std::vector<double>(3, 0.0)), UserError);
 }
+
+// Restart states: a layer saved after a step and loaded into a fresh field continues exactly as
+// the field that never stopped; a state of another mesh is refused, saying so.
+TEST(PoroRestart, StateRoundTripContinuesExactlyAndAnotherMeshIsRefused) {
+  PoroField a(squeezed_layer());
+  a.initialize(0);
+  ASSERT_TRUE(a.solve_step(0.1).converged);
+  a.accept_step();
+  StateFile s;
+  a.save_state(s);
+  PoroField b(squeezed_layer());
+  b.initialize(0);
+  b.load_state(s);
+  EXPECT_DOUBLE_EQ(b.time(), 0.1);
+  ASSERT_TRUE(a.solve_step(0.2).converged);
+  ASSERT_TRUE(b.solve_step(0.2).converged);
+  for (int n = 0; n < a.mesh().n_nodes(); ++n) {
+    EXPECT_EQ(a.nodal_pressure(n), b.nodal_pressure(n));
+    EXPECT_EQ(a.nodal_displacement(n), b.nodal_displacement(n));
+  }
+  PoroSetup finer = squeezed_layer();
+  finer.mesh = make_structured_quad_mesh(rectangle({0, 0}, {1e-3, 1e-4}, 6, 2));
+  PoroField c(std::move(finer));
+  c.initialize(0);
+  try {
+    c.load_state(s);
+    FAIL() << "a state of another mesh was accepted";
+  } catch (const UserError& e) {
+    EXPECT_NE(std::string(e.what()).find("restarts on the mesh it stopped on"), std::string::npos) << e.what();
+  }
+}

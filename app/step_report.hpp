@@ -9,7 +9,7 @@
 #include "base/log.hpp"
 #include "base/progress.hpp"
 
-namespace asperity::cfg {
+namespace asperity::app {
 
 class StepReporter {
  public:
@@ -43,4 +43,4 @@ class StepReporter {
   Clock::time_point start_ = Clock::now(), last_ = Clock::now();
 };
 
-}  // namespace asperity::cfg
+}  // namespace asperity::app

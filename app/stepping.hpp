@@ -11,7 +11,7 @@
 #include "base/log.hpp"
 #include "fem/newton.hpp"
 
-namespace asperity::cfg {
+namespace asperity::app {
 
 struct SteppingStats {
   int cutbacks = 0, newton_iterations = 0;
@@ -58,4 +58,4 @@ int advance_fields(const std::vector<Field*>& fields, double t_from, double t_to
   return its;
 }
 
-}  // namespace asperity::cfg
+}  // namespace asperity::app

@@ -1,0 +1,303 @@
+#include "contact_broker/broker_adapter.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+
+#include "base/run_context.hpp"
+#include "config/case_mesh.hpp"
+
+namespace asperity::contact {
+using app::Quantity;
+
+namespace {
+
+const std::vector<std::string> kMonitored = {"force", "peak_pressure", "active_nodes", "active_width",
+                                             "pressure_spread"};
+
+Surface surface(const coupling::MeshView& m, const std::vector<double>& x) {
+  Surface s;
+  for (int i = 0; i < m.n_nodes(); ++i) s.x.emplace_back(x[size_t(2 * i)], x[size_t(2 * i + 1)]);
+  for (const auto& seg : m.segments) s.segments.push_back(seg);
+  return s;
+}
+
+// The binding's key of a pair's side: "<pair>:slave" or "<pair>:master".
+std::string side_key(const std::string& pair, bool slave) { return pair + (slave ? ":slave" : ":master"); }
+
+// c_n: E / h of the softer body, h the slave boundary's mean facet length.
+double default_c_n(const cfg::CaseFile& c, const std::string& slave_body, const std::string& slave_boundary,
+                   const std::string& master_body) {
+  double E = 1e300;
+  Mesh<2> mesh;
+  for (const YAML::Node& b : c.root()["bodies"]) {
+    const std::string bn = b["name"].as<std::string>();
+    if ((bn == slave_body || bn == master_body) && b["material"]["E"]) E = std::min(E, b["material"]["E"].as<double>());
+    if (bn == slave_body) mesh = cfg::mesh_from_case(c, b["mesh"]);
+  }
+  double len = 0;
+  const auto& facets = mesh.boundary(slave_boundary);
+  for (const auto& f : facets) {
+    auto fn = mesh.facet_nodes(f);
+    len += (mesh.nodes[size_t(fn[1])] - mesh.nodes[size_t(fn[0])]).norm();
+  }
+  return E / (len / double(facets.size()));
+}
+
+}  // namespace
+
+BrokerAdapter::BrokerAdapter(const app::ParticipantContext& ctx) : ctx_(ctx) {
+  read_pairs(ctx);
+  if (pairs_.empty()) throw UserError("the case has no contact interface: no broker is needed");
+}
+
+void BrokerAdapter::read_pairs(const app::ParticipantContext& ctx) {
+  const std::string& name = ctx.name;
+  for (const YAML::Node& in : ctx.c.root()["interfaces"]) {
+    if (in["type"].as<std::string>() != "contact") continue;
+    Pair p;
+    p.name = in["name"].as<std::string>();
+    auto side_of = [](const std::string& s) {
+      Side side;
+      side.body = s.substr(0, s.find('.'));
+      side.boundary = s.substr(s.find('.') + 1);
+      return side;
+    };
+    p.slave = side_of(in["between"][0].as<std::string>());
+    p.master = side_of(in["between"][1].as<std::string>());
+    p.search = in["search_distance"].as<double>();
+    // Coupling names: the meshes on this interface, owned by the bodies; data by quantity.
+    for (const auto& m : ctx.config.meshes) {
+      if (m.interface != p.name) continue;
+      Side* s = m.owner == p.slave.body ? &p.slave : m.owner == p.master.body ? &p.master : nullptr;
+      if (!s)
+        throw UserError("coupling mesh '" + m.name + "' of interface '" + p.name + "' is owned by '" + m.owner +
+                        "', which is neither side of it");
+      s->mesh = m.name;
+    }
+    for (const Side* s : {&p.slave, &p.master})
+      if (s->mesh.empty())
+        throw UserError("interface '" + p.name + "': no coupling mesh of body '" + s->body + "' (add meshes: [{name: ..., owner: " +
+                        s->body + ", interface: " + p.name + "}])");
+    for (const auto& d : ctx.config.data) {
+      for (Side* s : {&p.slave, &p.master}) {
+        if (d.mesh != s->mesh) continue;
+        if (d.writer == s->body && d.meaning() == "position") s->position = d.name;
+        if (d.writer == name && d.meaning() == "force") s->force = d.name;
+      }
+      if (d.mesh == p.slave.mesh && d.writer == name && d.meaning() == "multiplier") p.lambda = d.name;
+      if (d.mesh == p.slave.mesh && d.writer == name && d.meaning() == "active") p.active_flags = d.name;
+    }
+    for (const Side* s : {&p.slave, &p.master})
+      if (s->position.empty() || s->force.empty())
+        throw UserError("interface '" + p.name + "': body '" + s->body + "' needs a 'position' data set from it "
+                        "and a 'force' data set from '" + name + "' on mesh '" + s->mesh + "'");
+    if (p.lambda.empty())
+      throw UserError("interface '" + p.name + "': the broker needs a 'multiplier' data set on mesh '" + p.slave.mesh +
+                      "' written and read by '" + name + "'");
+    p.c_n = in["c_n"] ? in["c_n"].as<double>() : default_c_n(ctx.c, p.slave.body, p.slave.boundary, p.master.body);
+    // What the broker exchanges, as bindings on the pair's sides (values in mesh order).
+    const std::string slave = side_key(p.name, true), master = side_key(p.name, false);
+    bindings_.push_back({p.slave.position, p.slave.mesh, slave, Quantity::position, 2, true, {}});
+    bindings_.push_back({p.master.position, p.master.mesh, master, Quantity::position, 2, true, {}});
+    bindings_.push_back({p.lambda, p.slave.mesh, slave, Quantity::multiplier, 1, true, {}});
+    bindings_.push_back({p.lambda, p.slave.mesh, slave, Quantity::multiplier, 1, false, {}});
+    bindings_.push_back({p.slave.force, p.slave.mesh, slave, Quantity::force, 2, false, {}});
+    bindings_.push_back({p.master.force, p.master.mesh, master, Quantity::force, 2, false, {}});
+    if (!p.active_flags.empty()) bindings_.push_back({p.active_flags, p.slave.mesh, slave, Quantity::active, 1, false, {}});
+    pairs_.push_back(std::move(p));
+  }
+}
+
+void BrokerAdapter::start(double t0, const std::optional<StateFile>& restart) {
+  t_ = t_new_ = t0;
+  if (!restart) return;
+  for (Pair& p : pairs_) {
+    const std::string key = "pair." + p.name;
+    if (!restart->has(key + ".multipliers"))
+      throw UserError("the broker's state file '" + restart->path() + "' has no contact pair '" + p.name +
+                      "': it was written for another scene");
+    p.restored = restart->get(key + ".multipliers");
+    const std::vector<double>& flags = restart->grouped(key + ".active", 1);
+    if (flags.size() != p.restored.size()) restart->damaged(key + ".active", "does not match the multipliers");
+    p.active.assign(flags.size(), 0);
+    for (size_t j = 0; j < flags.size(); ++j) p.active[j] = flags[j] > 0.5;
+  }
+}
+
+void BrokerAdapter::connect(app::Participant& p) {
+  participant_ = &p;
+  for (app::BodyBinding& b : bindings_) {
+    b.to_mesh.resize(size_t(p.mesh(b.mesh).n_nodes()));
+    for (size_t k = 0; k < b.to_mesh.size(); ++k) b.to_mesh[k] = int(k);
+  }
+  for (Pair& pair : pairs_) {
+    const size_t ns = size_t(p.mesh(pair.slave.mesh).n_nodes());
+    if (!pair.restored.empty() && pair.restored.size() != ns)
+      throw UserError("the broker's state of pair '" + pair.name + "' has " + std::to_string(pair.restored.size()) +
+                      " slave nodes, the interface mesh " + std::to_string(ns) + ": restart on the same meshes");
+    pair.multipliers.assign(ns, 0.0);
+    pair.slave_forces.assign(2 * ns, 0.0);
+    pair.master_forces.assign(size_t(2 * p.mesh(pair.master.mesh).n_nodes()), 0.0);
+    pair.monitored.assign(kMonitored.size(), 0.0);
+  }
+  check_initial_surfaces(p);
+}
+
+// The surfaces as received (reference configuration): sane, and not already inside each other.
+void BrokerAdapter::check_initial_surfaces(const app::Participant& part) const {
+  for (const Pair& p : pairs_) {
+    for (const Side* s : {&p.slave, &p.master}) {
+      const auto& m = part.mesh(s->mesh);
+      auto x = self_intersection(surface(m, m.coords));
+      if (x[0] >= 0)
+        throw UserError("interface '" + p.name + "': the surface of '" + s->body + "." + s->boundary +
+                        "' crosses itself (segments " + std::to_string(x[0]) + " and " + std::to_string(x[1]) +
+                        "): check the mesh and the boundary's definition");
+    }
+    const auto& ms = part.mesh(p.slave.mesh);
+    const auto& mm = part.mesh(p.master.mesh);
+    MortarCoupling mc0 = mortar_coupling(surface(ms, ms.coords), surface(mm, mm.coords), p.search);
+    double worst = 0;
+    int at = -1;
+    for (size_t j = 0; j < mc0.gap.size(); ++j)
+      if (mc0.D[j] > 0 && mc0.gap[j] / mc0.D[j] < worst) worst = mc0.gap[j] / mc0.D[j], at = int(j);
+    double size = 0;
+    for (const auto& seg : ms.segments)
+      size = std::max(size, std::hypot(ms.coords[size_t(2 * seg[1])] - ms.coords[size_t(2 * seg[0])],
+                                       ms.coords[size_t(2 * seg[1] + 1)] - ms.coords[size_t(2 * seg[0] + 1)]));
+    if (at >= 0 && worst < -1e-6 * size)
+      throw UserError("interface '" + p.name + "': '" + p.slave.body + "' and '" + p.master.body +
+                      "' interpenetrate at the start by up to " + std::to_string(-worst) + " near (" +
+                      std::to_string(ms.coords[size_t(2 * at)]) + ", " + std::to_string(ms.coords[size_t(2 * at + 1)]) +
+                      "): move the bodies apart (or let them touch) in the initial configuration");
+  }
+}
+
+void BrokerAdapter::read(const app::BodyBinding& b, std::span<const double> values) {
+  for (Pair& p : pairs_) {
+    const bool slave = b.boundary == side_key(p.name, true);
+    if (!slave && b.boundary != side_key(p.name, false)) continue;
+    if (b.quantity == Quantity::multiplier) p.multipliers.assign(values.begin(), values.end());
+    else (slave ? p.slave : p.master).x.assign(values.begin(), values.end());
+  }
+}
+
+std::vector<double> BrokerAdapter::write(const app::BodyBinding& b) const {
+  for (const Pair& p : pairs_) {
+    const bool slave = b.boundary == side_key(p.name, true);
+    if (!slave && b.boundary != side_key(p.name, false)) continue;
+    if (b.quantity == Quantity::multiplier) return p.multipliers;
+    if (b.quantity == Quantity::force) return slave ? p.slave_forces : p.master_forces;
+    std::vector<double> flags(p.active.size());  // active
+    for (size_t j = 0; j < flags.size(); ++j) flags[j] = p.active[j] ? 1.0 : 0.0;
+    return flags;
+  }
+  throw UserError("the broker has no data '" + b.data + "'");
+}
+
+NewtonReport BrokerAdapter::solve_step(double t) {
+  t_new_ = t;
+  int changes = 0;
+  for (Pair& p : pairs_) {
+    const int ch = update(p, *participant_);
+    if (RunContext::get().contact_trace)
+      std::fprintf(stderr, "trace window %d iteration %d: %d active, %d changed\n", participant_->window() + 1,
+                   participant_->iteration() + 1, int(std::count(p.active.begin(), p.active.end(), 1)), ch);
+    changes += ch;
+  }
+  changed_ = changes > 0;
+  changes_in_window_ += changes;
+  if (changes > 0) last_change_ = participant_->iteration() + 1;
+  NewtonReport rep;
+  rep.converged = true;
+  return rep;
+}
+
+// One complementarity update of a pair at the positions and multipliers read, its forces and
+// monitored values. Returns the number of slave nodes whose contact status changed.
+int BrokerAdapter::update(Pair& p, const app::Participant& part) {
+  const auto& ms = part.mesh(p.slave.mesh);
+  const auto& mm = part.mesh(p.master.mesh);
+  if (!p.restored.empty()) {  // a restart: the first update starts from the multipliers it stopped with
+    p.multipliers = p.restored;
+    p.restored.clear();
+  }
+  MortarCoupling mc = mortar_coupling(surface(ms, p.slave.x), surface(mm, p.master.x), p.search);
+  const std::vector<double> fn(p.multipliers.size(), 0.0);  // fluid pressure offset: none without fluid
+  const int changes = update_multipliers(mc, p.c_n, fn, p.multipliers, p.active);
+  contact_forces(mc, p.multipliers, p.slave_forces, p.master_forces, mm.n_nodes());
+  // Monitored: total normal force, peak multiplier, active nodes and their extent, and the spread
+  // of the multipliers as pressures (the uniformity of a patch test).
+  double force = 0, peak = 0, xmin = 1e300, xmax = -1e300, lo = 1e300, hi = -1e300;
+  int active = 0;
+  const std::vector<double>& lambda = p.multipliers;
+  const std::vector<double>& xs = p.slave.x;
+  for (size_t j = 0; j < lambda.size(); ++j) {
+    force += mc.D[j] * lambda[j];
+    peak = std::max(peak, lambda[j]);
+    if (!p.active[j]) continue;
+    ++active, xmin = std::min(xmin, xs[2 * j]), xmax = std::max(xmax, xs[2 * j]);
+    lo = std::min(lo, lambda[j]), hi = std::max(hi, lambda[j]);
+  }
+  p.monitored = {force, peak, double(active), active ? xmax - xmin : 0.0,
+                 active ? (hi - lo) / std::max(1e-300, 0.5 * (hi + lo)) : 0.0};
+  p.state_csv = "x,y,lambda,active,weight\n";
+  for (size_t j = 0; j < lambda.size(); ++j) {
+    char row[160];
+    std::snprintf(row, sizeof row, "%.12g,%.12g,%.12g,%d,%.12g\n", xs[2 * j], xs[2 * j + 1], lambda[j],
+                  int(p.active[j]), mc.D[j]);
+    p.state_csv += row;
+  }
+  return changes;
+}
+
+void BrokerAdapter::save_state(StateFile& s) const {
+  s.put("t", t_);
+  for (const Pair& p : pairs_) {
+    s.put("pair." + p.name + ".multipliers", p.multipliers);
+    std::vector<double> flags(p.active.size());
+    for (size_t j = 0; j < flags.size(); ++j) flags[j] = p.active[j] ? 1.0 : 0.0;
+    s.put("pair." + p.name + ".active", flags);
+  }
+}
+
+long BrokerAdapter::n_free_dofs() const {
+  long n = 0;
+  for (const Pair& p : pairs_) n += long(p.multipliers.size());
+  return n;
+}
+
+std::vector<std::string> BrokerAdapter::monitor_names() const {
+  std::vector<std::string> names;
+  for (const Pair& p : pairs_)
+    for (const std::string& k : kMonitored) names.push_back(p.name + "_" + k);
+  return names;
+}
+
+std::vector<double> BrokerAdapter::monitor_values() const {
+  std::vector<double> v;
+  for (const Pair& p : pairs_) v.insert(v.end(), p.monitored.begin(), p.monitored.end());
+  return v;
+}
+
+void BrokerAdapter::on_iteration(int, int) {}
+
+void BrokerAdapter::on_window() {
+  changes_per_window_.push_back(changes_in_window_);
+  last_change_per_window_.push_back(last_change_);
+  changes_in_window_ = 0;
+  last_change_ = 0;
+}
+
+void BrokerAdapter::report(nlohmann::json& extra) const {
+  extra["active_set_changes"] = changes_per_window_;
+  extra["active_set_last_change_iteration"] = last_change_per_window_;
+  // The last state of every pair per slave node, for plots and checks.
+  const std::string run = RunContext::get().run_dir;
+  if (!run.empty())
+    for (const Pair& p : pairs_) std::ofstream(run + "/contact_" + p.name + ".csv") << p.state_csv;
+}
+
+}  // namespace asperity::contact

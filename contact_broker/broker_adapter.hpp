@@ -1,0 +1,87 @@
+#pragma once
+// The contact broker as a coupling participant (app::CoupledField). For every contact interface
+// of the case it reads the current positions of both surfaces (slave = first side, master =
+// second side) and its normal multipliers lambda, computes the dual mortar coupling and weighted
+// gaps, applies the complementarity update of eq:w_KKT,
+//     lambda <- f_n + max(0, lambda - f_n - c_n g),
+// and writes lambda back (it reads its own multipliers: the coupling accelerates them with the
+// rest), the consistent nodal contact forces of both bodies and, where asked, the active-set
+// flags. An active-set change is a topology change for the coupling (the accelerator drops the
+// secants spanning it). Its "solve" is that update; it has no field output.
+#include <map>
+
+#include "app/coupled_field.hpp"
+#include "contact_broker/mortar.hpp"
+
+namespace asperity::contact {
+
+class BrokerAdapter {
+ public:
+  static constexpr const char* program = "contact_broker";
+  static constexpr const char* kind = "broker";
+  struct Checkpoint {
+    double t;
+  };
+
+  explicit BrokerAdapter(const app::ParticipantContext& ctx);
+
+  std::vector<app::BodyBinding>& bindings() { return bindings_; }
+  double max_step() const { return 1e300; }  // one update per coupling iteration
+  void define_meshes(app::Participant&) {}
+  void start(double t0, const std::optional<StateFile>& restart);
+  void connect(app::Participant& p);
+
+  void read(const app::BodyBinding& b, std::span<const double> values);
+  std::vector<double> write(const app::BodyBinding& b) const;
+  Checkpoint checkpoint() const { return {t_}; }
+  // The active set is kept across iterations and windows: it is where the next update starts.
+  void restore(const Checkpoint& c) { t_ = t_new_ = c.t; }
+  NewtonReport solve_step(double t);
+  void accept_step() { t_ = t_new_; }
+  double time() const { return t_; }
+  app::StepVerdict verdict() const { return {"", changed_}; }
+  void save_state(StateFile& s) const;
+  long n_free_dofs() const;
+
+  std::vector<std::string> monitor_names() const;
+  std::vector<double> monitor_values() const;
+  const Mesh<2>* output_mesh() const { return nullptr; }
+  std::vector<OutputField> output_fields() const { return {}; }
+  void on_iteration(int, int iteration);
+  void on_window();
+  void report(nlohmann::json& extra) const;
+
+ private:
+  struct Side {
+    std::string body, boundary;
+    std::string mesh, position, force;  // coupling names
+    std::vector<double> x;               // positions as last read
+  };
+  struct Pair {
+    std::string name;
+    Side slave, master;
+    std::string lambda;        // data of the multipliers (on the slave mesh)
+    std::string active_flags;  // optional: 1 on active slave nodes (a poro layer's no-outflow terms)
+    double c_n = 0, search = 0.1;
+    std::vector<double> multipliers;       // as read, then updated
+    std::vector<double> slave_forces, master_forces;
+    std::vector<char> active;
+    std::vector<double> restored;          // a restart's multipliers, for the first update
+    std::vector<double> monitored;         // force, peak_pressure, active_nodes, active_width, pressure_spread
+    std::string state_csv;                 // the last update, per slave node
+  };
+  void read_pairs(const app::ParticipantContext& ctx);
+  void check_initial_surfaces(const app::Participant& p) const;
+  int update(Pair& pair, const app::Participant& p);
+
+  const app::ParticipantContext& ctx_;
+  std::vector<Pair> pairs_;
+  std::vector<app::BodyBinding> bindings_;
+  const app::Participant* participant_ = nullptr;
+  double t_ = 0, t_new_ = 0;
+  bool changed_ = false;
+  int changes_in_window_ = 0, last_change_ = 0;
+  std::vector<int> changes_per_window_, last_change_per_window_;
+};
+
+}  // namespace asperity::contact

@@ -1,0 +1,74 @@
+#pragma once
+// fluid_solver as a coupling participant (app::CoupledField). It receives the wetted boundaries of
+// the solids (their interface meshes, displacements and velocities), cuts its grid with them,
+// imposes their velocity by Nitsche and returns the consistent nodal forces. It owns no coupling
+// mesh: the field is built once the peers' meshes are known (connect).
+#include <map>
+#include <memory>
+
+#include "app/coupled_field.hpp"
+#include "base/log.hpp"
+#include "fluid_solver/fluid_field.hpp"
+#include "fluid_solver/monitors.hpp"
+
+namespace asperity::fluid {
+
+class FluidAdapter {
+ public:
+  static constexpr const char* program = "fluid_solver";
+  static constexpr const char* kind = "fluid";
+  using Checkpoint = FluidField::Checkpoint;
+
+  explicit FluidAdapter(const app::ParticipantContext& ctx);
+
+  std::vector<app::BodyBinding>& bindings() { return bindings_; }
+  double max_step() const { return step_; }
+  void define_meshes(app::Participant&) {}
+  void start(double t0, const std::optional<StateFile>& restart);
+  void connect(app::Participant& p);
+
+  void read(const app::BodyBinding& b, std::span<const double> values);
+  std::vector<double> write(const app::BodyBinding& b) const;
+  Checkpoint checkpoint() const { return field_->checkpoint(); }
+  void restore(const Checkpoint& c) { field_->restore(c); }
+  NewtonReport solve_step(double t) { return field_->solve_step(t); }
+  void accept_step() { field_->accept_step(); }
+  double time() const { return field_->time(); }
+  // Solved, but the interface moved more than a cell: the coupling must not end a window on it.
+  app::StepVerdict verdict() const { return {field_->oversized_motion(), false}; }
+  void save_state(StateFile& s) const { field_->save_state(s); }
+  long n_free_dofs() const { return field_->n_free_dofs(); }
+
+  std::vector<std::string> monitor_names() const { return fluid::monitor_names(monitors_); }
+  std::vector<double> monitor_values() const;
+  const Mesh<2>* output_mesh() const { return &field_->mesh(); }
+  std::vector<OutputField> output_fields() const { return field_->output_fields(); }
+  void on_iteration(int window, int iteration);
+  void on_window() {}
+  void report(nlohmann::json& extra) const;
+
+ private:
+  // A driven body: reference vertices in boundary order from the solid's interface mesh, and the
+  // displacement and velocity last read for them.
+  struct Driven {
+    std::vector<int> loop;
+    std::vector<Vec2> reference, displacement, velocity;
+  };
+  void drive(int body);
+
+  const app::ParticipantContext& ctx_;
+  Logger log_;
+  std::vector<app::BodyBinding> bindings_;
+  FluidSetup setup_;  // until connect builds the field from it
+  std::map<std::string, int> body_of_;
+  std::map<int, Driven> driven_;
+  std::unique_ptr<FluidField> field_;
+  std::vector<FluidMonitor> monitors_;
+  double step_, t0_ = 0;
+  std::optional<StateFile> restart_;
+  int rebuilds_ = 0, topology_changes_ = 0;
+};
+
+int fluid_main(int argc, char** argv);
+
+}  // namespace asperity::fluid

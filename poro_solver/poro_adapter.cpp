@@ -1,0 +1,96 @@
+#include "poro_solver/poro_adapter.hpp"
+
+#include "coupling_lib/binding/body_binding.hpp"
+#include "poro_solver/poro_case.hpp"
+
+namespace asperity::poro {
+using app::Quantity;
+
+namespace {
+PoroSetup coupled_setup(const app::ParticipantContext& ctx, const std::vector<app::BodyBinding>& bindings) {
+  PoroSetup setup = poro_setup_from_case(ctx.c, coupling::case_body(ctx.c, ctx.name, "poro", "poro layer"));
+  for (const auto& b : bindings)
+    if (b.read && b.quantity == Quantity::displacement) setup.coupled_dirichlet.push_back(b.boundary);
+  setup.name = ctx.name;
+  return setup;
+}
+}  // namespace
+
+PoroAdapter::PoroAdapter(const app::ParticipantContext& ctx)
+    : ctx_(ctx),
+      bindings_(coupling::body_bindings(ctx.c, ctx.config, ctx.name)),
+      field_(coupled_setup(ctx, bindings_)),
+      monitors_(read_monitors(ctx.c, {&field_})),
+      step_(ctx.c.root()["time"]["step"].as<double>()) {
+  coupling::check_quantities(
+      bindings_, program, {Quantity::displacement, Quantity::force, Quantity::fluid_force, Quantity::active},
+      {Quantity::force, Quantity::position, Quantity::displacement, Quantity::velocity, Quantity::seepage,
+       Quantity::porosity, Quantity::permeability, Quantity::pressure});
+}
+
+void PoroAdapter::define_meshes(app::Participant& p) {
+  coupling::set_owned_meshes(p, ctx_.c, ctx_.config, ctx_.name, field_.mesh());
+  coupling::match_nodes(bindings_, p, field_.mesh(), ctx_.name);
+}
+
+void PoroAdapter::start(double t0, const std::optional<StateFile>& restart) {
+  field_.initialize(t0);
+  if (restart) field_.load_state(*restart);
+}
+
+void PoroAdapter::connect(app::Participant& p) { coupling::match_nodes(bindings_, p, field_.mesh(), ctx_.name); }
+
+void PoroAdapter::read(const app::BodyBinding& b, std::span<const double> values) {
+  switch (b.quantity) {
+    case Quantity::displacement: field_.set_interface_displacements(b.boundary, values); break;
+    case Quantity::force: field_.set_interface_forces(b.boundary, b.data, PoroField::Phase::skeleton, values); break;
+    case Quantity::fluid_force: field_.set_interface_forces(b.boundary, b.data, PoroField::Phase::fluid, values); break;
+    default: field_.set_contact_flags(b.boundary, values); break;  // active
+  }
+}
+
+std::vector<double> PoroAdapter::write(const app::BodyBinding& b) const {
+  if (b.quantity == Quantity::force) {
+    std::vector<double> f = field_.interface_reactions(b.boundary);  // what its supports exert
+    for (double& v : f) v = -v;
+    return f;
+  }
+  std::vector<double> out;
+  const std::vector<int> nodes = field_.mesh().boundary_nodes(b.boundary);
+  PoroField::Projected pr;
+  if (b.quantity == Quantity::seepage || b.quantity == Quantity::porosity || b.quantity == Quantity::permeability)
+    pr = field_.projected();
+  for (int n : nodes) {
+    const size_t k = size_t(n);
+    switch (b.quantity) {
+      case Quantity::position: {
+        const Vec2 x = field_.mesh().nodes[k] + field_.nodal_displacement(n);
+        out.insert(out.end(), {x.x(), x.y()});
+        break;
+      }
+      case Quantity::displacement: {
+        const Vec2 d = field_.nodal_displacement(n);
+        out.insert(out.end(), {d.x(), d.y()});
+        break;
+      }
+      case Quantity::velocity: {
+        const Vec2 v = field_.nodal_skeleton_velocity(n);
+        out.insert(out.end(), {v.x(), v.y()});
+        break;
+      }
+      case Quantity::seepage: out.insert(out.end(), {pr.seepage[2 * k], pr.seepage[2 * k + 1]}); break;
+      case Quantity::porosity: out.push_back(pr.porosity[k]); break;
+      case Quantity::permeability: out.push_back(pr.permeability[k]); break;
+      default: out.push_back(field_.nodal_pressure(n)); break;  // pressure
+    }
+  }
+  return out;
+}
+
+std::vector<double> PoroAdapter::monitor_values() const {
+  std::vector<double> v;
+  for (const Monitor& m : monitors_) v.push_back(monitor_value(m, field_));
+  return v;
+}
+
+}  // namespace asperity::poro
