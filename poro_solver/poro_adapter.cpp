@@ -1,44 +1,23 @@
 #include "poro_solver/poro_adapter.hpp"
 
-#include "coupling_lib/binding/body_binding.hpp"
 #include "poro_solver/poro_case.hpp"
 
 namespace asperity::poro {
 using app::Quantity;
 
-namespace {
-PoroSetup coupled_setup(const app::ParticipantContext& ctx, const std::vector<app::BodyBinding>& bindings) {
-  PoroSetup setup = poro_setup_from_case(ctx.c, coupling::case_body(ctx.c, ctx.name, "poro", "poro layer"));
-  for (const auto& b : bindings)
-    if (b.read && b.quantity == Quantity::displacement) setup.coupled_dirichlet.push_back(b.boundary);
-  setup.name = ctx.name;
-  return setup;
-}
-}  // namespace
-
 PoroAdapter::PoroAdapter(const app::ParticipantContext& ctx)
-    : ctx_(ctx),
-      bindings_(coupling::body_bindings(ctx.c, ctx.config, ctx.name)),
-      field_(coupled_setup(ctx, bindings_)),
-      monitors_(read_monitors(ctx.c, {&field_})),
-      step_(ctx.c.root()["time"]["step"].as<double>()) {
+    : BodyAdapter(
+          ctx,
+          [&](const std::vector<app::BodyBinding>& bindings) {
+            return app::as_participant(poro_setup_from_case(ctx.c, coupling::case_body(ctx.c, ctx.name, "poro", "poro layer")),
+                                       bindings, ctx.name);
+          },
+          [&](const PoroField& f) { return read_monitors(ctx.c, {&f}); }) {
   coupling::check_quantities(
       bindings_, program, {Quantity::displacement, Quantity::force, Quantity::fluid_force, Quantity::active},
       {Quantity::force, Quantity::position, Quantity::displacement, Quantity::velocity, Quantity::seepage,
        Quantity::porosity, Quantity::permeability, Quantity::pressure});
 }
-
-void PoroAdapter::define_meshes(app::Participant& p) {
-  coupling::set_owned_meshes(p, ctx_.c, ctx_.config, ctx_.name, field_.mesh());
-  coupling::match_nodes(bindings_, p, field_.mesh(), ctx_.name);
-}
-
-void PoroAdapter::start(double t0, const std::optional<StateFile>& restart) {
-  field_.initialize(t0);
-  if (restart) field_.load_state(*restart);
-}
-
-void PoroAdapter::connect(app::Participant& p) { coupling::match_nodes(bindings_, p, field_.mesh(), ctx_.name); }
 
 void PoroAdapter::read(const app::BodyBinding& b, std::span<const double> values) {
   switch (b.quantity) {
@@ -85,12 +64,6 @@ std::vector<double> PoroAdapter::write(const app::BodyBinding& b) const {
     }
   }
   return out;
-}
-
-std::vector<double> PoroAdapter::monitor_values() const {
-  std::vector<double> v;
-  for (const Monitor& m : monitors_) v.push_back(monitor_value(m, field_));
-  return v;
 }
 
 }  // namespace asperity::poro

@@ -3,7 +3,7 @@
 #include <cstdio>
 #include <memory>
 
-#include "app/standalone_run.hpp"
+#include "app/stepped_bodies.hpp"
 #include "config/time_grid.hpp"
 #include "poro_solver/monitors.hpp"
 #include "poro_solver/poro_adapter.hpp"
@@ -13,24 +13,10 @@
 namespace asperity::poro {
 namespace {
 
-std::string newton_failure(const PoroField& f, int step, double t, const NewtonReport& rep) {
-  char head[256];
-  std::snprintf(head, sizeof head, "layer '%s': Newton did not converge in step %d (t = %.6g): ",
-                f.setup().name.c_str(), step, t);
-  const bool local = rep.failure.find("porosity") != std::string::npos ||
-                     rep.failure.find("inverted") != std::string::npos ||
-                     rep.failure.find("J phi") != std::string::npos;
-  return std::string(head) + rep.failure + "\n" + rep.history() + "  hint: " +
-         (local ? "the load squeezes the layer past an admissible state (pores closed or cells "
-                  "inverted): reduce the load or time.step, or keep material.eta > 0 so the "
-                  "porosity stays positive"
-                : "reduce time.step, raise time.newton.max_iterations, or check the loads and units");
-}
-
-class PoroLayers final : public app::StandaloneFields {
+class PoroLayers final : public app::SteppedBodies<PoroField, Monitor> {
  public:
   PoroLayers(const cfg::CaseFile& c, const RunDirectory& dir, const std::string& prefix, const Logger& log)
-      : log_(log) {
+      : SteppedBodies(c, log, "layer", "layers") {
     std::vector<YAML::Node> bodies;
     for (const YAML::Node& body : c.root()["bodies"]) {
       if (body["type"].as<std::string>() != "poro") continue;
@@ -46,44 +32,13 @@ class PoroLayers final : public app::StandaloneFields {
     }
     if (fields_.empty())
       c.fail(c.root()["bodies"], "the case has no poro layer for poro_solver", "add a body of type poro under 'bodies:'");
-    std::vector<const PoroField*> views;
-    for (const auto& f : fields_) views.push_back(f.get()), stepped_.push_back(f.get());
-    monitors_ = read_monitors(c, views);
+    set_up([&](const std::vector<const PoroField*>& views) { return read_monitors(c, views); });
     const std::vector<double> times = cfg::time_grid(cfg::time_grid_spec(c.root()["time"]));
     for (size_t b = 0; b < fields_.size(); ++b)
       references_.push_back(make_reference_check(c, bodies[b], *fields_[b], times, dir, prefix));
-    max_cutbacks_ = c.root()["time"]["max_cutbacks"].as<int>();
     for (const auto& f : fields_) f->initialize(0.0);
   }
 
-  std::vector<std::string> output_names() const override {
-    std::vector<std::string> n;
-    for (const auto& f : fields_) n.push_back(f->setup().name);
-    return n;
-  }
-  const Mesh<2>& output_mesh(size_t b) const override { return fields_[b]->mesh(); }
-  std::vector<OutputField> output_fields(size_t b) const override { return fields_[b]->output_fields(); }
-  long dofs() const override {
-    long n = 0;
-    for (const auto& f : fields_) n += f->n_free_dofs();
-    return n;
-  }
-  std::string describe() const override {
-    return std::to_string(fields_.size()) + " layer" + (fields_.size() > 1 ? "s" : "") + ", " +
-           std::to_string(dofs()) + " unknowns";
-  }
-  int step(int s, double t_from, double t_to, app::SteppingStats& stats) override {
-    auto failure = [&](size_t b, int step, double t, const NewtonReport& rep) {
-      return newton_failure(*fields_[b], step, t, rep);
-    };
-    return app::advance_fields(stepped_, t_from, t_to, s, 0, max_cutbacks_, stats, log_, failure);
-  }
-  std::vector<std::string> monitor_names() const override { return poro::monitor_names(monitors_); }
-  std::vector<double> monitor_values() const override {
-    std::vector<double> v;
-    for (const Monitor& m : monitors_) v.push_back(monitor_value(m, *fields_[size_t(m.spec.body_index)]));
-    return v;
-  }
   void after_step(int s, double t, bool) override {
     for (size_t b = 0; b < fields_.size(); ++b)
       if (references_[b]) references_[b]->record(*fields_[b], t, s);
@@ -105,12 +60,21 @@ class PoroLayers final : public app::StandaloneFields {
   }
 
  private:
-  const Logger& log_;
-  std::vector<std::unique_ptr<PoroField>> fields_;
-  std::vector<PoroField*> stepped_;
-  std::vector<Monitor> monitors_;
+  std::string newton_failure(const PoroField& f, int step, double t, const NewtonReport& rep) const override {
+    char head[256];
+    std::snprintf(head, sizeof head, "layer '%s': Newton did not converge in step %d (t = %.6g): ",
+                  f.setup().name.c_str(), step, t);
+    const bool local = rep.failure.find("porosity") != std::string::npos ||
+                       rep.failure.find("inverted") != std::string::npos ||
+                       rep.failure.find("J phi") != std::string::npos;
+    return std::string(head) + rep.failure + "\n" + rep.history() + "  hint: " +
+           (local ? "the load squeezes the layer past an admissible state (pores closed or cells "
+                    "inverted): reduce the load or time.step, or keep material.eta > 0 so the "
+                    "porosity stays positive"
+                  : "reduce time.step, raise time.newton.max_iterations, or check the loads and units");
+  }
+
   std::vector<std::unique_ptr<ReferenceCheck>> references_;
-  int max_cutbacks_ = 0;
 };
 
 }  // namespace

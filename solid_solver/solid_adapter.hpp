@@ -3,51 +3,20 @@
 // the participant named like it. Its coupling meshes are its sides of the case's interfaces; it
 // reads forces (applied as nodal loads) or displacements (prescribed: the Dirichlet side), and
 // writes displacements, positions, velocities, or the forces it exerts on its neighbour.
-#include "app/coupled_field.hpp"
+#include "app/body_adapter.hpp"
 #include "solid_solver/monitors.hpp"
 #include "solid_solver/solid_field.hpp"
 
 namespace asperity::solid {
 
-class SolidAdapter {
+class SolidAdapter : public app::BodyAdapter<SolidField, Monitor> {
  public:
   static constexpr const char* program = "solid_solver";
   static constexpr const char* kind = "body";
-  using Checkpoint = SolidField::Checkpoint;
 
   explicit SolidAdapter(const app::ParticipantContext& ctx);
-
-  std::vector<app::BodyBinding>& bindings() { return bindings_; }
-  double max_step() const { return step_; }
-  void define_meshes(app::Participant& p);
-  void start(double t0, const std::optional<StateFile>& restart);
-  void connect(app::Participant& p);
-
   void read(const app::BodyBinding& b, std::span<const double> values);
   std::vector<double> write(const app::BodyBinding& b) const;
-  Checkpoint checkpoint() const { return field_.checkpoint(); }
-  void restore(const Checkpoint& c) { field_.restore(c); }
-  NewtonReport solve_step(double t) { return field_.solve_step(t); }
-  void accept_step() { field_.accept_step(); }
-  double time() const { return field_.time(); }
-  app::StepVerdict verdict() const { return {}; }
-  void save_state(StateFile& s) const { field_.save_state(s); }
-  long n_free_dofs() const { return field_.n_free_dofs(); }
-
-  std::vector<std::string> monitor_names() const { return solid::monitor_names(monitors_); }
-  std::vector<double> monitor_values() const;
-  const Mesh<2>* output_mesh() const { return &field_.mesh(); }
-  std::vector<OutputField> output_fields() const { return field_.output_fields(); }
-  void on_iteration(int, int) {}
-  void on_window() {}
-  void report(nlohmann::json&) const {}
-
- private:
-  const app::ParticipantContext& ctx_;
-  std::vector<app::BodyBinding> bindings_;
-  SolidField field_;
-  std::vector<Monitor> monitors_;
-  double step_;
 };
 
 // The solid_solver program: standalone runs and the participant.

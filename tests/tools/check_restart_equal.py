@@ -9,28 +9,11 @@ participant must have written its state; the restarted run starts at T1; every m
 at every time both runs have agrees to R relative to the largest |value| of the series.
 """
 import argparse
-import csv
 import os
 import shutil
-import subprocess
 import sys
 
-
-def run(orch, case, out, sets, restart=None):
-    cmd = [orch, "run", case, "--out", out]
-    for s in sets:
-        cmd += ["--set", s]
-    if restart:
-        cmd += ["--restart-from", restart]
-    p = subprocess.run(cmd, capture_output=True, text=True)
-    if p.returncode != 0:
-        print(p.stdout[-2000:], p.stderr[-2000:])
-    return p
-
-
-def series(out, participant, name):
-    with open(os.path.join(out, participant + "_monitors.csv")) as f:
-        return {round(float(r["t"]), 9): float(r[name]) for r in csv.DictReader(f)}
+from check_restart import monitor as series, run
 
 
 def main():
@@ -70,7 +53,7 @@ def main():
         sys.exit(1)
     for m in a.monitor:
         participant, name = m.split(":")
-        ref, got = series(d("straight"), participant, name), series(d("second"), participant, name)
+        ref, got = series(d("straight"), name, participant), series(d("second"), name, participant)
         common = sorted(t for t in got if t in ref)
         scale = max(abs(v) for v in ref.values()) or 1.0
         worst = max(abs(got[t] - ref[t]) for t in common) / scale if common else float("inf")
