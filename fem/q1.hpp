@@ -42,6 +42,64 @@ struct Q1 {
   }
 };
 
+// Values and physical gradients at one reference point xi of a cell with nodes X, and the
+// Jacobian determinant of the map there. Throws InvertedElementError (cell_id, point) if the map
+// is not orientation-preserving at xi.
+template <int dim>
+struct PointShape {
+  typename Q1<dim>::Values N;
+  typename Q1<dim>::Gradients dN;
+  double det = 0;
+};
+template <int dim>
+PointShape<dim> shape_at(const Eigen::Matrix<double, dim, Q1<dim>::n>& X, const typename Q1<dim>::Point& xi,
+                         int cell_id, int point = -1) {
+  PointShape<dim> s;
+  s.N = Q1<dim>::values(xi);
+  const typename Q1<dim>::Gradients G = Q1<dim>::reference_gradients(xi);
+  const Eigen::Matrix<double, dim, dim> J = X * G.transpose();
+  s.det = J.determinant();
+  if (!(s.det > 0)) throw InvertedElementError(cell_id, point, s.det);
+  s.dN = J.transpose().inverse() * G;
+  return s;
+}
+
+// The reference point of physical point P in a convex cell with nodes X (Newton on the Q1 map).
+template <int dim>
+typename Q1<dim>::Point reference_point(const Eigen::Matrix<double, dim, Q1<dim>::n>& X,
+                                        const Eigen::Matrix<double, dim, 1>& P) {
+  typename Q1<dim>::Point xi = Q1<dim>::Point::Zero();
+  for (int it = 0; it < 30; ++it) {
+    const Eigen::Matrix<double, dim, 1> r = X * Q1<dim>::values(xi) - P;
+    const Eigen::Matrix<double, dim, dim> J = X * Q1<dim>::reference_gradients(xi).transpose();
+    const typename Q1<dim>::Point dx = J.inverse() * r;
+    xi -= dx;
+    if (dx.norm() < 1e-14) break;
+  }
+  return xi;
+}
+
+// Q1 on an axis-aligned box [lo, hi] (a structured grid's cell) at any physical point x: the
+// affine special case, without a Jacobian to invert (the cut fluid's hot path). Nodes
+// counter-clockwise from lo.
+struct BoxShape {
+  double N[4];
+  double dN[4][2];
+};
+inline BoxShape box_shape(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, const Eigen::Vector2d& x) {
+  const Eigen::Vector2d d = hi - lo;
+  const double s = (x.x() - lo.x()) / d.x(), t = (x.y() - lo.y()) / d.y();
+  BoxShape sh;
+  const double Ns[4] = {1 - s, s, s, 1 - s}, Nt[4] = {1 - t, 1 - t, t, t};
+  const double dNs[4] = {-1, 1, 1, -1}, dNt[4] = {-1, -1, 1, 1};
+  for (int a = 0; a < 4; ++a) {
+    sh.N[a] = Ns[a] * Nt[a];
+    sh.dN[a][0] = dNs[a] * Nt[a] / d.x();
+    sh.dN[a][1] = Ns[a] * dNt[a] / d.y();
+  }
+  return sh;
+}
+
 // Shape data of one cell at every quadrature point: physical gradients and JxW. Reference values
 // and gradients are computed once per rule; reinit() maps them to a cell.
 template <int dim>

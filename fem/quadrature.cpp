@@ -32,6 +32,19 @@ QuadratureRule<1> gauss_1d(int n) {
   return q;
 }
 
+const GaussPoints& gauss_points(int n) {
+  static const std::vector<GaussPoints> rules = [] {
+    std::vector<GaussPoints> r(7);
+    for (int k = 1; k <= 6; ++k) {
+      const QuadratureRule<1> q = gauss_1d(k);
+      for (int i = 0; i < k; ++i) r[size_t(k)].x.push_back(q.points[size_t(i)][0]), r[size_t(k)].w.push_back(q.weights[size_t(i)]);
+    }
+    return r;
+  }();
+  if (n < 1 || n > 6) throw UserError("Gauss rule with " + std::to_string(n) + " points: use 1 to 6");
+  return rules[size_t(n)];
+}
+
 template <>
 QuadratureRule<1> gauss<1>(int n) {
   return gauss_1d(n);

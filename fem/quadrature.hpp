@@ -18,4 +18,10 @@ QuadratureRule<1> gauss_1d(int n);
 template <int dim>
 QuadratureRule<dim> gauss(int n);
 
+// The n-point rule on [-1, 1] as plain lists, computed once per n (hot loops over points).
+struct GaussPoints {
+  std::vector<double> x, w;
+};
+const GaussPoints& gauss_points(int n);
+
 }  // namespace asperity

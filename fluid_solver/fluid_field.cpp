@@ -9,7 +9,7 @@
 #include "fem/errors.hpp"
 #include "fem/petsc.hpp"
 #include "fem/segment.hpp"
-#include "fluid_solver/quadrature.hpp"
+#include "fem/quadrature.hpp"
 
 namespace asperity::fluid {
 namespace {
@@ -163,7 +163,7 @@ void FluidField::extend_to_exposed_nodes() {
         const double d = (0.5 * (g.lower(c) + g.upper(c)) - p).norm();
         if (d > best * (1 + 1e-9)) continue;
         if (d < best * (1 - 1e-9)) best = d, count = 0, value[0] = value[1] = value[2] = 0;
-        const kernels::Shape sh = kernels::q1_shape(g.lower(c), g.upper(c), p);
+        const BoxShape sh = box_shape(g.lower(c), g.upper(c), p);
         const auto nodes = g.cell_nodes(c);
         for (int a = 0; a < 4; ++a)
           for (int k = 0; k < 3; ++k) value[k] += sh.N[a] * x_old_[size_t(3 * nodes[size_t(a)] + k)];
@@ -387,9 +387,9 @@ std::vector<int> FluidField::host_cells() const {
   return hosts;
 }
 
-kernels::Shape FluidField::shape(int c, const Vec2& p) const {
+BoxShape FluidField::shape(int c, const Vec2& p) const {
   const int k = host(c);
-  return kernels::q1_shape(setup_.grid.lower(k), setup_.grid.upper(k), p);
+  return box_shape(setup_.grid.lower(k), setup_.grid.upper(k), p);
 }
 
 std::array<double, 12> FluidField::gather(int c) const {
@@ -446,13 +446,13 @@ void FluidField::cell_terms(int c, const T* x, T* R) const {
   };
   if (cc.kind == cut::CellKind::fluid) {
     const Vec2 mid = 0.5 * (lo + hi), half = 0.5 * (hi - lo);
-    for (double a : kGauss2)
-      for (double b : kGauss2) volume(mid + Vec2(half.x() * a, half.y() * b), half.prod());
+    for (double a : gauss_points(2).x)
+      for (double b : gauss_points(2).x) volume(mid + Vec2(half.x() * a, half.y() * b), half.prod());
   } else {
     for (const cut::QuadraturePoint& q : cc.points) volume(q.x, q.w);
     for (const cut::InterfacePiece& piece : cc.interface) {
       const double L = piece.length();
-      for (double s : kGauss2) {
+      for (double s : gauss_points(2).x) {
         const Vec2 p = piece.a + 0.5 * (1 + s) * (piece.b - piece.a);
         const Vec2 gv = boundary_velocity(piece, p);
         const double gd[2] = {gv.x(), gv.y()};
@@ -474,7 +474,7 @@ void FluidField::cell_terms(int c, const T* x, T* R) const {
     else if (side == 3 && j == g.ny() - 1) a = Vec2(lo.x(), hi.y()), b = hi, n = Vec2(0, 1);
     else continue;
     const double L = (b - a).norm();
-    for (double s : kGauss2) {
+    for (double s : gauss_points(2).x) {
       const Vec2 p = a + 0.5 * (1 + s) * (b - a);
       // Parts of the side covered by a body are not fluid (checked point by point).
       if (cc.kind == cut::CellKind::cut) {
@@ -510,7 +510,7 @@ void FluidField::face_terms(int f, const T* x1, const T* x2, T* R) const {
   }
   const double ghost = ghost_weight_[size_t(f)];
   const double L = (b - a).norm();
-  for (double s : kGauss2) {
+  for (double s : gauss_points(2).x) {
     const Vec2 p = a + 0.5 * (1 + s) * (b - a);
     kernels::face_point(setup_.flow, setup_.stabilisation, step_parameters(), x1, x2, shape(gf.first, p),
                         shape(gf.second, p), n, h, 0.5 * L, ghost, R);

@@ -177,7 +177,7 @@ class FluidField final : public NonlinearProblem {
   std::array<double, 12> gather(int c) const;  // the unknowns of c's host cell
   int host(int c) const { return host_.empty() ? c : host_[size_t(c)]; }
   std::vector<int> host_cells() const;  // per cell: the cell whose polynomial it uses
-  kernels::Shape shape(int c, const Vec2& p) const;  // Q1 shape of c's (host's) polynomial at p
+  BoxShape shape(int c, const Vec2& p) const;  // Q1 shape of c's (host's) polynomial at p
   kernels::StepParameters step_parameters() const;
   Vec2 boundary_velocity(const cut::InterfacePiece& piece, const Vec2& x) const;
   // Calls visit(piece, point, traction times weight) at every Nitsche point on body b: the

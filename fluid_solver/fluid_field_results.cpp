@@ -8,7 +8,7 @@
 #include "fem/petsc.hpp"
 #include "fem/segment.hpp"
 #include "fluid_solver/fluid_field.hpp"
-#include "fluid_solver/quadrature.hpp"
+#include "fem/quadrature.hpp"
 
 namespace asperity::fluid {
 
@@ -33,7 +33,7 @@ void FluidField::visit_traction_points(int b, const TractionVisitor& visit) cons
     const std::array<double, 12> x = gather(c);
     for (const cut::InterfacePiece& piece : cc.interface) {
       if (piece.body != b) continue;
-      for (double s : kGauss2) {
+      for (double s : gauss_points(2).x) {
         const Vec2 p = piece.a + 0.5 * (1 + s) * (piece.b - piece.a);
         const Vec2 gv = boundary_velocity(piece, p);
         const double gd[2] = {gv.x(), gv.y()};
@@ -84,10 +84,10 @@ FlowErrors FluidField::errors() const {
       continue;
     }
     const Vec2 mid = 0.5 * (g.lower(c) + g.upper(c)), half = 0.5 * (g.upper(c) - g.lower(c));
-    for (int a = 0; a < 3; ++a)
-      for (int b = 0; b < 3; ++b)
-        samples.push_back({mid + Vec2(half.x() * kGauss3[a], half.y() * kGauss3[b]),
-                           kGauss3w[a] * kGauss3w[b] * half.prod(), c});
+    const GaussPoints& g3 = gauss_points(3);
+    for (size_t a = 0; a < 3; ++a)
+      for (size_t b = 0; b < 3; ++b)
+        samples.push_back({mid + Vec2(half.x() * g3.x[a], half.y() * g3.x[b]), g3.w[a] * g3.w[b] * half.prod(), c});
   }
   double p_shift = 0, area = 0;
   std::array<double, 12> xc{};

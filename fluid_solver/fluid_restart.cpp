@@ -107,7 +107,7 @@ void FluidField::load_state(const StateFile& s) {
         throw UserError("state file '" + s.path() + "': the fluid at node (" + std::to_string(p.x()) + ", " +
                         std::to_string(p.y()) + ") of the new grid has no fluid cell of the old grid within two "
                         "cells; the new grid must cover the old fluid domain");
-      const kernels::Shape sh = kernels::q1_shape(old.lower(c), old.upper(c), p);
+      const BoxShape sh = box_shape(old.lower(c), old.upper(c), p);
       const auto nodes = old.cell_nodes(c);
       for (int k = 0; k < 3; ++k)
         for (int a = 0; a < 4; ++a) {

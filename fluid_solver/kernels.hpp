@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "fem/dual.hpp"
+#include "fem/q1.hpp"
 
 namespace asperity::fluid::kernels {
 
@@ -42,33 +43,13 @@ struct StepParameters {
   double sigma(double rho) const { return steady ? 0.0 : rho * c0 / dt; }  // reaction scale
 };
 
-// Q1 values and physical gradients at a point of the rectangle [lo, hi].
-struct Shape {
-  double N[4];
-  double dN[4][2];
-};
-
-inline Shape q1_shape(const Vec2& lo, const Vec2& hi, const Vec2& x) {
-  const Vec2 d = hi - lo;
-  const double s = (x.x() - lo.x()) / d.x(), t = (x.y() - lo.y()) / d.y();
-  Shape sh;
-  const double Ns[4] = {1 - s, s, s, 1 - s}, Nt[4] = {1 - t, 1 - t, t, t};
-  const double dNs[4] = {-1, 1, 1, -1}, dNt[4] = {-1, -1, 1, 1};
-  for (int a = 0; a < 4; ++a) {
-    sh.N[a] = Ns[a] * Nt[a];
-    sh.dN[a][0] = dNs[a] * Nt[a] / d.x();
-    sh.dN[a][1] = Ns[a] * dNt[a] / d.y();
-  }
-  return sh;
-}
-
 template <class T>
 struct Fields {
   T u[2], g[2][2], p, gp[2];  // g[i][j] = d u_i / d x_j
 };
 
 template <class T>
-Fields<T> fields(const T* x, const Shape& s) {
+Fields<T> fields(const T* x, const BoxShape& s) {
   Fields<T> f;
   for (int i = 0; i < 2; ++i) {
     f.u[i] = T(0.0), f.gp[i] = T(0.0);
@@ -97,7 +78,7 @@ T speed(const T* u) {
 // - div(2 mu eps(u)) + grad p = f and continuity div u = 0 (tested with +q).
 template <class T>
 void volume_point(const Flow& fl, const StepParameters& sp, const T* x, const double* u_old,
-                  const double* u_older, const Shape& s, double w, const double* f, T* R) {
+                  const double* u_older, const BoxShape& s, double w, const double* f, T* R) {
   const Fields<T> F = fields(x, s);
   T conv[2], eps[2][2];
   for (int i = 0; i < 2; ++i) {
@@ -128,7 +109,7 @@ void volume_point(const Flow& fl, const StepParameters& sp, const T* x, const do
 // their weight `ghost` (0: not a ghost face).
 template <class T>
 void face_point(const Flow& fl, const Stabilisation& st, const StepParameters& sp, const T* x1, const T* x2,
-                const Shape& s1, const Shape& s2, const Vec2& n, double h, double w, double ghost, T* R) {
+                const BoxShape& s1, const BoxShape& s2, const Vec2& n, double h, double w, double ghost, T* R) {
   const Fields<T> A = fields(x1, s1), B = fields(x2, s2);
   T jump_u[2], jump_p = T(0.0), u_mean[2];
   for (int i = 0; i < 2; ++i) {
@@ -147,7 +128,7 @@ void face_point(const Flow& fl, const Stabilisation& st, const StepParameters& s
   const T c_div = st.divergence * fl.rho * U * (h * h);
   const T c_p = st.pressure * (h * h) / (fl.mu / h + fl.rho * U + sigma * h);
   for (int side = 0; side < 2; ++side) {
-    const Shape& s = side == 0 ? s1 : s2;
+    const BoxShape& s = side == 0 ? s1 : s2;
     const double sign = side == 0 ? 1.0 : -1.0;
     T* Rs = R + 12 * side;
     for (int a = 0; a < 4; ++a) {
@@ -164,7 +145,7 @@ void face_point(const Flow& fl, const Stabilisation& st, const StepParameters& s
 //   -<v, sigma n> - <q n - 2 mu eps(v) n, u - g> + phi/(gamma h) <v, u - g>,
 //   phi = mu + rho |u| h / 6 + rho h^2 / (12 dt).
 template <class T>
-void nitsche_point(const Flow& fl, const Stabilisation& st, const StepParameters& sp, const T* x, const Shape& s,
+void nitsche_point(const Flow& fl, const Stabilisation& st, const StepParameters& sp, const T* x, const BoxShape& s,
                    const Vec2& n, const double* g, double h, double w, T* R) {
   const Fields<T> F = fields(x, s);
   T sn[2], du[2];
@@ -190,7 +171,7 @@ void nitsche_point(const Flow& fl, const Stabilisation& st, const StepParameters
 // The traction the fluid exerts on the body at a Nitsche point (per unit length): the
 // variationally consistent -sigma n + phi/(gamma h) (u - g) (n out of the fluid).
 inline Vec2 body_traction(const Flow& fl, const Stabilisation& st, const StepParameters& sp, const double* x,
-                          const Shape& s, const Vec2& n, const double* g, double h) {
+                          const BoxShape& s, const Vec2& n, const double* g, double h) {
   const Fields<double> F = fields(x, s);
   const double sigma = sp.sigma(fl.rho);
   const double phi = fl.mu + fl.rho * speed(F.u) * (h / 6) + sigma * h * h / 12;
@@ -206,7 +187,7 @@ inline Vec2 body_traction(const Flow& fl, const Stabilisation& st, const StepPar
 // Outer boundary point with unit outward normal n: prescribed traction t (-<v, t>), or the
 // "do nothing" condition mu grad(u) n - p n = 0 of the gradient form (-<v, mu grad(u)^T n>).
 template <class T>
-void outer_point(const Flow& fl, const T* x, const Shape& s, const Vec2& n, const double* t, bool do_nothing,
+void outer_point(const Flow& fl, const T* x, const BoxShape& s, const Vec2& n, const double* t, bool do_nothing,
                  double w, T* R) {
   const Fields<T> F = fields(x, s);
   for (int a = 0; a < 4; ++a)

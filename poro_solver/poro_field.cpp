@@ -6,6 +6,7 @@
 
 #include "fem/dual.hpp"
 #include "fem/q1.hpp"
+#include "fem/boundary_loads.hpp"
 #include "poro_solver/manufactured.hpp"
 
 namespace asperity::poro {
@@ -51,32 +52,9 @@ std::vector<std::vector<int>> cell_dof_lists(const Mesh<2>& m) {
   return out;
 }
 
-// Shape data of a cell at reference point xi.
-PointShape shape_at(const Eigen::Matrix<double, 2, 4>& X, const Eigen::Vector2d& xi, double weight_ref,
-                    int cell, bool scale_by_jacobian) {
-  PointShape ps;
-  ps.N = Q1<2>::values(xi);
-  Eigen::Matrix<double, 2, 4> G = Q1<2>::reference_gradients(xi);
-  Eigen::Matrix2d Jm = X * G.transpose();
-  double det = Jm.determinant();
-  if (!(det > 0)) throw InvertedElementError(cell, -1, det);
-  ps.dN = Jm.transpose().inverse() * G;
-  ps.w = scale_by_jacobian ? weight_ref * det : weight_ref;
-  return ps;
-}
-
-// Reference coordinates of physical point P in a (convex) cell by Newton on the Q1 map.
-Eigen::Vector2d inverse_map(const Eigen::Matrix<double, 2, 4>& X, const Vec2& P) {
-  Eigen::Vector2d xi = Eigen::Vector2d::Zero();
-  for (int it = 0; it < 30; ++it) {
-    Eigen::Vector2d r = X * Q1<2>::values(xi) - P;
-    Eigen::Matrix2d Jm = X * Q1<2>::reference_gradients(xi).transpose();
-    Eigen::Vector2d dx = Jm.inverse() * r;
-    xi -= dx;
-    if (dx.norm() < 1e-14) break;
-  }
-  return xi;
-}
+// The kernels' shape data at a point: the FE core's values and gradients with a weight.
+PointShape point_shape(const asperity::PointShape<2>& s, double w) { return {s.N, s.dN, w}; }
+PointShape point_shape(const CellValues<2>& cv, int q) { return {cv.N(q), cv.dN(q), cv.JxW(q)}; }
 
 double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
 
@@ -121,7 +99,7 @@ PoroField::~PoroField() = default;
 void PoroField::precompute() {
   const Mesh<2>& mesh = setup_.mesh;
   const PoroMaterial& m = setup_.material;
-  QuadratureRule<2> rule = gauss<2>(setup_.quadrature);
+  CellValues<2> cv(gauss<2>(setup_.quadrature));
   cells_.resize(size_t(mesh.n_cells()));
   // Drained constrained modulus of the skeleton for the undrained-limit stabilisation.
   const double lambda = m.E * m.nu / ((1 + m.nu) * (1 - 2 * m.nu)), G = m.E / (2 * (1 + m.nu));
@@ -131,15 +109,16 @@ void PoroField::precompute() {
     auto X = cell_coords(mesh, c);
     for (int a = 0; a < 4; ++a)
       for (int i = 0; i < 2; ++i) g.X[a][i] = X(i, a);
+    try {
+      cv.reinit(X, c);
+    } catch (const InvertedElementError&) {
+      throw UserError("mesh cell " + std::to_string(c) + " of layer '" + setup_.name +
+                      "' has a non-positive Jacobian in the reference configuration; fix the "
+                      "mesh (nodes counter-clockwise, cells convex)");
+    }
     double area = 0;
-    for (size_t q = 0; q < rule.points.size(); ++q) {
-      try {
-        g.points.push_back(shape_at(X, rule.points[q], rule.weights[q], c, true));
-      } catch (const InvertedElementError&) {
-        throw UserError("mesh cell " + std::to_string(c) + " of layer '" + setup_.name +
-                        "' has a non-positive Jacobian in the reference configuration; fix the "
-                        "mesh (nodes counter-clockwise, cells convex)");
-      }
+    for (int q = 0; q < cv.n_points(); ++q) {
+      g.points.push_back(point_shape(cv, q));
       area += g.points.back().w;
     }
     g.h = std::sqrt(area);
@@ -172,7 +151,7 @@ void PoroField::precompute() {
     for (int k = 0; k < 2; ++k) {
       double s = k == 0 ? -gp : gp;
       Eigen::Vector2d xi = 0.5 * (1 - s) * A + 0.5 * (1 + s) * B;
-      fr.points[size_t(k)] = shape_at(X, xi, 1.0, c, false);
+      fr.points[size_t(k)] = point_shape(shape_at<2>(X, xi, c), 1.0);
       fr.X[size_t(k)] = X * fr.points[size_t(k)].N;
     }
     fr.nodes = {mesh.cells[size_t(c)][size_t(f)], mesh.cells[size_t(c)][size_t((f + 1) % 4)]};
@@ -228,7 +207,7 @@ void PoroField::precompute() {
         Vec2 P = P0 + t * D;
         SectionPoint sp;
         sp.cell = c;
-        sp.shape = shape_at(X, inverse_map(X, P), 1.0, c, false);
+        sp.shape = point_shape(shape_at<2>(X, reference_point<2>(X, P), c), 1.0);
         sp.NdA = weight * NdA_unit * (L * (t1 - t0) * 0.5 * line.weights[q]);
         pts.push_back(sp);
       }
@@ -518,38 +497,10 @@ double PoroField::state_norm() const {
 }
 
 void PoroField::add_external(double t, double weight, std::vector<double>& f) const {
-  const Mesh<2>& m = setup_.mesh;
-  const double gp = 1.0 / std::sqrt(3.0);
-  for (const LoadCondition& load : setup_.loads) {
-    const auto& facets = m.boundary(load.boundary);
-    double scale = load.curve(t) * weight;
-    if (load.total_force) {
-      double length = 0;
-      for (const auto& fc : facets) {
-        auto fn = m.facet_nodes(fc);
-        length += (m.nodes[size_t(fn[1])] - m.nodes[size_t(fn[0])]).norm();
-      }
-      scale /= length;
-    }
-    for (const auto& fc : facets) {
-      auto fn = m.facet_nodes(fc);
-      const Vec2 &A = m.nodes[size_t(fn[0])], &B = m.nodes[size_t(fn[1])];
-      double half = 0.5 * (B - A).norm();
-      for (double xi : {-gp, gp}) {
-        Vec2 X = 0.5 * (1 - xi) * A + 0.5 * (1 + xi) * B;
-        Vec2 tr(load.value[0]({X.x(), X.y(), t}), load.value[1]({X.x(), X.y(), t}));
-        double Na[2] = {0.5 * (1 - xi), 0.5 * (1 + xi)};
-        for (int a = 0; a < 2; ++a)
-          for (int i = 0; i < 2; ++i) f[size_t(5 * fn[a] + i)] += scale * Na[a] * tr[i] * half;
-      }
-    }
-  }
-  for (const auto& [source, inf] : interface_forces_) {
-    auto nodes = m.boundary_nodes(inf.boundary);
-    const int off = inf.phase == Phase::skeleton ? 0 : 2;
-    for (size_t j = 0; j < nodes.size(); ++j)
-      for (int i = 0; i < 2; ++i) f[size_t(5 * nodes[j] + off + i)] += weight * inf.forces[2 * j + size_t(i)];
-  }
+  // Nominal tractions on the mixture, and interface forces on the skeleton or the fluid phase.
+  add_traction_loads(setup_.mesh, setup_.loads, t, weight, 5, f);
+  for (const auto& [source, inf] : interface_forces_)
+    add_nodal_forces(setup_.mesh, inf.boundary, inf.forces, weight, 5, inf.phase == Phase::skeleton ? 0 : 2, f);
 }
 
 std::vector<double> PoroField::G_global(double t) const {
@@ -663,13 +614,14 @@ Vec2 PoroField::reaction(const std::string& boundary) const {
 
 PoroErrors PoroField::manufactured_errors() const {
   const Mesh<2>& m = setup_.mesh;
-  QuadratureRule<2> rule = gauss<2>(4);
+  CellValues<2> cv(gauss<2>(4));
   PoroErrors e;
   for (int c = 0; c < m.n_cells(); ++c) {
     auto X = cell_coords(m, c);
+    cv.reinit(X, c);
     std::vector<double> x = gather_x(c);
-    for (size_t q = 0; q < rule.points.size(); ++q) {
-      PointShape ps = shape_at(X, rule.points[q], rule.weights[q], c, true);
+    for (int q = 0; q < cv.n_points(); ++q) {
+      PointShape ps = point_shape(cv, q);
       Vec2 P = X * ps.N;
       ManufacturedPoint ex = manufactured_point(*setup_.manufactured, P);
       Vec2 d = Vec2::Zero(), v = Vec2::Zero();

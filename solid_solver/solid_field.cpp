@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "fem/boundary_loads.hpp"
 #include "fem/jet.hpp"
 #include "fem/q1.hpp"
 #include "solid_solver/kernels.hpp"
@@ -274,38 +275,9 @@ Vec2 SolidField::body_force_at(int cell, int q, const Vec2& X, double t) const {
 }
 
 void SolidField::add_external_loads(double t, double weight, std::vector<double>& f) const {
-  // Nominal tractions on boundary facets (2-point Gauss on each facet) and interface forces.
-  const Mesh<2>& m = setup_.mesh;
-  const double gp = 1.0 / std::sqrt(3.0);
-  for (const LoadCondition& load : setup_.loads) {
-    const auto& facets = m.boundary(load.boundary);
-    double scale = load.curve(t) * weight;
-    if (load.total_force) {
-      double length = 0;
-      for (const auto& fc : facets) {
-        auto fn = m.facet_nodes(fc);
-        length += (m.nodes[size_t(fn[1])] - m.nodes[size_t(fn[0])]).norm();
-      }
-      scale /= length;
-    }
-    for (const auto& fc : facets) {
-      auto fn = m.facet_nodes(fc);
-      const Vec2 &A = m.nodes[size_t(fn[0])], &B = m.nodes[size_t(fn[1])];
-      double half = 0.5 * (B - A).norm();
-      for (double xi : {-gp, gp}) {
-        Vec2 X = 0.5 * (1 - xi) * A + 0.5 * (1 + xi) * B;
-        Vec2 tr(load.value[0]({X.x(), X.y(), t}), load.value[1]({X.x(), X.y(), t}));
-        double Na[2] = {0.5 * (1 - xi), 0.5 * (1 + xi)};
-        for (int a = 0; a < 2; ++a)
-          for (int i = 0; i < 2; ++i) f[size_t(2 * fn[a] + i)] += scale * Na[a] * tr[i] * half;
-      }
-    }
-  }
-  for (const auto& [boundary, forces] : interface_forces_) {
-    auto nodes = m.boundary_nodes(boundary);
-    for (size_t j = 0; j < nodes.size(); ++j)
-      for (int i = 0; i < 2; ++i) f[size_t(2 * nodes[j] + i)] += weight * forces[2 * j + size_t(i)];
-  }
+  // Nominal tractions on boundary facets and interface forces.
+  add_traction_loads(setup_.mesh, setup_.loads, t, weight, 2, f);
+  for (const auto& [boundary, forces] : interface_forces_) add_nodal_forces(setup_.mesh, boundary, forces, weight, 2, 0, f);
 }
 
 void SolidField::assemble(bool with_jacobian) {
