@@ -151,11 +151,18 @@ CutMesh::CutMesh(BackgroundGrid grid, CutOptions options) : grid_(std::move(grid
     }
 }
 
-bool CutMesh::update(const std::vector<BodyBoundary>& input) {
-  // Normalise: counter-clockwise, checked.
+struct CutMesh::Outlines {
+  std::vector<BPolygon> polys;
+  std::vector<BBox> boxes;
+};
+
+// The bodies' outlines counter-clockwise (reversed[b]: given clockwise), inside the box, snapped to
+// grid lines within round-off, and simple.
+std::vector<BodyBoundary> CutMesh::checked_outlines(const std::vector<BodyBoundary>& input,
+                                                    std::vector<char>& reversed) const {
   std::vector<BodyBoundary> bodies = input;
   const Vec2 box_lo(grid_.xs.front(), grid_.ys.front()), box_hi(grid_.xs.back(), grid_.ys.back());
-  std::vector<char> reversed(bodies.size(), 0);
+  reversed.assign(bodies.size(), 0);
   for (size_t bi = 0; bi < bodies.size(); ++bi) {
     BodyBoundary& b = bodies[bi];
     if (b.vertices.size() < 3)
@@ -185,115 +192,128 @@ bool CutMesh::update(const std::vector<BodyBoundary>& input) {
       throw OutlineError(b.name, "body '" + b.name + "': its boundary is not a simple closed polygon (" + why +
                       "); check the vertex order and that no edges cross");
   }
-  // Skip the cut when nothing moved.
+  return bodies;
+}
+
+// No vertex moved more than recut_tolerance of the smallest cell since the last cut (and the
+// retained set is the same): the cut stands.
+bool CutMesh::unchanged(const std::vector<BodyBoundary>& bodies) const {
+  if (n_cuts_ == 0 || bodies.size() != bodies_.size() || retain_ != applied_retain_) return false;
   double hmin = std::numeric_limits<double>::infinity();
   for (int c = 0; c < grid_.n_cells(); ++c) hmin = std::min(hmin, grid_.h(c));
-  if (n_cuts_ > 0 && bodies.size() == bodies_.size()) {
-    bool same = retain_ == applied_retain_;  // a changed retained set needs a new classification
-    for (size_t b = 0; b < bodies.size() && same; ++b) {
-      if (bodies[b].vertices.size() != bodies_[b].vertices.size()) same = false;
-      for (size_t k = 0; same && k < bodies[b].vertices.size(); ++k)
-        if ((bodies[b].vertices[k] - bodies_[b].vertices[k]).norm() > options_.recut_tolerance * hmin) same = false;
-    }
-    if (same) return false;
+  for (size_t b = 0; b < bodies.size(); ++b) {
+    if (bodies[b].vertices.size() != bodies_[b].vertices.size()) return false;
+    for (size_t k = 0; k < bodies[b].vertices.size(); ++k)
+      if ((bodies[b].vertices[k] - bodies_[b].vertices[k]).norm() > options_.recut_tolerance * hmin) return false;
   }
+  return true;
+}
+
+bool CutMesh::update(const std::vector<BodyBoundary>& input) {
+  std::vector<char> reversed;
+  std::vector<BodyBoundary> bodies = checked_outlines(input, reversed);
+  if (unchanged(bodies)) return false;
   bodies_ = std::move(bodies);
   reversed_ = std::move(reversed);
   applied_retain_ = retain_;
   ++n_cuts_;
   for (CellCut& c : cells_) c = CellCut{};
-
-  // Interface pieces, segment by segment, over the cells the segment's box overlaps.
-  std::vector<BPolygon> polys(bodies_.size());
-  std::vector<BBox> boxes(bodies_.size());
+  Outlines o{std::vector<BPolygon>(bodies_.size()), std::vector<BBox>(bodies_.size())};
   for (size_t b = 0; b < bodies_.size(); ++b) {
-    for (const Vec2& p : bodies_[b].vertices) polys[b].outer().push_back(bp(p));
-    polys[b].outer().push_back(bp(bodies_[b].vertices.front()));
-    bg::envelope(polys[b], boxes[b]);
+    for (const Vec2& p : bodies_[b].vertices) o.polys[b].outer().push_back(bp(p));
+    o.polys[b].outer().push_back(bp(bodies_[b].vertices.front()));
+    bg::envelope(o.polys[b], o.boxes[b]);
   }
+  // Interface pieces, segment by segment, then every cell classified.
   std::vector<char> has_piece(cells_.size(), 0);
-  for (size_t b = 0; b < bodies_.size(); ++b) {
-    const auto& V = bodies_[b].vertices;
-    for (size_t k = 0; k < V.size(); ++k) {
-      const Vec2 a = V[k], e = V[(k + 1) % V.size()];
-      const Vec2 t = (e - a).normalized(), n(-t.y(), t.x());  // into the body (it is counter-clockwise)
-      const int c0 = grid_.locate(a.cwiseMin(e)), c1 = grid_.locate(a.cwiseMax(e));
-      for (int j = std::max(c0 / grid_.nx() - 1, 0); j <= std::min(c1 / grid_.nx() + 1, grid_.ny() - 1); ++j)
-        for (int i = std::max(c0 % grid_.nx() - 1, 0); i <= std::min(c1 % grid_.nx() + 1, grid_.nx() - 1); ++i) {
-          const int c = grid_.cell(i, j);
-          const Vec2 lo = grid_.lower(c), hi = grid_.upper(c);
-          double s0, s1;
-          if (!clip_segment(a, e, lo, hi, s0, s1)) continue;
-          // Pieces of the cut segment not covered by other bodies (touching bodies share no fluid).
-          std::vector<std::pair<double, double>> parts = {{s0, s1}};
-          for (size_t o = 0; o < bodies_.size(); ++o) {
-            if (o == b) continue;
-            BLine line{bp(a + s0 * (e - a)), bp(a + s1 * (e - a))};
-            if (!bg::intersects(line, boxes[o])) continue;
-            BMultiLine rest;
-            bg::difference(line, polys[o], rest);
-            std::vector<std::pair<double, double>> kept;
-            const double L = (e - a).norm();
-            for (const BLine& l : rest) {
-              if (l.size() < 2) continue;
-              double u0 = (ev(l.front()) - a).dot(t) / L, u1 = (ev(l.back()) - a).dot(t) / L;
-              if (u0 > u1) std::swap(u0, u1);
-              kept.push_back({u0, u1});
-            }
-            parts = kept;
-            break;  // a segment rarely meets two other bodies; the fluid-side test below catches the rest
-          }
-          const double h = grid_.h(c), eps = 1e-8 * h, tol = 1e-14 * h;
-          for (auto [u0, u1] : parts) {
-            if ((u1 - u0) * (e - a).norm() <= 1e-14 * h) continue;
-            const Vec2 pa = a + u0 * (e - a), pb = a + u1 * (e - a), fluid_side = 0.5 * (pa + pb) - eps * n;
-            // A piece lying on a face of the cell belongs to the cell on its fluid side.
-            bool elsewhere = false;
-            for (int k2 = 0; k2 < 2; ++k2) {
-              if (std::abs(pa[k2] - lo[k2]) <= tol && std::abs(pb[k2] - lo[k2]) <= tol && -n[k2] < 0) elsewhere = true;
-              if (std::abs(pa[k2] - hi[k2]) <= tol && std::abs(pb[k2] - hi[k2]) <= tol && -n[k2] > 0) elsewhere = true;
-            }
-            if (elsewhere) continue;
-            bool in_other = false;
-            for (size_t o = 0; o < bodies_.size() && !in_other; ++o)
-              if (o != b && bg::covered_by(bp(fluid_side), polys[o])) in_other = true;
-            if (in_other) continue;
-            // Segment and parameters in the caller's vertex order (we may have reversed it).
-            int seg = int(k);
-            double s_a = u0, s_b = u1;
-            if (reversed_[b]) {
-              const int nv = int(V.size());
-              seg = ((nv - 2 - int(k)) % nv + nv) % nv;
-              s_a = 1 - u1, s_b = 1 - u0;
-            }
-            cells_[size_t(c)].interface.push_back({int(b), seg, s_a, s_b, pa, pb, n});
-            has_piece[size_t(c)] = 1;
-          }
+  for (size_t b = 0; b < bodies_.size(); ++b)
+    for (size_t k = 0; k < bodies_[b].vertices.size(); ++k) add_segment_pieces(b, k, o, has_piece);
+  classify_cells(o, has_piece);
+  apply_retention();
+  find_regions();
+  return true;
+}
+
+// The pieces of segment k of body b in the cells its box overlaps: the parts not covered by other
+// bodies (touching bodies share no fluid) and not on a cell face whose fluid side is elsewhere.
+void CutMesh::add_segment_pieces(size_t b, size_t k, const Outlines& o, std::vector<char>& has_piece) {
+  const auto& V = bodies_[b].vertices;
+  const Vec2 a = V[k], e = V[(k + 1) % V.size()];
+  const Vec2 t = (e - a).normalized(), n(-t.y(), t.x());  // into the body (it is counter-clockwise)
+  const int c0 = grid_.locate(a.cwiseMin(e)), c1 = grid_.locate(a.cwiseMax(e));
+  for (int j = std::max(c0 / grid_.nx() - 1, 0); j <= std::min(c1 / grid_.nx() + 1, grid_.ny() - 1); ++j)
+    for (int i = std::max(c0 % grid_.nx() - 1, 0); i <= std::min(c1 % grid_.nx() + 1, grid_.nx() - 1); ++i) {
+      const int c = grid_.cell(i, j);
+      const Vec2 lo = grid_.lower(c), hi = grid_.upper(c);
+      double s0, s1;
+      if (!clip_segment(a, e, lo, hi, s0, s1)) continue;
+      std::vector<std::pair<double, double>> parts = {{s0, s1}};
+      for (size_t other = 0; other < bodies_.size(); ++other) {
+        if (other == b) continue;
+        BLine line{bp(a + s0 * (e - a)), bp(a + s1 * (e - a))};
+        if (!bg::intersects(line, o.boxes[other])) continue;
+        BMultiLine rest;
+        bg::difference(line, o.polys[other], rest);
+        std::vector<std::pair<double, double>> kept;
+        const double L = (e - a).norm();
+        for (const BLine& l : rest) {
+          if (l.size() < 2) continue;
+          double u0 = (ev(l.front()) - a).dot(t) / L, u1 = (ev(l.back()) - a).dot(t) / L;
+          if (u0 > u1) std::swap(u0, u1);
+          kept.push_back({u0, u1});
         }
+        parts = kept;
+        break;  // a segment rarely meets two other bodies; the fluid-side test below catches the rest
+      }
+      const double h = grid_.h(c), eps = 1e-8 * h, tol = 1e-14 * h;
+      for (auto [u0, u1] : parts) {
+        if ((u1 - u0) * (e - a).norm() <= 1e-14 * h) continue;
+        const Vec2 pa = a + u0 * (e - a), pb = a + u1 * (e - a), fluid_side = 0.5 * (pa + pb) - eps * n;
+        // A piece lying on a face of the cell belongs to the cell on its fluid side.
+        bool elsewhere = false;
+        for (int k2 = 0; k2 < 2; ++k2) {
+          if (std::abs(pa[k2] - lo[k2]) <= tol && std::abs(pb[k2] - lo[k2]) <= tol && -n[k2] < 0) elsewhere = true;
+          if (std::abs(pa[k2] - hi[k2]) <= tol && std::abs(pb[k2] - hi[k2]) <= tol && -n[k2] > 0) elsewhere = true;
+        }
+        if (elsewhere) continue;
+        bool in_other = false;
+        for (size_t other = 0; other < bodies_.size() && !in_other; ++other)
+          if (other != b && bg::covered_by(bp(fluid_side), o.polys[other])) in_other = true;
+        if (in_other) continue;
+        // Segment and parameters in the caller's vertex order (we may have reversed it).
+        int seg = int(k);
+        double s_a = u0, s_b = u1;
+        if (reversed_[b]) {
+          const int nv = int(V.size());
+          seg = ((nv - 2 - int(k)) % nv + nv) % nv;
+          s_a = 1 - u1, s_b = 1 - u0;
+        }
+        cells_[size_t(c)].interface.push_back({int(b), seg, s_a, s_b, pa, pb, n});
+        has_piece[size_t(c)] = 1;
+      }
     }
-  }
-  // Classify every cell; Booleans only where a boundary passes.
+}
+
+// Every cell: cut where a boundary passes (Booleans only there), else wholly fluid or wholly
+// inside a body (its centre decides).
+void CutMesh::classify_cells(const Outlines& o, const std::vector<char>& has_piece) {
   for (int c = 0; c < grid_.n_cells(); ++c) {
     std::vector<int> candidates;
     const BBox cb(bp(grid_.lower(c)), bp(grid_.upper(c)));
     for (size_t b = 0; b < bodies_.size(); ++b)
-      if (bg::intersects(cb, boxes[b])) candidates.push_back(int(b));
+      if (bg::intersects(cb, o.boxes[b])) candidates.push_back(int(b));
     if (candidates.empty()) continue;
     if (has_piece[size_t(c)]) {
       cut_cell(c, candidates);
       continue;
     }
-    // No boundary inside: the cell is wholly fluid or wholly inside a body (its centre decides).
     const Vec2 centre = 0.5 * (grid_.lower(c) + grid_.upper(c));
     for (int b : candidates)
-      if (bg::covered_by(bp(centre), polys[size_t(b)])) {
+      if (bg::covered_by(bp(centre), o.polys[size_t(b)])) {
         cells_[size_t(c)].kind = CellKind::outside;
         cells_[size_t(c)].fluid_fraction = 0;
       }
   }
-  apply_retention();
-  find_regions();
-  return true;
 }
 
 void CutMesh::cut_cell(int c, const std::vector<int>& candidates) {

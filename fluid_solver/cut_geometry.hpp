@@ -129,6 +129,12 @@ class CutMesh {
   bool region_touches_box(int r) const { return region_touches_box_[size_t(r)] != 0; }
 
  private:
+  struct Outlines;  // the bodies as Boost.Geometry polygons and their boxes (cut_geometry.cpp)
+  // The named steps of update().
+  std::vector<BodyBoundary> checked_outlines(const std::vector<BodyBoundary>& input, std::vector<char>& reversed) const;
+  bool unchanged(const std::vector<BodyBoundary>& bodies) const;
+  void add_segment_pieces(size_t body, size_t segment, const Outlines& o, std::vector<char>& has_piece);
+  void classify_cells(const Outlines& o, const std::vector<char>& has_piece);
   void cut_cell(int c, const std::vector<int>& candidate_bodies);
   void apply_retention();
   void find_regions();

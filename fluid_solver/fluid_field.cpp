@@ -9,6 +9,7 @@
 #include "fem/errors.hpp"
 #include "fem/petsc.hpp"
 #include "fem/segment.hpp"
+#include "fluid_solver/body_motion.hpp"
 #include "fem/quadrature.hpp"
 
 namespace asperity::fluid {
@@ -16,15 +17,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-
-// Which box side a condition names: 0 left, 1 right, 2 bottom, 3 top.
-int side_index(const std::string& s) {
-  if (s == "left") return 0;
-  if (s == "right") return 1;
-  if (s == "bottom") return 2;
-  if (s == "top") return 3;
-  throw UserError("unknown side '" + s + "' of the fluid box; use left, right, bottom or top");
-}
 
 template <int N>
 void unpack(const Dual<N>* R, int n, double* Re, double* Ke) {
@@ -55,7 +47,7 @@ Vec2 EmbeddedBody::velocity_at(const Vec2& x, double t) const {
 }
 
 FluidField::FluidField(FluidSetup setup)
-    : setup_(std::move(setup)), cut_(setup_.grid, setup_.cut), solver_(setup_.linear), log_("fluid") {
+    : setup_(std::move(setup)), cut_(setup_.grid, setup_.cut), topo_(setup_, cut_), solver_(setup_.linear), log_("fluid") {
   const cut::BackgroundGrid& g = setup_.grid;
   if (g.nx() < 1 || g.ny() < 1) throw UserError("the fluid grid needs at least one cell in each direction");
   for (int n = 0; n < g.n_nodes(); ++n) mesh_.nodes.push_back(g.node_point(n));
@@ -96,8 +88,8 @@ void FluidField::initialize(double t0) {
   x_old_ = x_;
   x_older_ = x_;
   have_older_ = false;
-  accepted_active_node_ = active_node_;
-  accepted_active_cell_ = active_cell_;
+  accepted_active_node_ = topo_.active_nodes();
+  accepted_active_cell_ = topo_.active_cells();
 }
 
 void FluidField::set_initial_velocity(const VectorField& u0) {
@@ -115,32 +107,17 @@ void FluidField::update_geometry(double t) {
   for (const EmbeddedBody& b : setup_.bodies) bodies.push_back({b.name, b.vertices_at(t)});
   cut_body_vertices_.clear();
   for (const cut::BodyBoundary& b : bodies) cut_body_vertices_.push_back(b.vertices);
-  // Retention engages once the active set has changed twice between iterations of this step:
-  // one change is the solid settling (a steady window starts from the undeformed body), a second
-  // one is the start of flipping back and forth.
-  retaining_ = retain_in_window_ && step_changes_ >= 2;
-  cut_.retain(retaining_ ? window_cells_ : std::vector<char>{});
+  cut_.retain(retention_.engage());
   const bool recut = cut_.update(bodies);
-  if (retain_in_window_) {
-    window_cells_.resize(size_t(setup_.grid.n_cells()), 0);
-    for (int c = 0; c < setup_.grid.n_cells(); ++c)
-      if (cut_.active(c)) window_cells_[size_t(c)] = 1;
-  }
-  auto ghost_pattern = [&] {
-    std::vector<char> on(ghost_weight_.size());
-    for (size_t f = 0; f < on.size(); ++f) on[f] = ghost_weight_[f] > 0;
-    return on;
-  };
-  const std::vector<char> cells_before = active_cell_, ghost_before = ghost_pattern();
-  const std::vector<int> hosts_before = host_;
-  if (recut || !dofs_) rebuild_topology();
-  if (retain_in_window_) {
-    window_host_.resize(size_t(setup_.grid.n_cells()), -1);
-    for (size_t c = 0; c < host_.size(); ++c)
-      if (host_[c] != int(c)) window_host_[c] = host_[c];
-  }
-  if (solved_in_step_ && (active_cell_ != cells_before || ghost_pattern() != ghost_before || host_ != hosts_before))
-    ++step_changes_;
+  std::vector<char> active(size_t(setup_.grid.n_cells()));
+  for (int c = 0; c < setup_.grid.n_cells(); ++c) active[size_t(c)] = cut_.active(c);
+  retention_.record_cells(active);
+  const std::vector<char> cells_before = topo_.active_cells(), ghost_before = topo_.ghost_pattern();
+  const std::vector<int> hosts_before = topo_.hosts();
+  if ((recut || !topo_.built()) && topo_.update(retention_)) jacobian_assembled_ = false;  // a new matrix
+  retention_.record_hosts(topo_.hosts());
+  retention_.record_change(topo_.active_cells() != cells_before || topo_.ghost_pattern() != ghost_before ||
+                           topo_.hosts() != hosts_before);
   geometry_s_ += since(t0);
 }
 
@@ -151,7 +128,7 @@ void FluidField::extend_to_exposed_nodes() {
   // this is its extension. Relative to the accepted state, so repeated coupling iterations agree.
   const cut::BackgroundGrid& g = setup_.grid;
   for (int n = 0; n < g.n_nodes(); ++n) {
-    if (!active_node_[size_t(n)] || accepted_active_node_[size_t(n)]) continue;
+    if (!topo_.active_nodes()[size_t(n)] || accepted_active_node_[size_t(n)]) continue;
     const int i = n % (g.nx() + 1), j = n / (g.nx() + 1);
     const Vec2 p = g.node_point(n);
     double best = std::numeric_limits<double>::infinity(), value[3] = {0, 0, 0};
@@ -175,216 +152,16 @@ void FluidField::extend_to_exposed_nodes() {
   }
 }
 
-void FluidField::rebuild_topology() {
-  const cut::BackgroundGrid& g = setup_.grid;
-  std::vector<char> active_node(size_t(g.n_nodes()), 0), active_cell(size_t(g.n_cells()), 0);
-  std::vector<int> hosts = host_cells();
-  for (int c = 0; c < g.n_cells(); ++c)
-    if (cut_.active(c)) {
-      active_cell[size_t(c)] = 1;
-      for (int n : g.cell_nodes(hosts[size_t(c)])) active_node[size_t(n)] = 1;
-    }
-  if (assembler_ && active_cell == active_cell_ && hosts == host_) {
-    // The same cells are active: unknowns, constraints and the sparsity pattern stay; only which
-    // faces get the ghost penalty may have changed.
-    set_ghost_faces();
-    return;
-  }
-  ++topology_rebuilds_;
-  jacobian_assembled_ = false;  // a new assembler, a new matrix
-  active_node_ = active_node;
-  active_cell_ = active_cell;
-  host_ = std::move(hosts);
-  dofs_ = std::make_unique<DofMap>(g.n_nodes(), 3);
-  for (int n = 0; n < g.n_nodes(); ++n)
-    if (!active_node[size_t(n)])
-      for (int k = 0; k < 3; ++k) dofs_->constrain_component(n, k, 0);
-  constraints_.clear();
-  auto side_nodes = [&](int side) {
-    std::vector<int> nodes;
-    if (side < 2)
-      for (int j = 0; j <= g.ny(); ++j) nodes.push_back(g.node(side == 0 ? 0 : g.nx(), j));
-    else
-      for (int i = 0; i <= g.nx(); ++i) nodes.push_back(g.node(i, side == 2 ? 0 : g.ny()));
-    return nodes;
-  };
-  std::vector<char> neumann_side(4, 0);
-  for (size_t s = 0; s < setup_.sides.size(); ++s) {
-    const SideCondition& sc = setup_.sides[s];
-    const int side = side_index(sc.side);
-    if (sc.type != SideCondition::Type::velocity) {
-      neumann_side[size_t(side)] = 1;
-      continue;
-    }
-    const int normal_k = side < 2 ? 0 : 1;  // the box is axis-aligned
-    if (sc.components == SideCondition::Components::tangential) neumann_side[size_t(side)] = 1;  // u.n free
-    for (int n : side_nodes(side))
-      if (active_node[size_t(n)])
-        for (int k = 0; k < 2; ++k) {
-          if (sc.components == SideCondition::Components::normal && k != normal_k) continue;
-          if (sc.components == SideCondition::Components::tangential && k == normal_k) continue;
-          constraints_.push_back({int(s), n, k, dofs_->constrain_component(n, k, 0)});
-        }
-  }
-  // Each fluid region without an outflow side gets its pressure pinned at one node.
-  pressure_pin_ = -1;
-  std::vector<char> region_open(size_t(cut_.statistics().regions), 0);
-  for (int c = 0; c < g.n_cells(); ++c) {
-    if (!cut_.active(c)) continue;
-    const int i = c % g.nx(), j = c / g.nx(), r = cut_.cell(c).region;
-    if ((i == 0 && neumann_side[0]) || (i == g.nx() - 1 && neumann_side[1]) || (j == 0 && neumann_side[2]) ||
-        (j == g.ny() - 1 && neumann_side[3]))
-      region_open[size_t(r)] = 1;
-  }
-  for (int c = 0; c < g.n_cells(); ++c) {
-    if (!cut_.active(c)) continue;
-    const int r = cut_.cell(c).region;
-    if (region_open[size_t(r)]) continue;
-    region_open[size_t(r)] = 1;
-    const int n = g.cell_nodes(host(c))[0];
-    const int id = dofs_->constrain_component(n, 2, 0);
-    constraints_.push_back({-1, n, 2, id});
-    pressure_pin_ = id;
-  }
-  dofs_->finalize();
-  std::vector<std::vector<int>> patches;
-  patch_of_cell_.assign(size_t(g.n_cells()), -1);
-  patch_of_face_.assign(cut_.faces().size(), -1);
-  for (int c = 0; c < g.n_cells(); ++c) {
-    if (!cut_.active(c)) continue;
-    std::vector<int> d;
-    for (int n : g.cell_nodes(host(c)))
-      for (int k = 0; k < 3; ++k) d.push_back(3 * n + k);
-    patch_of_cell_[size_t(c)] = int(patches.size());
-    patches.push_back(std::move(d));
-  }
-  for (int f : cut_.active_faces()) {
-    const cut::GridFace& gf = cut_.faces()[size_t(f)];
-    // One polynomial on both sides: no jump. Two aggregated cells: their hosts' own face carries
-    // the penalty (an extra one here would switch on and off with the slivers).
-    if (host(gf.first) == host(gf.second) || (host(gf.first) != gf.first && host(gf.second) != gf.second)) continue;
-    std::vector<int> d = patches[size_t(patch_of_cell_[size_t(gf.first)])];
-    const auto& d2 = patches[size_t(patch_of_cell_[size_t(gf.second)])];
-    d.insert(d.end(), d2.begin(), d2.end());
-    patch_of_face_[size_t(f)] = int(patches.size());
-    patches.push_back(std::move(d));
-  }
-  set_ghost_faces();
-  assembler_ = std::make_unique<Assembler>(*dofs_, std::move(patches));
-}
-
-void FluidField::set_ghost_faces() {
-  const std::vector<cut::GridFace>& faces = cut_.faces();
-  ghost_weight_.assign(faces.size(), 0.0);
-  const double full = setup_.stabilisation.ghost_full_below;
-  if (full >= 1) {
-    for (int f : cut_.ghost_faces()) ghost_weight_[size_t(f)] = 1;
-    // A cell that hosts an aggregated cut cell is treated as cut: a body edge sliding across a
-    // grid line then leaves the penalised faces as they were.
-    std::vector<char> hosting(size_t(setup_.grid.n_cells()), 0);
-    for (size_t c = 0; c < host_.size(); ++c)
-      if (host_[c] != int(c)) hosting[size_t(host_[c])] = 1;
-    for (int f : cut_.active_faces()) {
-      const cut::GridFace& gf = faces[size_t(f)];
-      if (hosting[size_t(gf.first)] || hosting[size_t(gf.second)]) ghost_weight_[size_t(f)] = 1;
-    }
-  } else {
-    // Faded: full weight next to a cut cell with less fluid than `full`, fading linearly to zero
-    // as its fluid fraction reaches 1, so that a body edge entering a fluid cell switches nothing
-    // on (a covered cell kept active counts as fraction 0). A host needs no penalty of its own:
-    // when its aggregated cell empties, it becomes a nearly full cut cell, weight ~0.
-    auto weight = [&](int c) {
-      const cut::CellCut& cc = cut_.cell(c);
-      if (cc.kind != cut::CellKind::cut) return 0.0;
-      const double phi = cc.ghost_only ? 0.0 : cc.fluid_fraction;
-      return std::clamp((1 - phi) / (1 - full), 0.0, 1.0);
-    };
-    for (int f : cut_.ghost_faces()) {
-      const cut::GridFace& gf = faces[size_t(f)];
-      ghost_weight_[size_t(f)] = std::max(weight(gf.first), weight(gf.second));
-    }
-  }
-  if (!retain_in_window_) return;
-  // Retaining: a face keeps the largest ghost weight it had in a solve of this step (its cells
-  // are kept active too), so that switching a cell between fluid and cut cannot flip it either.
-  window_ghost_.resize(ghost_weight_.size(), 0.0);
-  for (size_t f = 0; f < ghost_weight_.size(); ++f) {
-    if (retaining_ && cut_.active(faces[f].first) && cut_.active(faces[f].second))
-      ghost_weight_[f] = std::max(ghost_weight_[f], window_ghost_[f]);
-    window_ghost_[f] = std::max(window_ghost_[f], ghost_weight_[f]);
-  }
-}
-
 void FluidField::set_dirichlet_values(double t) {
   const cut::BackgroundGrid& g = setup_.grid;
-  for (const ConstraintRef& c : constraints_) {
+  for (const CutTopology::ConstraintRef& c : topo_.constraints()) {
     const Vec2 x = g.node_point(c.node);
     double v = 0;
     if (c.side >= 0) v = setup_.sides[size_t(c.side)].value(x, t)[c.component];
     else if (setup_.exact) v = setup_.exact->p(x);  // pinned pressure
-    dofs_->set_value(c.id, v);
+    topo_.dofs().set_value(c.id, v);
   }
-  dofs_->apply_constraints(x_);
-}
-
-std::vector<int> FluidField::host_cells() const {
-  const cut::BackgroundGrid& g = setup_.grid;
-  std::vector<int> hosts(size_t(g.n_cells()));
-  for (int c = 0; c < g.n_cells(); ++c) hosts[size_t(c)] = c;
-  const double theta = setup_.aggregate_fraction;
-  if (theta <= 0) return hosts;
-  auto has_fluid = [&](int c) {
-    const cut::CellCut& cc = cut_.cell(c);
-    return cc.kind != cut::CellKind::outside && !cc.ghost_only;
-  };
-  // Retaining: a cell aggregated in a solve of this step stays aggregated (the aggregated set only
-  // grows, like the active set), so that a fraction crossing the threshold back and forth between
-  // coupling iterations cannot flip the operator.
-  std::vector<char> frozen(size_t(g.n_cells()), 0);
-  if (retaining_ && !window_host_.empty())
-    for (int c = 0; c < g.n_cells(); ++c)
-      frozen[size_t(c)] = window_host_[size_t(c)] >= 0 && has_fluid(c);
-  auto healthy = [&](int c) {
-    return has_fluid(c) && !frozen[size_t(c)] && cut_.cell(c).fluid_fraction >= theta;
-  };
-  for (int c = 0; c < g.n_cells(); ++c) {
-    const cut::CellCut& cc = cut_.cell(c);
-    if (frozen[size_t(c)]) {
-      const int h = window_host_[size_t(c)];
-      if (healthy(h) && cut_.cell(h).region == cc.region) {
-        hosts[size_t(c)] = h;
-        continue;
-      }
-    } else if (cc.kind != cut::CellKind::cut || cc.ghost_only || cc.fluid_fraction >= theta) {
-      continue;
-    }
-    // The host is the healthy neighbour the sliver's fluid touches along the longest stretch of
-    // their shared side: the fluid there is the same fluid (a corner sliver goes to the cell
-    // beside its fluid, not to the one across the body's corner).
-    const Vec2 lo = g.lower(c), hi = g.upper(c);
-    double wet[4] = {0, 0, 0, 0};  // left, right, bottom, top sides
-    const double tol = 1e-12 * g.h(c);
-    for (const std::vector<Vec2>& ring : cc.polygons)
-      for (size_t k = 0; k < ring.size(); ++k) {
-        const Vec2 a = ring[k], b = ring[(k + 1) % ring.size()];
-        const double len = (b - a).norm();
-        if (std::abs(a.x() - lo.x()) <= tol && std::abs(b.x() - lo.x()) <= tol) wet[0] += len;
-        if (std::abs(a.x() - hi.x()) <= tol && std::abs(b.x() - hi.x()) <= tol) wet[1] += len;
-        if (std::abs(a.y() - lo.y()) <= tol && std::abs(b.y() - lo.y()) <= tol) wet[2] += len;
-        if (std::abs(a.y() - hi.y()) <= tol && std::abs(b.y() - hi.y()) <= tol) wet[3] += len;
-      }
-    const int i = c % g.nx(), j = c / g.nx();
-    const int nb[4][2] = {{i - 1, j}, {i + 1, j}, {i, j - 1}, {i, j + 1}};
-    double best = 0;
-    for (int k = 0; k < 4; ++k) {
-      const auto& q = nb[k];
-      if (q[0] < 0 || q[1] < 0 || q[0] >= g.nx() || q[1] >= g.ny()) continue;
-      const int r = g.cell(q[0], q[1]);
-      if (!healthy(r) || cut_.cell(r).region != cc.region) continue;
-      if (wet[k] > best) best = wet[k], hosts[size_t(c)] = r;
-    }
-  }
-  return hosts;
+  topo_.dofs().apply_constraints(x_);
 }
 
 BoxShape FluidField::shape(int c, const Vec2& p) const {
@@ -508,7 +285,7 @@ void FluidField::face_terms(int f, const T* x1, const T* x2, T* R) const {
     a = Vec2(lo1.x(), hi1.y()), b = hi1, n = Vec2(0, 1);
     h = 0.5 * ((hi1 - lo1).y() + (hi2 - lo2).y());
   }
-  const double ghost = ghost_weight_[size_t(f)];
+  const double ghost = topo_.ghost_weight(f);
   const double L = (b - a).norm();
   for (double s : gauss_points(2).x) {
     const Vec2 p = a + 0.5 * (1 + s) * (b - a);
@@ -552,24 +329,25 @@ void FluidField::face_residual(int f, std::vector<double>& Re, std::vector<doubl
 }
 
 void FluidField::assemble(bool with_jacobian) {
-  assembler_->begin(with_jacobian);
+  Assembler& assembler = topo_.assembler();
+  assembler.begin(with_jacobian);
   std::vector<double> Re, Ke;
   const cut::BackgroundGrid& g = setup_.grid;
   for (int c = 0; c < g.n_cells(); ++c) {
-    if (patch_of_cell_[size_t(c)] < 0) continue;
+    if (topo_.patch_of_cell(c) < 0) continue;
     cell_residual(c, Re, with_jacobian ? &Ke : nullptr);
-    assembler_->add_cell(patch_of_cell_[size_t(c)], with_jacobian ? Ke.data() : nullptr, Re.data());
+    assembler.add_cell(topo_.patch_of_cell(c), with_jacobian ? Ke.data() : nullptr, Re.data());
   }
   for (int f : cut_.active_faces()) {
-    if (patch_of_face_[size_t(f)] < 0) continue;  // both sides on one host polynomial
+    if (topo_.patch_of_face(f) < 0) continue;  // both sides on one host polynomial
     face_residual(f, Re, with_jacobian ? &Ke : nullptr);
-    assembler_->add_cell(patch_of_face_[size_t(f)], with_jacobian ? Ke.data() : nullptr, Re.data());
+    assembler.add_cell(topo_.patch_of_face(f), with_jacobian ? Ke.data() : nullptr, Re.data());
   }
-  assembler_->end();
+  assembler.end();
   if (with_jacobian) jacobian_assembled_ = true;
 }
 
-void FluidField::update(std::span<const double> delta, double alpha) { dofs_->add_free(x_, delta, alpha); }
+void FluidField::update(std::span<const double> delta, double alpha) { topo_.dofs().add_free(x_, delta, alpha); }
 
 double FluidField::state_norm() const {
   double s = 0;
@@ -577,60 +355,11 @@ double FluidField::state_norm() const {
   return std::sqrt(s);
 }
 
-std::string FluidField::check_body_motion(double t_new) const {
-  // A boundary may cross at most one cell per step: otherwise cells change from outside to
-  // fluid without ever being cut. Up to two cells their nodes still find history (the exposed-node
-  // extension looks two cells far), which serves a coupling iterate that overshoots; beyond
-  // motion_limit_cells_ the step is refused. Cells are counted per axis in the cells where a
-  // vertex starts and ends (a graded grid's small cells elsewhere do not limit the step).
-  const cut::BackgroundGrid& g = setup_.grid;
-  auto cells_moved = [&](const Vec2& a, const Vec2& z, double& h) {
-    const int ca = g.locate(a), cz = g.locate(z);
-    const Vec2 size = (g.upper(ca) - g.lower(ca)).cwiseMin(g.upper(cz) - g.lower(cz));
-    const double hx = size.x(), hy = size.y();
-    const double nx = std::abs(z.x() - a.x()) / hx, ny = std::abs(z.y() - a.y()) / hy;
-    h = nx >= ny ? hx : hy;
-    return std::max(nx, ny);
-  };
-  // Where a vertex was: the same vertex, or for an outline with other vertices (a solid restarted
-  // on another mesh) the nearest point of the accepted outline.
-  auto nearest_on = [](const std::vector<Vec2>& outline, const Vec2& p) {
-    Vec2 best = outline.front();
-    for (size_t k = 0; k < outline.size(); ++k) {
-      const Vec2 q = nearest_on_segment(outline[k], outline[(k + 1) % outline.size()], p);
-      if ((q - p).squaredNorm() < (best - p).squaredNorm()) best = q;
-    }
-    return best;
-  };
-  for (const EmbeddedBody& b : setup_.bodies) {
-    const std::vector<Vec2> a = b.driven ? b.accepted_vertices : b.vertices_at(t_), z = b.vertices_at(t_new);
-    if (a.empty()) continue;
-    double worst = 0, move = 0, h = 0;
-    for (size_t k = 0; k < z.size(); ++k) {
-      const Vec2 from = a.size() == z.size() ? a[k] : nearest_on(a, z[k]);
-      double hk;
-      const double n = cells_moved(from, z[k], hk);
-      if (n > worst) worst = n, move = (z[k] - from).norm(), h = hk;
-    }
-    if (worst > 1 + 1e-9) {
-      char buf[360];
-      std::snprintf(buf, sizeof buf,
-                    "embedded body '%s' moves %.4g m in the step from t = %.6g to %.6g, more than one cell "
-                    "(%.3g cells of %.4g m where it moves); reduce time.step below %.4g s",
-                    b.name.c_str(), move, t_, t_new, worst, h, (t_new - t_) / worst);
-      if (worst > motion_limit_cells_ * (1 + 1e-9)) throw StepTooLargeError(buf);
-      return buf;
-    }
-  }
-  return "";
-}
-
 NewtonReport FluidField::solve_step(double t_new) {
-  oversized_motion_ = check_body_motion(t_new);
+  oversized_motion_ = body_motion(setup_.grid, setup_.bodies, t_, t_new, motion_limit_cells_);
   // The step redone with another size (a coupling cut-back): what earlier, larger iterates
   // covered is no business of the smaller step.
-  if (solved_in_step_ && t_new != step_target_) forget_window();
-  step_target_ = t_new;
+  retention_.begin_solve(t_new);
   // A coupling iteration solves the step again with a slightly moved interface: from the last
   // iterate Newton starts close (the result is the same to the Newton tolerances).
   const bool warm = iterate_from_ == t_ && iterate_to_ == t_new;
@@ -638,7 +367,7 @@ NewtonReport FluidField::solve_step(double t_new) {
   dt_ = t_new - t_;
   x_ = x_old_;
   const double geometry_before = geometry_s_;
-  const int rebuilds_before = topology_rebuilds_;
+  const int rebuilds_before = topo_.rebuilds();
   try {
     update_geometry(t_new);
   } catch (const cut::OutlineError& e) {
@@ -652,25 +381,26 @@ NewtonReport FluidField::solve_step(double t_new) {
     throw StepTooLargeError(std::string(e.what()) + " (the boundary of a coupling iterate)");
   }
   if (!setup_.steady) extend_to_exposed_nodes();
+  const std::vector<char>& active_node = topo_.active_nodes();
   if (warm)  // nodes the last iterate did not have keep the old state
-    for (size_t n = 0; n < active_node_.size(); ++n)
-      if (active_node_[n] && iterate_active_node_[n])
+    for (size_t n = 0; n < active_node.size(); ++n)
+      if (active_node[n] && iterate_active_node_[n])
         for (size_t k = 0; k < 3; ++k) x_[3 * n + k] = x_iterate_[3 * n + k];
   set_dirichlet_values(t_new);
-  solved_in_step_ = true;
+  retention_.solved();
   NewtonReport rep = solve_newton(*this, solver_, setup_.newton, log_);
   if (log_.enabled(LogLevel::debug)) {
     char buf[200];
     std::snprintf(buf, sizeof buf,
                   "solve: geometry %.3f s%s, assembly %.3f s, linear %.3f s, %d Newton steps, %d tangents",
-                  geometry_s_ - geometry_before, topology_rebuilds_ != rebuilds_before ? " (new topology)" : "",
+                  geometry_s_ - geometry_before, topo_.rebuilds() != rebuilds_before ? " (new topology)" : "",
                   rep.assemble_s, rep.solve_s, rep.iterations, rep.jacobians);
     log_.debug(buf);
   }
   iterate_from_ = iterate_to_ = -1;
   if (rep.converged) {
     x_iterate_ = x_;
-    iterate_active_node_ = active_node_;
+    iterate_active_node_ = topo_.active_nodes();
     iterate_from_ = t_, iterate_to_ = t_new;
   }
   return rep;
@@ -679,24 +409,17 @@ NewtonReport FluidField::solve_step(double t_new) {
 void FluidField::accept_step() {
   for (EmbeddedBody& b : setup_.bodies)
     if (b.driven) b.accepted_vertices = b.vertices;
-  for (size_t n = 0; n < active_node_.size(); ++n)
-    if (active_node_[n] && !accepted_active_node_[n]) ++exposed_nodes_;
-  accepted_active_node_ = active_node_;
-  accepted_active_cell_ = active_cell_;
-  forget_window();  // the next window starts from its own cut
+  const std::vector<char>& active_node = topo_.active_nodes();
+  for (size_t n = 0; n < active_node.size(); ++n)
+    if (active_node[n] && !accepted_active_node_[n]) ++exposed_nodes_;
+  accepted_active_node_ = active_node;
+  accepted_active_cell_ = topo_.active_cells();
+  retention_.forget();  // the next window starts from its own cut
   have_older_ = t_new_ > t_;  // a real step: the old state becomes history for BDF2
   dt_old_ = dt_;
   t_ = t_new_;
   x_older_ = x_old_;
   x_old_ = x_;
-}
-
-void FluidField::forget_window() {
-  window_cells_.assign(window_cells_.size(), 0);
-  window_ghost_.assign(window_ghost_.size(), 0.0);
-  window_host_.assign(window_host_.size(), -1);
-  step_changes_ = 0;
-  solved_in_step_ = false;
 }
 
 FluidField::Checkpoint FluidField::checkpoint() const {

@@ -19,73 +19,12 @@
 #include "fem/state_file.hpp"
 #include "fem/xdmf_writer.hpp"
 #include "fluid_solver/cut_geometry.hpp"
+#include "fluid_solver/cut_topology.hpp"
+#include "fluid_solver/fluid_setup.hpp"
+#include "fluid_solver/step_retention.hpp"
 #include "fluid_solver/kernels.hpp"
 
 namespace asperity::fluid {
-
-using Vec2 = Eigen::Vector2d;
-using VectorField = std::function<Vec2(const Vec2& x, double t)>;
-
-// A condition on one side of the box (left, right, bottom, top).
-struct SideCondition {
-  enum class Type { velocity, traction, do_nothing };
-  std::string side;
-  Type type = Type::velocity;
-  VectorField value;  // velocity or traction
-  // Velocity sides: which components are prescribed. normal: u.n only (a slip wall when zero;
-  // the tangential traction is free); tangential: u.t only (the normal traction is free).
-  enum class Components { all, normal, tangential };
-  Components components = Components::all;
-};
-
-// A rigid embedded body: reference boundary polygon moved by a translation and a rotation about
-// its reference centre; its velocity is the rigid velocity (Nitsche data).
-struct EmbeddedBody {
-  std::string name;
-  std::vector<Vec2> vertices;  // reference configuration
-  Vec2 centre = Vec2::Zero();
-  std::function<Vec2(double)> offset = [](double) { return Vec2(0, 0); };
-  std::function<double(double)> angle = [](double) { return 0.0; };
-  // Boundary velocity at a boundary point; empty: the rigid velocity from offset and angle.
-  VectorField velocity;
-  // A driven body (a coupled solid's boundary): vertex positions and velocities set from
-  // outside each step; they replace the motion above. Velocities interpolate along segments.
-  bool driven = false;
-  std::vector<Vec2> driven_velocities, accepted_vertices;
-  std::vector<Vec2> vertices_at(double t) const;
-  Vec2 velocity_at(const Vec2& x, double t) const;
-};
-
-// An exact solution for manufactured-solution runs (forcing and boundary data follow from it).
-struct ExactFlow {
-  std::function<Vec2(const Vec2&)> u;
-  std::function<Eigen::Matrix2d(const Vec2&)> grad_u;  // (i, j) = d u_i / d x_j
-  std::function<double(const Vec2&)> p;
-  std::function<Vec2(const Vec2&)> force;  // rho u.grad u - mu lap u + grad p
-};
-
-struct FluidSetup {
-  std::string name = "fluid";
-  cut::BackgroundGrid grid;
-  cut::CutOptions cut;
-  // A cut cell with less fluid than this (area fraction) is aggregated to the face neighbour
-  // its fluid wets longest: all its terms use that neighbour's (extrapolated) polynomial, its
-  // own outer nodes drop out. 0: off (ghost penalty alone).
-  double aggregate_fraction = 0;
-  kernels::Flow flow;
-  kernels::Stabilisation stabilisation;
-  std::vector<SideCondition> sides;
-  std::vector<EmbeddedBody> bodies;
-  std::shared_ptr<const ExactFlow> exact;  // manufactured: forcing, and errors against it
-  bool steady = true;
-  bool bdf2 = true;  // dynamic runs: BDF2 (backward Euler for the first step), else backward Euler
-  NewtonOptions newton;
-  LinearSolverOptions linear;
-};
-
-struct FlowErrors {
-  double vel_l2 = 0, vel_h1 = 0, p_l2 = 0;
-};
 
 class FluidField final : public NonlinearProblem {
  public:
@@ -102,7 +41,7 @@ class FluidField final : public NonlinearProblem {
 
   const FluidSetup& setup() const { return setup_; }
   const cut::CutMesh& cut_mesh() const { return cut_; }
-  int n_free_dofs() const { return dofs_ ? dofs_->n_free() : 0; }
+  int n_free_dofs() const { return topo_.built() ? topo_.dofs().n_free() : 0; }
   const Mesh<2>& mesh() const { return mesh_; }
 
   Vec2 velocity(const Vec2& x) const;  // at any point of an active cell
@@ -119,12 +58,9 @@ class FluidField final : public NonlinearProblem {
   std::vector<OutputField> output_fields() const;
   double geometry_s() const { return geometry_s_; }
   int exposed_nodes() const { return exposed_nodes_; }
-  int topology_rebuilds() const { return topology_rebuilds_; }
-  // Coupled runs: once the active cells or the ghost-penalty faces have changed twice between
-  // solves of the current step, every cell active and every face penalised in some solve of it
-  // stays so (a covered cell as a ghost-only cell) until the step is accepted: both sets then
-  // only grow, and the coupling iterations see no operator flipping back and forth (docs/fsi.md).
-  void retain_cells_within_step(bool on) { retain_in_window_ = on; }
+  int topology_rebuilds() const { return topo_.rebuilds(); }
+  // Coupled runs: what a window's solves had active stays active once it flipped (step_retention.hpp).
+  void retain_cells_within_step(bool on) { retention_.enable(on); }
   // Coupled runs: a step whose bodies move more than one cell (up to `cells`) is still solved, and
   // oversized_motion() says so, for the coupling not to end a window on it (a quasi-Newton iterate
   // may overshoot where the converged motion does not). Default 1: refused.
@@ -151,8 +87,8 @@ class FluidField final : public NonlinearProblem {
 
   // NonlinearProblem
   void assemble(bool with_jacobian) override;
-  std::span<const double> residual() const override { return assembler_->residual(); }
-  Mat jacobian() const override { return assembler_->matrix(); }
+  std::span<const double> residual() const override { return topo_.assembler().residual(); }
+  Mat jacobian() const override { return topo_.assembler().matrix(); }
   void update(std::span<const double> delta, double alpha) override;
   double state_norm() const override;
   bool jacobian_reusable() const override { return jacobian_assembled_; }
@@ -163,21 +99,16 @@ class FluidField final : public NonlinearProblem {
   std::vector<double>& state() { return x_; }
 
  private:
-  std::string check_body_motion(double t_new) const;  // what moved more than a cell, or ""
   void update_geometry(double t);
-  void rebuild_topology();
   void extend_to_exposed_nodes();
-  void set_ghost_faces();
-  void forget_window();  // the retention memory of the current step
   void set_dirichlet_values(double t);
   template <class T>
   void cell_terms(int c, const T* x, T* R) const;
   template <class T>
   void face_terms(int f, const T* x1, const T* x2, T* R) const;
   std::array<double, 12> gather(int c) const;  // the unknowns of c's host cell
-  int host(int c) const { return host_.empty() ? c : host_[size_t(c)]; }
-  std::vector<int> host_cells() const;  // per cell: the cell whose polynomial it uses
-  BoxShape shape(int c, const Vec2& p) const;  // Q1 shape of c's (host's) polynomial at p
+  int host(int c) const { return topo_.host(c); }  // the cell whose polynomial c uses
+  BoxShape shape(int c, const Vec2& p) const;       // Q1 shape of c's (host's) polynomial at p
   kernels::StepParameters step_parameters() const;
   Vec2 boundary_velocity(const cut::InterfacePiece& piece, const Vec2& x) const;
   // Calls visit(piece, point, traction times weight) at every Nitsche point on body b: the
@@ -188,37 +119,19 @@ class FluidField final : public NonlinearProblem {
   FluidSetup setup_;
   cut::CutMesh cut_;
   Mesh<2> mesh_;  // the background grid as a mesh (output)
-  std::unique_ptr<DofMap> dofs_;
-  std::unique_ptr<Assembler> assembler_;
+  StepRetention retention_;
+  CutTopology topo_;
   LinearSolver solver_;
   Logger log_;
-  std::vector<int> patch_of_cell_, patch_of_face_;  // assembler patch index, -1 if inactive
-  std::vector<double> ghost_weight_;                 // per grid face: weight of its ghost penalty
-  struct ConstraintRef {
-    int side, node, component, id;
-  };
-  std::vector<ConstraintRef> constraints_;
-  int pressure_pin_ = -1;  // constraint id of a pinned pressure (no outflow anywhere), or -1
   double t_ = 0, t_new_ = 0, dt_ = 1, geometry_s_ = 0;
   std::vector<double> x_, x_old_, x_older_;  // 3 per background node; x_older_ for BDF2
   bool have_older_ = false;
   double dt_old_ = 1;
-  std::vector<char> active_node_, active_cell_;  // of the current topology
-  std::vector<int> host_;                        // of the current topology, see host_cells()
   std::vector<char> accepted_active_node_, accepted_active_cell_;  // of the accepted state
   std::vector<std::vector<Vec2>> cut_body_vertices_;  // body vertices of the current cut
   int exposed_nodes_ = 0;                        // nodes that joined the fluid so far
-  int topology_rebuilds_ = 0;                    // dof map and pattern rebuilt (active set changed)
-  bool retain_in_window_ = false;                // see retain_cells_within_step
   double motion_limit_cells_ = 1;                // see set_motion_limit
   std::string oversized_motion_;                 // of the last solve_step
-  std::vector<char> window_cells_;               // cells active in some iteration of this step
-  std::vector<double> window_ghost_;             // per face: its largest ghost weight in a solve of it
-  std::vector<int> window_host_;                 // per cell: its host in a solve of it, or -1
-  bool retaining_ = false;                       // retention engaged in this step
-  int step_changes_ = 0;                         // active-set or ghost-face changes between solves
-  bool solved_in_step_ = false;
-  double step_target_ = 0;  // the end time the solves of the current step aimed at
   bool jacobian_assembled_ = false;  // the assembler's matrix holds a tangent of its unknowns
   // The last converged solve of a step (from iterate_from_ to iterate_to_): the next solve of
   // the same step (a coupling iteration) starts from it.

@@ -96,7 +96,7 @@ FlowErrors FluidField::errors() const {
     if (s.c != last) xc = gather(s.c), last = s.c;
     return kernels::fields(xc.data(), shape(s.c, s.x));
   };
-  if (pressure_pin_ >= 0) {
+  if (topo_.pressure_pin() >= 0) {
     for (const Sample& s : samples) {
       p_shift += s.w * (eval(s).p - setup_.exact->p(s.x));
       area += s.w;

@@ -80,7 +80,7 @@ void FluidField::load_state(const StateFile& s) {
   t_ = t_new_ = s.scalar("t");
   dt_old_ = s.scalar("dt_old");
   have_older_ = s.scalar("have_older") != 0;
-  forget_window();
+  retention_.forget();
   iterate_from_ = iterate_to_ = -1;
   update_geometry(t_);  // the active cells of this grid, cut by the bodies at t
   cut::BackgroundGrid old{s.get("grid_x"), s.get("grid_y")};
@@ -100,7 +100,7 @@ void FluidField::load_state(const StateFile& s) {
     std::fill(x_old_.begin(), x_old_.end(), 0.0);
     std::fill(x_older_.begin(), x_older_.end(), 0.0);
     for (int n = 0; n < g.n_nodes(); ++n) {
-      if (!active_node_[size_t(n)]) continue;
+      if (!topo_.active_nodes()[size_t(n)]) continue;
       const Vec2 p = g.node_point(n);
       const int c = source_cell(old, old_node, p);
       if (c < 0)
@@ -116,8 +116,8 @@ void FluidField::load_state(const StateFile& s) {
           x_older_[size_t(3 * n + k)] += sh.N[a] * x_older[i];
         }
     }
-    accepted_active_node_ = active_node_;
-    accepted_active_cell_ = active_cell_;
+    accepted_active_node_ = topo_.active_nodes();
+    accepted_active_cell_ = topo_.active_cells();
   }
   x_ = x_old_;
   set_dirichlet_values(t_);  // the boundary data of this grid's nodes at t

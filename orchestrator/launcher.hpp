@@ -34,6 +34,7 @@ class Launcher {
   // SIGTERM to every running child, SIGKILL to those still running after `grace_s`.
   void stop_all(double grace_s);
   std::vector<ChildProcess>& children() { return children_; }
+  const std::vector<ChildProcess>& children() const { return children_; }
   bool any_running() const;
   static std::string find_executable(const std::string& name);
 

@@ -10,6 +10,8 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
+#include <optional>
 #include <random>
 #include <thread>
 
@@ -149,204 +151,234 @@ int post_process(const std::string& run_dir) {
   return std::system(cmd.c_str()) == 0 ? 0 : 1;
 }
 
-RunOutcome run_case(const RunOptions& o) {
-  RunOutcome out;
-  const double t0 = now_s();
-  std::vector<std::string> overrides = o.overrides;
-  RestartPoint restart;
-  std::string env_restart;
+namespace {
+
+// What one run carries from step to step.
+struct Run {
+  const RunOptions& o;
+  std::vector<std::string> overrides;
   cfg::CaseFile c;
   Plan plan;
+  RestartPoint restart;
+  std::string dir, progress;
+  std::map<std::string, std::string> env;
+  std::string failed, reason;  // who stopped the run, and why
+  json summary;
+};
+
+// The case validated, the plan made and a restart point found; an exit code if any fails.
+std::optional<int> load_scene(Run& r) {
   try {
-    c = load_checked(o.case_path, overrides);
-    plan = make_plan(c);
-    if (!o.restart_from.empty()) {
-      if (!plan.coupled) throw UserError("--restart-from: only coupled runs restart so far");
+    r.c = load_checked(r.o.case_path, r.overrides);
+    r.plan = make_plan(r.c);
+    if (!r.o.restart_from.empty()) {
+      if (!r.plan.coupled) throw UserError("--restart-from: only coupled runs restart so far");
       std::vector<std::string> names;
-      for (const auto& q : plan.participants) names.push_back(q.name);
-      restart = find_restart(o.restart_from, names);
+      for (const auto& q : r.plan.participants) names.push_back(q.name);
+      r.restart = find_restart(r.o.restart_from, names);
       char buf[64];
-      std::snprintf(buf, sizeof buf, "coupling.start=%.17g", restart.t);
-      overrides.push_back(buf);
-      c = load_checked(o.case_path, overrides);
+      std::snprintf(buf, sizeof buf, "coupling.start=%.17g", r.restart.t);
+      r.overrides.push_back(buf);
+      r.c = load_checked(r.o.case_path, r.overrides);
     }
   } catch (const UserError& e) {
     std::cerr << e.what() << "\n";
-    out.exit_code = 2;
-    return out;
+    return 2;
   } catch (const YAML::Exception& e) {
-    std::cerr << o.case_path << ": error: " << e.what() << "\n";
-    out.exit_code = 2;
-    return out;
+    std::cerr << r.o.case_path << ": error: " << e.what() << "\n";
+    return 2;
   }
-  if (plan.coupled && !c.root()["coupling"]) {
+  if (r.plan.coupled && !r.c.root()["coupling"]) {
     std::string names;
-    for (const auto& p : plan.participants) names += (names.empty() ? "" : ", ") + p.name + " (" + p.executable + ")";
-    std::cerr << o.case_path << ": error: this scene couples " << names
+    for (const auto& p : r.plan.participants) names += (names.empty() ? "" : ", ") + p.name + " (" + p.executable + ")";
+    std::cerr << r.o.case_path << ": error: this scene couples " << names
               << "; it needs a 'coupling:' section to run\n  hint: the contact broker (issue 8) will "
                  "derive it from the interfaces; until then write it by hand (docs/coupling.md)\n";
-    out.exit_code = 2;
-    return out;
+    return 2;
   }
-  const std::string dir = fs::absolute(o.out.empty() ? default_out(c) : o.out).lexically_normal().string();
-  if (!o.restart_from.empty()) {
-    if (fs::path(restart.checkpoint_dir).parent_path() == fs::path(dir)) {
-      std::cerr << "orchestrator: --restart-from " << o.restart_from << " and --out are the same directory; the "
+  return std::nullopt;
+}
+
+// The run directory, the case as run, and what every participant finds in its environment.
+std::optional<int> prepare_run_directory(Run& r, RunOutcome& out) {
+  r.dir = fs::absolute(r.o.out.empty() ? default_out(r.c) : r.o.out).lexically_normal().string();
+  std::string env_restart;
+  if (!r.o.restart_from.empty()) {
+    if (fs::path(r.restart.checkpoint_dir).parent_path() == fs::path(r.dir)) {
+      std::cerr << "orchestrator: --restart-from " << r.o.restart_from << " and --out are the same directory; the "
                    "restarted run writes a new one (give --out another directory)\n";
-      out.exit_code = 2;
-      return out;
+      return 2;
     }
-    env_restart = restart.checkpoint_dir;
-    std::cout << "asperity: restarting at t = " << restart.t << " from " << restart.checkpoint_dir << "\n";
+    env_restart = r.restart.checkpoint_dir;
+    std::cout << "asperity: restarting at t = " << r.restart.t << " from " << r.restart.checkpoint_dir << "\n";
   }
-  RunDirectory run(dir);
-  fs::create_directories(dir + "/reports");
-  run.write_text("case.yaml", c.resolved_yaml());
-  const std::string progress = dir + "/progress.jsonl";
-  std::ofstream(progress, std::ios::trunc).close();
-  out.run_dir = dir;
-
-  std::map<std::string, std::string> env = {
-      {env::run_id, random_id()},
-      {env::run_dir, dir},
-      {env::progress_file, progress},
-      {env::orchestrated, "1"},
-      {"OMPI_MCA_btl", "self"},
-      {"OMPI_MCA_btl_tcp_if_include", "lo"},
-      {"OMPI_MCA_oob_tcp_if_include", "lo"}};
-  if (!env_restart.empty()) env[env::restart_dir] = env_restart;
+  RunDirectory run(r.dir);
+  fs::create_directories(r.dir + "/reports");
+  run.write_text("case.yaml", r.c.resolved_yaml());
+  r.progress = r.dir + "/progress.jsonl";
+  std::ofstream(r.progress, std::ios::trunc).close();
+  out.run_dir = r.dir;
+  r.env = {{env::run_id, random_id()},
+           {env::run_dir, r.dir},
+           {env::progress_file, r.progress},
+           {env::orchestrated, "1"},
+           {"OMPI_MCA_btl", "self"},
+           {"OMPI_MCA_btl_tcp_if_include", "lo"},
+           {"OMPI_MCA_oob_tcp_if_include", "lo"}};
+  if (!env_restart.empty()) r.env[env::restart_dir] = env_restart;
   if (!std::getenv("CYCLONEDDS_URI"))
-    env["CYCLONEDDS_URI"] = "file://" ASPERITY_SOURCE_DIR "/config/cyclonedds.xml";
-  const std::string case_abs = fs::absolute(o.case_path).string();
+    r.env["CYCLONEDDS_URI"] = "file://" ASPERITY_SOURCE_DIR "/config/cyclonedds.xml";
+  return std::nullopt;
+}
 
-  std::cout << "asperity: " << (plan.coupled ? "coupled run of " : "running ");
-  for (size_t i = 0; i < plan.participants.size(); ++i)
-    std::cout << (i ? ", " : "") << plan.participants[i].name << " (" << plan.participants[i].executable << ")";
-  std::cout << "\n  run directory: " << dir << "\n";
-
-  Launcher launcher;
-  json summary;
-  summary["case"] = o.case_path;
-  std::string failed, reason;
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
+// Starts every planned participant; participants.json says what was launched.
+void launch(Run& r, Launcher& launcher) {
+  const std::string case_abs = fs::absolute(r.o.case_path).string();
+  std::cout << "asperity: " << (r.plan.coupled ? "coupled run of " : "running ");
+  for (size_t i = 0; i < r.plan.participants.size(); ++i)
+    std::cout << (i ? ", " : "") << r.plan.participants[i].name << " (" << r.plan.participants[i].executable << ")";
+  std::cout << "\n  run directory: " << r.dir << "\n";
   try {
     json started = json::array();
-    for (const auto& p : plan.participants) {
+    for (const auto& p : r.plan.participants) {
       std::vector<std::string> args{case_abs};
-      if (plan.coupled) {
-        args.insert(args.end(), {"--participant", p.name, "--report", dir + "/reports/" + p.name + ".json"});
-      } else {
-        args.insert(args.end(), {"--out", dir});
-      }
+      if (r.plan.coupled)
+        args.insert(args.end(), {"--participant", p.name, "--report", r.dir + "/reports/" + p.name + ".json"});
+      else
+        args.insert(args.end(), {"--out", r.dir});
       args.insert(args.end(), p.args.begin(), p.args.end());
-      for (const auto& s : overrides) args.insert(args.end(), {"--set", s});
-      launcher.start(p.name, p.executable, args, env, dir + "/logs/" + p.name + ".log");
+      for (const auto& s : r.overrides) args.insert(args.end(), {"--set", s});
+      launcher.start(p.name, p.executable, args, r.env, r.dir + "/logs/" + p.name + ".log");
       const auto& ch = launcher.children().back();
       started.push_back({{"name", p.name}, {"executable", ch.executable}, {"pid", ch.pid}, {"args", args}});
     }
-    run.write_text("participants.json", started.dump(2) + "\n");
+    RunDirectory(r.dir).write_text("participants.json", started.dump(2) + "\n");
   } catch (const UserError& e) {
-    failed = "orchestrator";
-    reason = e.what();
+    r.failed = "orchestrator";
+    r.reason = e.what();
   }
+}
 
-  ProgressView view(progress, isatty(STDOUT_FILENO));
-  while (failed.empty() && launcher.any_running()) {
+// Shows progress until every participant ended, one failed, or a signal came; then stops the
+// others within 5 s (TERM, then KILL after 3 s).
+void follow(Run& r, Launcher& launcher, ProgressView& view) {
+  while (r.failed.empty() && launcher.any_running()) {
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
     launcher.poll();
     view.update();
     if (g_signal) {
-      failed = "orchestrator";
-      reason = "interrupted (signal " + std::to_string(int(g_signal)) + "); all participants stopped";
+      r.failed = "orchestrator";
+      r.reason = "interrupted (signal " + std::to_string(int(g_signal)) + "); all participants stopped";
       break;
     }
     for (const auto& ch : launcher.children())
       if (!ch.running && ch.exit_code != 0) {
-        failed = ch.name;
-        reason = "participant '" + ch.name + "' " +
-                 (ch.signal ? "was killed by signal " + std::to_string(ch.signal)
-                            : "exited with code " + std::to_string(ch.exit_code));
+        r.failed = ch.name;
+        r.reason = "participant '" + ch.name + "' " +
+                   (ch.signal ? "was killed by signal " + std::to_string(ch.signal)
+                              : "exited with code " + std::to_string(ch.exit_code));
         break;
       }
   }
-  // The others are stopped within 5 s: TERM, then KILL after 3 s.
   launcher.stop_all(3.0);
   view.finish();
+}
+
+// The status of the run: ok, or failed with who, why and the end of its log.
+void summarize_status(Run& r, const Launcher& launcher) {
+  if (!r.plan.coupled && fs::exists(r.dir + "/summary.json")) {
+    std::ifstream(r.dir + "/summary.json") >> r.summary;  // the standalone solver wrote it
+    r.summary["case"] = r.o.case_path;
+  }
+  if (!r.failed.empty()) {
+    r.summary["status"] = "failed";
+    std::string why = r.reason;
+    if (r.summary.contains("reason") && r.failed != "orchestrator") why += ": " + r.summary["reason"].get<std::string>();
+    r.summary["reason"] = why;
+    r.summary["failed_participant"] = r.failed;
+    for (const auto& ch : launcher.children())
+      if (ch.name == r.failed) r.summary["last_log_lines"] = last_lines(ch.log, 12);
+  } else if (r.plan.coupled) {
+    r.summary["status"] = "ok";
+  }
+}
+
+// A coupled run's summary: windows and iterations from the progress lines (failed runs have them
+// too), per participant its report, the coupling tables, the metrics of the reports and monitors.
+void summarize_coupled(Run& r, const Launcher& launcher, const ProgressView& view) {
+  json participants = json::object(), metrics = json::object();
+  int windows = 0, its_max = 0, its_total = 0;
+  for (const auto& w : view.windows())
+    if (w.value("kind", "") == "window") {
+      ++windows;
+      its_total += w.value("iteration", 0);
+      its_max = std::max(its_max, w.value("iteration", 0));
+    }
+  const double its_mean = windows ? double(its_total) / windows : 0;
+  const std::string scheme = r.c.root()["coupling"]["scheme"].as<std::string>();
+  for (const auto& ch : launcher.children()) {
+    json p = {{"wall_s", ch.ended_at}, {"exit_code", ch.exit_code}};
+    std::ifstream rf(r.dir + "/reports/" + ch.name + ".json");
+    if (rf) {
+      json rep;
+      rf >> rep;
+      p["coupling_s"] = rep.value("coupling_s", 0.0);
+      p["solver_s"] = rep.value("solver_s", 0.0);
+      p["dofs"] = rep.contains("extra") && rep["extra"].contains("dofs") ? rep["extra"]["dofs"] : json(nullptr);
+      if (rep.contains("extra"))
+        for (auto it = rep["extra"].begin(); it != rep["extra"].end(); ++it)
+          if (it.value().is_number()) metrics[ch.name + "_" + it.key()] = it.value();
+    }
+    participants[ch.name] = p;
+  }
+  r.summary["participants"] = participants;
+  r.summary["steps"] = windows;
+  r.summary["coupling"] = {{"scheme", scheme},         {"iterations_mean", its_mean},  {"iterations_max", its_max},
+                           {"iterations_total", its_total}, {"converged_windows", windows}};
+  const bool serial = scheme.rfind("serial", 0) == 0;
+  r.summary["coupling"].update(write_coupling_tables(r.dir, serial));
+  std::vector<std::string> names;
+  for (const auto& ch : launcher.children()) names.push_back(ch.name);
+  std::string metrics_error;
+  if (r.failed.empty()) metrics.update(monitor_metrics(r.c, r.dir, names, metrics_error));
+  if (!metrics_error.empty()) {
+    r.summary["metrics_error"] = metrics_error;
+    std::cerr << "asperity: case metrics: " << metrics_error << "\n";
+  }
+  r.summary["metrics"] = metrics;
+}
+
+}  // namespace
+
+RunOutcome run_case(const RunOptions& o) {
+  RunOutcome out;
+  const double t0 = now_s();
+  Run r{o, o.overrides};
+  if (std::optional<int> code = load_scene(r)) return out.exit_code = *code, out;
+  if (std::optional<int> code = prepare_run_directory(r, out)) return out.exit_code = *code, out;
+  Launcher launcher;
+  r.summary["case"] = o.case_path;
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  launch(r, launcher);
+  ProgressView view(r.progress, isatty(STDOUT_FILENO));
+  follow(r, launcher, view);
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
-
-  if (!plan.coupled && fs::exists(dir + "/summary.json")) {
-    std::ifstream(dir + "/summary.json") >> summary;  // the standalone solver wrote it
-    summary["case"] = o.case_path;
-  }
-  if (!failed.empty()) {
-    summary["status"] = "failed";
-    std::string why = reason;
-    if (summary.contains("reason") && failed != "orchestrator")
-      why += ": " + summary["reason"].get<std::string>();
-    summary["reason"] = why;
-    summary["failed_participant"] = failed;
-    for (const auto& ch : launcher.children())
-      if (ch.name == failed) summary["last_log_lines"] = last_lines(ch.log, 12);
-  } else if (plan.coupled) {
-    summary["status"] = "ok";
-  }
-  if (plan.coupled) {
-    json participants = json::object(), metrics = json::object();
-    // Iterations from the progress lines: they exist for failed runs too.
-    int windows = 0, its_max = 0, its_total = 0;
-    for (const auto& w : view.windows())
-      if (w.value("kind", "") == "window") {
-        ++windows;
-        its_total += w.value("iteration", 0);
-        its_max = std::max(its_max, w.value("iteration", 0));
-      }
-    double its_mean = windows ? double(its_total) / windows : 0;
-    std::string scheme = c.root()["coupling"]["scheme"].as<std::string>();
-    for (const auto& ch : launcher.children()) {
-      json p = {{"wall_s", ch.ended_at}, {"exit_code", ch.exit_code}};
-      std::ifstream rf(dir + "/reports/" + ch.name + ".json");
-      if (rf) {
-        json r;
-        rf >> r;
-        p["coupling_s"] = r.value("coupling_s", 0.0);
-        p["solver_s"] = r.value("solver_s", 0.0);
-        p["dofs"] = r.contains("extra") && r["extra"].contains("dofs") ? r["extra"]["dofs"] : json(nullptr);
-        if (r.contains("extra"))
-          for (auto it = r["extra"].begin(); it != r["extra"].end(); ++it)
-            if (it.value().is_number()) metrics[ch.name + "_" + it.key()] = it.value();
-      }
-      participants[ch.name] = p;
-    }
-    summary["participants"] = participants;
-    summary["steps"] = windows;
-    summary["coupling"] = {{"scheme", scheme}, {"iterations_mean", its_mean}, {"iterations_max", its_max},
-                           {"iterations_total", its_total}, {"converged_windows", windows}};
-    const bool serial = scheme.rfind("serial", 0) == 0;
-    summary["coupling"].update(write_coupling_tables(dir, serial));
-    std::vector<std::string> names;
-    for (const auto& ch : launcher.children()) names.push_back(ch.name);
-    std::string metrics_error;
-    if (failed.empty()) metrics.update(monitor_metrics(c, dir, names, metrics_error));
-    if (!metrics_error.empty()) {
-      summary["metrics_error"] = metrics_error;
-      std::cerr << "asperity: case metrics: " << metrics_error << "\n";
-    }
-    summary["metrics"] = metrics;
-  }
-  summary["wall_s"] = now_s() - t0;
-  summary["orchestrator"] = {{"participants_launched", [&] {
-                                json a = json::array();
-                                for (const auto& p : plan.participants) a.push_back(p.name);
-                                return a;
-                              }()}};
-  run.write_summary(summary);
-  if (o.post_process && post_process(dir) != 0)
-    std::cerr << "asperity: plotting failed (see " << dir << "/logs/post.log); the results are intact\n";
-  print_summary(summary, dir, c);
-  out.summary = summary;
-  out.exit_code = failed.empty() ? 0 : (g_signal ? 130 : 1);
+  summarize_status(r, launcher);
+  if (r.plan.coupled) summarize_coupled(r, launcher, view);
+  r.summary["wall_s"] = now_s() - t0;
+  r.summary["orchestrator"] = {{"participants_launched", [&] {
+                                  json a = json::array();
+                                  for (const auto& p : r.plan.participants) a.push_back(p.name);
+                                  return a;
+                                }()}};
+  RunDirectory(r.dir).write_summary(r.summary);
+  if (o.post_process && post_process(r.dir) != 0)
+    std::cerr << "asperity: plotting failed (see " << r.dir << "/logs/post.log); the results are intact\n";
+  print_summary(r.summary, r.dir, r.c);
+  out.summary = r.summary;
+  out.exit_code = r.failed.empty() ? 0 : (g_signal ? 130 : 1);
   return out;
 }
 
