@@ -18,22 +18,24 @@ add_custom_command(
 # Generated code is not ours to lint.
 set_source_files_properties(${gen}/coupling.pb.cc ${gen}/announcement.c PROPERTIES COMPILE_OPTIONS "-w")
 
-# The core. Its public headers (participant, config, records, errors, and the transport and
-# discovery interfaces) include no protobuf, ZeroMQ or DDS header; those stay private.
-add_library(asperity_coupling
+# The core, a shared library others can link (cmake/Install.cmake installs it with a CMake
+# package). Its public headers (participant, config, records, errors) include no protobuf,
+# ZeroMQ, DDS or Eigen header; those stay private, and it links nothing of fem/ or config/
+# (tests/install checks both).
+add_library(asperity_coupling SHARED
   core/acceleration.cpp core/channel.cpp core/codec.cpp core/config.cpp core/controller.cpp
   core/dds_discovery.cpp core/inproc_transport.cpp core/participant.cpp core/qr.cpp
   core/zmq_transport.cpp ${gen}/coupling.pb.cc ${gen}/announcement.c)
 target_include_directories(asperity_coupling
-  PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}> $<INSTALL_INTERFACE:include/asperity>
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/asperity>
   PRIVATE ${gen})
-target_link_libraries(asperity_coupling PUBLIC asperity_base asperity::eigen
-                      PRIVATE asperity::protobuf asperity::zmq asperity::dds)
-set_target_properties(asperity_coupling PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_link_libraries(asperity_coupling PUBLIC asperity_base
+                      PRIVATE asperity::eigen asperity::protobuf asperity::zmq asperity::dds)
+set_target_properties(asperity_coupling PROPERTIES EXPORT_NAME coupling)
 # The wire format for tests and benches that look at messages themselves.
 add_library(asperity_coupling_wire INTERFACE)
 target_include_directories(asperity_coupling_wire INTERFACE ${gen})
-target_link_libraries(asperity_coupling_wire INTERFACE asperity_coupling asperity::protobuf)
+target_link_libraries(asperity_coupling_wire INTERFACE asperity_coupling asperity::protobuf asperity::eigen)
 
 # The binding layer: mesh-aware glue between a field solver and the core.
 add_library(asperity_coupling_binding
@@ -43,7 +45,7 @@ target_link_libraries(asperity_coupling_binding PUBLIC asperity_coupling asperit
 
 # Toy participants with known monolithic solutions (tests, examples).
 add_library(asperity_coupling_toys examples/membranes.cpp)
-target_link_libraries(asperity_coupling_toys PUBLIC asperity_coupling)
+target_link_libraries(asperity_coupling_toys PUBLIC asperity_coupling asperity::eigen)
 # Example participants: the membrane chain (linear, monolithic solution known) and the 1D
 # elastic tube of Degroote et al. (2009).
 add_library(asperity_coupling_examples examples/example_main.cpp)

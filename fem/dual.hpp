@@ -6,6 +6,8 @@
 #include <cmath>
 
 namespace asperity {
+// One-line operator definitions read as a table: not reformatted.
+// clang-format off
 
 template <int N>
 struct Dual {
@@ -75,4 +77,5 @@ inline double ipow(double a, int n) { return std::pow(a, n); }
 inline double val(double a) { return a; }
 template <int N> double val(const Dual<N>& a) { return a.v; }
 
+// clang-format on
 }  // namespace asperity

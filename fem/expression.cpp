@@ -9,11 +9,13 @@
 
 namespace asperity {
 
+// clang-format off
 enum class Op {
   number, variable, neg, add, sub, mul, div, pow, lt, le, gt, ge, eq, ne, land, lor, select,
   sin, cos, tan, asin, acos, atan, atan2, sinh, cosh, tanh, exp, log, sqrt, abs, min, max,
   floor, ceil
 };
+// clang-format on
 
 struct Expression::Node {
   Op op = Op::number;

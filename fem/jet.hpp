@@ -6,6 +6,8 @@
 #include <cmath>
 
 namespace asperity {
+// One-line operator definitions read as a table: not reformatted.
+// clang-format off
 
 template <int N>
 struct Jet {
@@ -119,4 +121,5 @@ template <int N> Jet<N> atan2(const Jet<N>& y, const Jet<N>& x) {
 }
 inline double pow_const(double a, double b) { return std::pow(a, b); }
 
+// clang-format on
 }  // namespace asperity

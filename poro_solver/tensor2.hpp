@@ -4,6 +4,8 @@
 #include <type_traits>
 
 namespace asperity::poro {
+// One-line operator definitions read as a table: not reformatted.
+// clang-format off
 
 template <class T>
 struct V2 {
@@ -53,4 +55,5 @@ template <class T> M2<T> inverse(const M2<T>& A, const T& detA) {
   return {i * A.d, -(i * A.b), -(i * A.c), i * A.a};
 }
 
+// clang-format on
 }  // namespace asperity::poro

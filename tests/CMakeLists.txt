@@ -49,3 +49,11 @@ add_subdirectory(orchestrator)
 add_subdirectory(contact)
 add_subdirectory(poro)
 add_subdirectory(fluid)
+# The coupling library for other people's codes: installed, found with find_package, linked by
+# a participant outside the tree; and a Python participant swapped in from a case file.
+add_test(NAME coupling_installed_package_builds_an_external_participant
+  COMMAND ${ASPERITY_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/install/check_installed_package.py ${CMAKE_BINARY_DIR}
+          ${ASP_RUNS}/installed_package)
+add_test(NAME coupling_python_participant_equals_cpp
+  COMMAND ${ASPERITY_PYTHON} ${ASP_TOOLS}/check_swapped_solid.py $<TARGET_FILE:orchestrator>
+          ${ASP_CASES}/coupling/elastic_tube.yaml ${ASP_RUNS}/python_participant tube_solid.py)

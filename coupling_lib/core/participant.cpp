@@ -644,6 +644,7 @@ const ParticipantReport& Participant::report() const {
 }
 bool Participant::is_controller() const { return impl_->is_controller(); }
 const std::string& Participant::name() const { return impl_->name_; }
+const CouplingConfig& Participant::config() const { return impl_->config_; }
 void Participant::set_iteration_observer(std::function<void(const IterationEvent&)> observer) {
   impl_->observer_ = std::move(observer);
 }

@@ -111,6 +111,7 @@ class Participant {
   const ParticipantReport& report() const;
   bool is_controller() const;
   const std::string& name() const;
+  const CouplingConfig& config() const;
   // Called on the controller after every decision (other participants never call it): where a
   // driver shows progress. The library itself writes nothing but its log.
   void set_iteration_observer(std::function<void(const IterationEvent&)> observer);
