@@ -43,7 +43,7 @@ struct ParticipantContext {
 
 // What the coupling must know of an iterate once the field solved it.
 struct StepVerdict {
-  std::string unacceptable;        // solved, but no window may end on it (why)
+  std::string unacceptable;       // solved, but no window may end on it (why)
   bool topology_changed = false;  // the operator changed (the contact active set, the cut)
 };
 
@@ -58,30 +58,28 @@ concept SteppedField = requires(F& f, const F& cf, double t, const typename F::C
 };
 
 template <class A>
-concept CoupledField =
-    SteppedField<A> && std::constructible_from<A, const ParticipantContext&> &&
-    requires(A& a, const A& ca, Participant& p, const std::optional<StateFile>& restart, double t,
-             const BodyBinding& b, std::span<const double> values, StateFile& state, int window, int iteration,
-             nlohmann::json& report) {
-      { A::program } -> std::convertible_to<std::string_view>;  // "solid_solver", for messages
-      { A::kind } -> std::convertible_to<std::string_view>;     // "body", "layer", "fluid", "broker"
-      { a.bindings() } -> std::same_as<std::vector<BodyBinding>&>;
-      { ca.max_step() } -> std::convertible_to<double>;  // the field's own step within a window
-      a.define_meshes(p);
-      a.start(t, restart);
-      a.connect(p);
-      a.read(b, values);  // b.quantity on b.boundary; b.data tells sources on one boundary apart
-      { ca.write(b) } -> std::same_as<std::vector<double>>;
-      { ca.verdict() } -> std::same_as<StepVerdict>;
-      ca.save_state(state);
-      { ca.n_free_dofs() } -> std::convertible_to<long>;
-      { ca.monitor_names() } -> std::same_as<std::vector<std::string>>;
-      { ca.monitor_values() } -> std::same_as<std::vector<double>>;
-      { ca.output_mesh() } -> std::same_as<const Mesh<2>*>;  // null: no field output
-      { ca.output_fields() } -> std::same_as<std::vector<OutputField>>;
-      a.on_iteration(window, iteration);  // after the window's last solve of an iteration
-      a.on_window();                      // after a completed window
-      ca.report(report);                  // the field's numbers for the report's "extra"
-    };
+concept CoupledField = SteppedField<A> && std::constructible_from<A, const ParticipantContext&> &&
+    requires(A& a, const A& ca, Participant& p, const std::optional<StateFile>& restart, double t, const BodyBinding& b,
+             std::span<const double> values, StateFile& state, int window, int iteration, nlohmann::json& report) {
+  { A::program } -> std::convertible_to<std::string_view>;  // "solid_solver", for messages
+  { A::kind } -> std::convertible_to<std::string_view>;     // "body", "layer", "fluid", "broker"
+  { a.bindings() } -> std::same_as<std::vector<BodyBinding>&>;
+  { ca.max_step() } -> std::convertible_to<double>;  // the field's own step within a window
+  a.define_meshes(p);
+  a.start(t, restart);
+  a.connect(p);
+  a.read(b, values);  // b.quantity on b.boundary; b.data tells sources on one boundary apart
+  { ca.write(b) } -> std::same_as<std::vector<double>>;
+  { ca.verdict() } -> std::same_as<StepVerdict>;
+  ca.save_state(state);
+  { ca.n_free_dofs() } -> std::convertible_to<long>;
+  { ca.monitor_names() } -> std::same_as<std::vector<std::string>>;
+  { ca.monitor_values() } -> std::same_as<std::vector<double>>;
+  { ca.output_mesh() } -> std::same_as<const Mesh<2>*>;  // null: no field output
+  { ca.output_fields() } -> std::same_as<std::vector<OutputField>>;
+  a.on_iteration(window, iteration);  // after the window's last solve of an iteration
+  a.on_window();                      // after a completed window
+  ca.report(report);                  // the field's numbers for the report's "extra"
+};
 
 }  // namespace asperity::app

@@ -107,8 +107,7 @@ int run_participant(const ParticipantArgs& args) {
     a.start(ctx.config.start_time, state);
     if (state)  // the peers start from this participant's restored interface: its initial data
       for (const BodyBinding& b : a.bindings())
-        if (!b.read && ctx.config.mesh_config(b.mesh).owner == ctx.name)
-          coupling::write_binding(p, b, a.write(b));
+        if (!b.read && ctx.config.mesh_config(b.mesh).owner == ctx.name) coupling::write_binding(p, b, a.write(b));
     p.initialize();
     a.connect(p);
     MonitorLog monitors(ctx.name, a.monitor_names());

@@ -22,10 +22,10 @@ double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock:
 void usage(std::ostream& o, const SolverProgram& p) {
   if (p.simulate)
     o << "usage: " << p.name << " CASE.yaml --out DIR [--set key.path=value]... [--quiet]\n"
-      << "  Runs " << p.what << " of CASE and writes the run directory DIR (summary.json, logs/,\n"
+      << "  Runs " << p.what
+      << " of CASE and writes the run directory DIR (summary.json, logs/,\n"
          "  results/*.h5 + *.xdmf, monitors.csv, case.yaml).\n";
-  o << (p.simulate ? "       " : "usage: ") << p.name
-    << " CASE.yaml --participant NAME [--report FILE] [--set ...]\n"
+  o << (p.simulate ? "       " : "usage: ") << p.name << " CASE.yaml --participant NAME [--report FILE] [--set ...]\n"
     << "  Plays the coupling participant NAME (started by the orchestrator).\n";
 }
 
@@ -128,8 +128,8 @@ void run_variants(const cfg::CaseFile& c, const CommandLine& cl, const SolverPro
   }
 }
 
-nlohmann::json summary_of(const std::string& program, const RunResult& base, const std::map<std::string, double>& metrics,
-                          double wall_s) {
+nlohmann::json summary_of(const std::string& program, const RunResult& base,
+                          const std::map<std::string, double>& metrics, double wall_s) {
   nlohmann::json s;
   s["status"] = "ok";
   s["wall_s"] = wall_s;
@@ -140,7 +140,8 @@ nlohmann::json summary_of(const std::string& program, const RunResult& base, con
                                 {"assemble_s", base.assemble_s},
                                 {"solve_s", base.solve_s},
                                 {"newton_iterations", base.newton_iterations}};
-  s["coupling"] = {{"scheme", "none"}, {"iterations_mean", 1}, {"iterations_max", 1}, {"converged_windows", base.steps}};
+  s["coupling"] = {
+      {"scheme", "none"}, {"iterations_mean", 1}, {"iterations_max", 1}, {"converged_windows", base.steps}};
   nlohmann::json m = nlohmann::json::object();
   for (const auto& [k, v] : metrics) m[k] = std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
   s["metrics"] = m;
@@ -227,7 +228,8 @@ int program_main(int argc, char** argv, const SolverProgram& program) {
     if (!cl.participant.empty() && !cl.case_path.empty())
       return program.participant({cl.case_path, cl.participant, cl.report, cl.overrides});
     if (!program.simulate && !cl.case_path.empty()) {
-      std::cerr << program.name << ": runs only as a coupling participant (--participant NAME); the orchestrator "
+      std::cerr << program.name
+                << ": runs only as a coupling participant (--participant NAME); the orchestrator "
                    "starts it: orchestrator run CASE\n";
       return 2;
     }

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "config/case_file.hpp"
 #include "app/participant_driver.hpp"
+#include "config/case_file.hpp"
 #include "config/run_dir.hpp"
 
 namespace asperity::app {

@@ -41,7 +41,8 @@ RunResult run_fields(const cfg::CaseFile& c, const RunDirectory& dir, const std:
     csv.row(row);
   };
   if (fields.initial_state_is_solution()) record(0.0);
-  log.info(prefix + "start: " + fields.describe() + ", " + std::to_string(n_steps) + " step" + (n_steps > 1 ? "s" : ""));
+  log.info(prefix + "start: " + fields.describe() + ", " + std::to_string(n_steps) + " step" +
+           (n_steps > 1 ? "s" : ""));
   StepReporter reporter(log, prefix, n_steps, times.back());
   SteppingStats stats;
   double t_now = 0;

@@ -46,7 +46,9 @@ class SteppedBodies : public StandaloneFields {
 
  protected:
   SteppedBodies(const cfg::CaseFile& c, const Logger& log, std::string singular, std::string plural)
-      : log_(log), singular_(std::move(singular)), plural_(std::move(plural)),
+      : log_(log),
+        singular_(std::move(singular)),
+        plural_(std::move(plural)),
         max_cutbacks_(c.root()["time"]["max_cutbacks"].as<int>()) {}
   // After the subclass filled fields_: the list stepped together and the monitors.
   template <class ReadMonitors>

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "fem/errors.hpp"
 #include "base/log.hpp"
+#include "fem/errors.hpp"
 #include "fem/newton.hpp"
 
 namespace asperity::app {
@@ -22,8 +22,8 @@ struct SteppingStats {
 // as two half steps, at most max_cutbacks halvings deep. `failure` words the final error of field
 // b. Returns the most Newton iterations any field needed.
 template <class Field>
-int advance_fields(const std::vector<Field*>& fields, double t_from, double t_to, int step, int depth,
-                   int max_cutbacks, SteppingStats& stats, const Logger& log,
+int advance_fields(const std::vector<Field*>& fields, double t_from, double t_to, int step, int depth, int max_cutbacks,
+                   SteppingStats& stats, const Logger& log,
                    const std::function<std::string(size_t, int, double, const NewtonReport&)>& failure) {
   std::vector<typename Field::Checkpoint> saved;
   for (Field* f : fields) saved.push_back(f->checkpoint());
@@ -37,15 +37,15 @@ int advance_fields(const std::vector<Field*>& fields, double t_from, double t_to
       if (depth >= max_cutbacks) {
         std::string msg = failure(b, step, t_to, rep);
         if (max_cutbacks > 0)
-          msg += "\n  (after " + std::to_string(depth) + " step halvings; time.max_cutbacks = " +
-                 std::to_string(max_cutbacks) + ")";
+          msg += "\n  (after " + std::to_string(depth) +
+                 " step halvings; time.max_cutbacks = " + std::to_string(max_cutbacks) + ")";
         throw SolverError(msg);
       }
       for (size_t k = 0; k < fields.size(); ++k) fields[k]->restore(saved[k]);
       ++stats.cutbacks;
       char buf[200];
-      std::snprintf(buf, sizeof buf, "step %d: Newton failed at t = %.6g (%s); halving the step", step,
-                    t_to, rep.failure.substr(0, 80).c_str());
+      std::snprintf(buf, sizeof buf, "step %d: Newton failed at t = %.6g (%s); halving the step", step, t_to,
+                    rep.failure.substr(0, 80).c_str());
       log.warn(buf);
       const double t_mid = 0.5 * (t_from + t_to);
       int first = advance_fields(fields, t_from, t_mid, step, depth + 1, max_cutbacks, stats, log, failure);

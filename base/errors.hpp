@@ -16,17 +16,15 @@ class UserError : public std::runtime_error {
 // Bad input at a known place in a file: "file:line:col: what. hint".
 class InputError : public UserError {
  public:
-  InputError(std::string file, int line, int column, const std::string& what,
-             const std::string& hint = "")
-      : UserError(format(file, line, column, what, hint)),
-        file_(std::move(file)), line_(line), column_(column) {}
+  InputError(std::string file, int line, int column, const std::string& what, const std::string& hint = "")
+      : UserError(format(file, line, column, what, hint)), file_(std::move(file)), line_(line), column_(column) {}
   const std::string& file() const { return file_; }
   int line() const { return line_; }
   int column() const { return column_; }
 
  private:
-  static std::string format(const std::string& file, int line, int column,
-                            const std::string& what, const std::string& hint) {
+  static std::string format(const std::string& file, int line, int column, const std::string& what,
+                            const std::string& hint) {
     std::string s = file;
     if (line > 0) s += ":" + std::to_string(line);
     if (column > 0) s += ":" + std::to_string(column);

@@ -24,10 +24,14 @@ Sinks& sinks() {
 }
 const char* tag(LogLevel l) {
   switch (l) {
-    case LogLevel::debug: return "debug";
-    case LogLevel::info: return "info";
-    case LogLevel::warn: return "warning";
-    case LogLevel::error: return "error";
+    case LogLevel::debug:
+      return "debug";
+    case LogLevel::info:
+      return "info";
+    case LogLevel::warn:
+      return "warning";
+    case LogLevel::error:
+      return "error";
   }
   return "";
 }
@@ -43,9 +47,9 @@ void Logger::write(LogLevel level, const std::string& m) const {
   Sinks& s = sinks();
   std::lock_guard<std::mutex> lock(s.mutex);
   double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - s.start).count();
-  if (level >= s.stderr_level || (!s.file && s.debug)) std::fprintf(stderr, "[%s] %s%s%s\n", name_.c_str(),
-                                level >= LogLevel::warn ? tag(level) : "",
-                                level >= LogLevel::warn ? ": " : "", m.c_str());
+  if (level >= s.stderr_level || (!s.file && s.debug))
+    std::fprintf(stderr, "[%s] %s%s%s\n", name_.c_str(), level >= LogLevel::warn ? tag(level) : "",
+                 level >= LogLevel::warn ? ": " : "", m.c_str());
   if (s.file && level >= s.file_level) {
     std::fprintf(s.file, "%9.3f %-7s [%s] %s\n", t, tag(level), name_.c_str(), m.c_str());
     std::fflush(s.file);

@@ -9,13 +9,13 @@
 namespace asperity {
 
 namespace env {
-inline constexpr const char* run_id = "ASPERITY_RUN_ID";            // shared by a run's participants
-inline constexpr const char* run_dir = "ASPERITY_RUN_DIR";          // the run directory
-inline constexpr const char* restart_dir = "ASPERITY_RESTART_DIR";  // checkpoint/ of the run continued
+inline constexpr const char* run_id = "ASPERITY_RUN_ID";                // shared by a run's participants
+inline constexpr const char* run_dir = "ASPERITY_RUN_DIR";              // the run directory
+inline constexpr const char* restart_dir = "ASPERITY_RESTART_DIR";      // checkpoint/ of the run continued
 inline constexpr const char* progress_file = "ASPERITY_PROGRESS_FILE";  // progress.jsonl
 inline constexpr const char* orchestrated = "ASPERITY_ORCHESTRATED";    // stderr goes to logs/ already
-inline constexpr const char* debug = "ASPERITY_DEBUG";              // debug lines into the logs
-inline constexpr const char* dds_domain = "ASPERITY_DDS_DOMAIN";    // DDS domain id (tests)
+inline constexpr const char* debug = "ASPERITY_DEBUG";                  // debug lines into the logs
+inline constexpr const char* dds_domain = "ASPERITY_DDS_DOMAIN";        // DDS domain id (tests)
 inline constexpr const char* contact_trace = "ASPERITY_CONTACT_TRACE";  // active-set trace on stderr
 }  // namespace env
 

@@ -3,14 +3,13 @@
 #include <map>
 #include <set>
 
+#include "base/text.hpp"
 #include "config/case_mesh.hpp"
 #include "config/case_schema.hpp"
-#include "base/text.hpp"
 
 namespace asperity::cfg {
 
-void require_boundary(const CaseFile& c, const Mesh<2>& mesh, const YAML::Node& node,
-                      bool allow_node_set) {
+void require_boundary(const CaseFile& c, const Mesh<2>& mesh, const YAML::Node& node, bool allow_node_set) {
   std::string name = node.as<std::string>();
   if (mesh.has_boundary(name) || (allow_node_set && mesh.node_sets.count(name))) return;
   std::vector<std::string> names;
@@ -75,8 +74,7 @@ void check_scene_without_variants(const CaseFile& c) {
   std::set<std::string> body_names;
   for (const YAML::Node& b : root["bodies"]) {
     if (!body_names.insert(b["name"].as<std::string>()).second)
-      c.fail(b["name"], "two bodies are named '" + b["name"].as<std::string>() + "'",
-             "body names must be unique");
+      c.fail(b["name"], "two bodies are named '" + b["name"].as<std::string>() + "'", "body names must be unique");
     check_body(c, b, meshes);
   }
   std::set<std::string> monitor_names;
@@ -120,18 +118,21 @@ void check_scene_without_variants(const CaseFile& c) {
         c.fail(side, "interface side '" + s + "' must be body.boundary", "e.g. stamp.bottom");
       std::vector<std::string> names(body_names.begin(), body_names.end());
       if (!body_names.count(s.substr(0, dot)))
-        c.fail(side, "interface '" + i["name"].as<std::string>() + "' names body '" + s.substr(0, dot) +
-                         "', which does not exist" + did_you_mean(s.substr(0, dot), names),
+        c.fail(side,
+               "interface '" + i["name"].as<std::string>() + "' names body '" + s.substr(0, dot) +
+                   "', which does not exist" + did_you_mean(s.substr(0, dot), names),
                "bodies: " + join(names));
       if (!meshes.count(s.substr(0, dot))) continue;  // a fluid side names the embedded body it creates
       const Mesh<2>& mesh = meshes.at(s.substr(0, dot));
       if (!mesh.has_boundary(s.substr(dot + 1)))
-        c.fail(side, "body '" + s.substr(0, dot) + "' has no boundary '" + s.substr(dot + 1) + "'" +
-                         did_you_mean(s.substr(dot + 1), [&] {
-                           std::vector<std::string> b;
-                           for (const auto& [k, v] : mesh.boundaries) b.push_back(k);
-                           return b;
-                         }()),
+        c.fail(side,
+               "body '" + s.substr(0, dot) + "' has no boundary '" + s.substr(dot + 1) + "'" +
+                   did_you_mean(s.substr(dot + 1),
+                                [&] {
+                                  std::vector<std::string> b;
+                                  for (const auto& [k, v] : mesh.boundaries) b.push_back(k);
+                                  return b;
+                                }()),
                "its boundaries: " + mesh.boundary_names());
     }
   }
@@ -142,8 +143,7 @@ void check_scene_without_variants(const CaseFile& c) {
     for (auto it : root["participants"]) {
       std::string name = it.first.as<std::string>();
       if (std::find(coupled.begin(), coupled.end(), name) == coupled.end())
-        c.fail(it.first, "participants." + name + " is not a participant of the coupling" +
-                             did_you_mean(name, coupled),
+        c.fail(it.first, "participants." + name + " is not a participant of the coupling" + did_you_mean(name, coupled),
                coupled.empty() ? "a case without 'coupling:' runs its solver directly"
                                : "coupling participants: " + join(coupled));
     }

@@ -12,8 +12,7 @@
 namespace asperity::cfg {
 
 // `name_node` names a boundary of `mesh` (or a node set, if allowed); fails at that line.
-void require_boundary(const CaseFile& c, const Mesh<2>& mesh, const YAML::Node& name_node,
-                      bool allow_node_set);
+void require_boundary(const CaseFile& c, const Mesh<2>& mesh, const YAML::Node& name_node, bool allow_node_set);
 // The curve named by holder["curve"]; fails with the defined names if there is none.
 YAML::Node require_curve(const CaseFile& c, const YAML::Node& holder);
 // The body named by `name_node`; fails with "did you mean" if there is none.

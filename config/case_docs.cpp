@@ -4,8 +4,7 @@
 #include "config/case_schema.hpp"
 
 int main() {
-  std::cout << asperity::cfg::markdown(asperity::cfg::case_schema(), "Case file format")
-            << R"doc(
+  std::cout << asperity::cfg::markdown(asperity::cfg::case_schema(), "Case file format") << R"doc(
 ## Scene layout and what comes next
 
 A case file describes a whole scene, so that every participant (and later the orchestrator)

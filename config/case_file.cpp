@@ -3,9 +3,9 @@
 #include <filesystem>
 #include <fstream>
 
-#include "config/schema.hpp"
 #include "base/errors.hpp"
 #include "base/text.hpp"
+#include "config/schema.hpp"
 
 namespace asperity::cfg {
 
@@ -49,8 +49,8 @@ void apply_override(YAML::Node root, const std::string& assignment) {
         if (!have && p == std::to_string(k)) found.reset(item), have = true;
       }
       if (!have)
-        throw UserError("--set " + key + ": " + where + " has no item named '" + p + "'" +
-                        did_you_mean(p, names) + (names.empty() ? "" : " (items: " + join(names) + ")"));
+        throw UserError("--set " + key + ": " + where + " has no item named '" + p + "'" + did_you_mean(p, names) +
+                        (names.empty() ? "" : " (items: " + join(names) + ")"));
       if (last) found = value;
       node.reset(found);
     } else {
@@ -69,26 +69,22 @@ void apply_override(YAML::Node root, const std::string& assignment) {
   }
 }
 
-CaseFile CaseFile::load(const std::string& path, const std::vector<std::string>& overrides,
-                        const Schema& schema) {
+CaseFile CaseFile::load(const std::string& path, const std::vector<std::string>& overrides, const Schema& schema) {
   CaseFile c;
   c.path_ = path;
   c.dir_ = std::filesystem::path(path).parent_path().string();
-  if (!std::filesystem::exists(path))
-    throw InputError(path, 0, 0, "case file not found", "check the path");
+  if (!std::filesystem::exists(path)) throw InputError(path, 0, 0, "case file not found", "check the path");
   try {
     c.root_ = YAML::LoadFile(path);
   } catch (const YAML::ParserException& e) {
     throw InputError(path, e.mark.line + 1, e.mark.column + 1, "YAML syntax error: " + e.msg,
                      "check indentation and that lists use '- ' and mappings 'key: value'");
   }
-  if (!c.root_.IsMap())
-    throw InputError(path, 1, 1, "a case file must be a mapping of top-level keys");
+  if (!c.root_.IsMap()) throw InputError(path, 1, 1, "a case file must be a mapping of top-level keys");
   for (const auto& o : overrides) apply_override(c.root_, o);
   // Parameters first: numbers, or expressions of the parameters above them.
   if (YAML::Node params = c.root_["parameters"]) {
-    if (!params.IsMap())
-      c.fail(params, "parameters must be a mapping of name: value");
+    if (!params.IsMap()) c.fail(params, "parameters must be a mapping of name: value");
     for (auto it : params) {
       std::string name = it.first.as<std::string>();
       double v;
@@ -114,8 +110,7 @@ std::string CaseFile::resolve_path(const std::string& p) const {
   return (std::filesystem::path(dir_) / fp).string();
 }
 
-Expression CaseFile::expression(const YAML::Node& node,
-                                const std::vector<std::string>& variables) const {
+Expression CaseFile::expression(const YAML::Node& node, const std::vector<std::string>& variables) const {
   double v;
   if (YAML::convert<double>::decode(node, v)) return Expression::constant(v);
   try {

@@ -17,8 +17,7 @@ struct Schema;
 class CaseFile {
  public:
   // Throws InputError/UserError (with file and line) on any problem.
-  static CaseFile load(const std::string& path, const std::vector<std::string>& overrides,
-                       const Schema& schema);
+  static CaseFile load(const std::string& path, const std::vector<std::string>& overrides, const Schema& schema);
 
   const std::string& path() const { return path_; }
   const YAML::Node& root() const { return root_; }
@@ -28,8 +27,7 @@ class CaseFile {
   // A number or expression string in `variables` (plus the parameters).
   Expression expression(const YAML::Node& node, const std::vector<std::string>& variables) const;
   double number(const YAML::Node& node) const;
-  [[noreturn]] void fail(const YAML::Node& at, const std::string& what,
-                         const std::string& hint = "") const;
+  [[noreturn]] void fail(const YAML::Node& at, const std::string& what, const std::string& hint = "") const;
   std::string resolved_yaml() const;  // the case as run (defaults and overrides applied)
 
  private:

@@ -6,38 +6,38 @@ namespace asperity::cfg {
 namespace {
 
 SchemaPtr curve_schema() {
-  auto s = object({optional("expression", expression({"t"}), "value as an expression of time t"),
-                   optional("table", list(list(number(), 2, 2), 1),
-                            "rows [t, value], interpolated linearly, constant outside")},
-                  "A time curve multiplies a load or prescribed value.");
+  auto s = object(
+      {optional("expression", expression({"t"}), "value as an expression of time t"),
+       optional("table", list(list(number(), 2, 2), 1), "rows [t, value], interpolated linearly, constant outside")},
+      "A time curve multiplies a load or prescribed value.");
   s->one_of = {"expression", "table"};
   s->one_of_required = true;
   return s;
 }
 
 SchemaPtr newton_schema() {
-  return object({with_default("max_iterations", range(integer(), 1, 1000), "25",
-                              "Newton iterations per step before the step fails"),
-                 with_default("rtol", positive(""), "1e-10",
-                              "convergence: residual norm relative to the first of the step"),
-                 with_default("atol", positive("N"), "1e-12", "convergence: absolute residual norm"),
-                 with_default("stol", nonnegative(""), "1e-12",
-                              "convergence: Newton correction below stol times the solution norm "
-                              "(the residual's round-off floor of stiff materials)"),
-                 with_default("line_search", choice({"auto", "watchdog", "residual", "none"}), "auto",
-                              "how a Newton step is shortened: residual = backtrack until the "
-                              "residual norm falls; watchdog = full steps even where the residual "
-                              "rises, while it then falls fast, else back and backtrack "
-                              "(slender solids); none = full steps; every mode "
-                              "shortens steps into inadmissible states. auto = watchdog for "
-                              "solids, residual for fluid and poro"),
-                 with_default("reuse_jacobian_below", range(number(), 0, 1), "0.01",
-                              "chord steps: once a Newton step lowered the residual norm below "
-                              "this fraction of the one before, the next steps reuse its Jacobian "
-                              "and factorisation while each lowers the residual at least 10 times "
-                              "(a residual and a back-substitution instead of a tangent and a "
-                              "factorisation); 0 = a fresh Jacobian every step")},
-                "Nonlinear solver of each step.");
+  return object(
+      {with_default("max_iterations", range(integer(), 1, 1000), "25",
+                    "Newton iterations per step before the step fails"),
+       with_default("rtol", positive(""), "1e-10", "convergence: residual norm relative to the first of the step"),
+       with_default("atol", positive("N"), "1e-12", "convergence: absolute residual norm"),
+       with_default("stol", nonnegative(""), "1e-12",
+                    "convergence: Newton correction below stol times the solution norm "
+                    "(the residual's round-off floor of stiff materials)"),
+       with_default("line_search", choice({"auto", "watchdog", "residual", "none"}), "auto",
+                    "how a Newton step is shortened: residual = backtrack until the "
+                    "residual norm falls; watchdog = full steps even where the residual "
+                    "rises, while it then falls fast, else back and backtrack "
+                    "(slender solids); none = full steps; every mode "
+                    "shortens steps into inadmissible states. auto = watchdog for "
+                    "solids, residual for fluid and poro"),
+       with_default("reuse_jacobian_below", range(number(), 0, 1), "0.01",
+                    "chord steps: once a Newton step lowered the residual norm below "
+                    "this fraction of the one before, the next steps reuse its Jacobian "
+                    "and factorisation while each lowers the residual at least 10 times "
+                    "(a residual and a back-substitution instead of a tangent and a "
+                    "factorisation); 0 = a fresh Jacobian every step")},
+      "Nonlinear solver of each step.");
 }
 
 SchemaPtr linear_solver_schema() {
@@ -53,75 +53,70 @@ SchemaPtr linear_solver_schema() {
 }
 
 SchemaPtr time_schema() {
-  return object(
-      {with_default("mode", choice({"static", "dynamic", "steady"}), "static",
-                    "static: quasi-static load steps (poro: consolidation without inertia); "
-                    "dynamic: inertia and one-step-theta; steady: no time derivatives at all (the "
-                    "stationary problem of each load step)"),
-       with_default("end", positive("s"), "1", "end time (static: pseudo-time of the load curves)"),
-       with_default("step", positive("s"), "1", "time step (static: load step), the first one if "
-                    "step_growth > 1"),
-       with_default("step_growth", range(number(), 1.0, 10.0), "1",
-                    "each step is this factor longer than the one before (up to max_step)"),
-       optional("max_step", positive("s"), "longest step when step_growth > 1"),
-       with_default("hit", list(positive("s")), "[]",
-                    "times the stepping lands on exactly (steps shortened), e.g. where results are "
-                    "compared"),
-       with_default("theta", range(number(), 0.0, 1.0, true), "1",
-                    "one-step-theta parameter: 1 = backward Euler, 0.5 = trapezoidal rule"),
-       with_default("max_cutbacks", range(integer(), 0, 20), "4",
-                    "a step whose Newton solve fails is retried as two half steps, at most this "
-                    "many times in a row"),
-       with_default("newton", newton_schema(), "{}", "Newton options"),
-       with_default("linear_solver", linear_solver_schema(), "{}", "linear solver options")},
-      "Time stepping.");
+  return object({with_default("mode", choice({"static", "dynamic", "steady"}), "static",
+                              "static: quasi-static load steps (poro: consolidation without inertia); "
+                              "dynamic: inertia and one-step-theta; steady: no time derivatives at all (the "
+                              "stationary problem of each load step)"),
+                 with_default("end", positive("s"), "1", "end time (static: pseudo-time of the load curves)"),
+                 with_default("step", positive("s"), "1",
+                              "time step (static: load step), the first one if "
+                              "step_growth > 1"),
+                 with_default("step_growth", range(number(), 1.0, 10.0), "1",
+                              "each step is this factor longer than the one before (up to max_step)"),
+                 optional("max_step", positive("s"), "longest step when step_growth > 1"),
+                 with_default("hit", list(positive("s")), "[]",
+                              "times the stepping lands on exactly (steps shortened), e.g. where results are "
+                              "compared"),
+                 with_default("theta", range(number(), 0.0, 1.0, true), "1",
+                              "one-step-theta parameter: 1 = backward Euler, 0.5 = trapezoidal rule"),
+                 with_default("max_cutbacks", range(integer(), 0, 20), "4",
+                              "a step whose Newton solve fails is retried as two half steps, at most this "
+                              "many times in a row"),
+                 with_default("newton", newton_schema(), "{}", "Newton options"),
+                 with_default("linear_solver", linear_solver_schema(), "{}", "linear solver options")},
+                "Time stepping.");
 }
 
 SchemaPtr mesh_schema() {
-  auto s = object(
-      {optional("file", string(), "Gmsh .msh 4.1 file (ASCII, quadrilaterals), relative to the case"),
-       optional("rectangle",
-                object({required("origin", vec2(number("m")), "lower-left corner [x, y]"),
-                        required("size", vec2(positive("m")), "width and height [w, h]")}),
-                "a generated rectangle"),
-       optional("quadrilateral", list(vec2(number("m")), 4, 4),
-                "a generated quadrilateral: corners counter-clockwise from the logical bottom-left"),
-       optional("cells", vec2(range(integer(), 1, 100000)), "cells [nx, ny] of a generated mesh"),
-       with_default("grading", vec2(positive("")), "[1, 1]",
-                    "ratio of last to first cell size along x and y (generated meshes)")},
-      "The body's mesh: a file or a generated structured mesh (boundaries bottom, right, top, "
-      "left, and outline = all four; corner points bottom_left, bottom_right, top_right, top_left).");
+  auto s = object({optional("file", string(), "Gmsh .msh 4.1 file (ASCII, quadrilaterals), relative to the case"),
+                   optional("rectangle",
+                            object({required("origin", vec2(number("m")), "lower-left corner [x, y]"),
+                                    required("size", vec2(positive("m")), "width and height [w, h]")}),
+                            "a generated rectangle"),
+                   optional("quadrilateral", list(vec2(number("m")), 4, 4),
+                            "a generated quadrilateral: corners counter-clockwise from the logical bottom-left"),
+                   optional("cells", vec2(range(integer(), 1, 100000)), "cells [nx, ny] of a generated mesh"),
+                   with_default("grading", vec2(positive("")), "[1, 1]",
+                                "ratio of last to first cell size along x and y (generated meshes)")},
+                  "The body's mesh: a file or a generated structured mesh (boundaries bottom, right, top, "
+                  "left, and outline = all four; corner points bottom_left, bottom_right, top_right, top_left).");
   s->one_of = {"file", "rectangle", "quadrilateral"};
   s->one_of_required = true;
   return s;
 }
 
 SchemaPtr solid_material_schema() {
-  return object(
-      {with_default("model", choice({"neo_hookean", "saint_venant_kirchhoff"}), "neo_hookean",
-                    "neo_hookean: the paper's law psi = c (tr C - 3) + c/beta (J^(-2 beta) - 1)"),
-       required("E", positive("Pa"), "Young's modulus"),
-       required("nu", range(number(), -1.0, 0.5, true, true), "Poisson's ratio"),
-       with_default("density", nonnegative("kg/m^3"), "0",
-                    "reference density (needed for dynamic runs)")},
-      "Hyperelastic material.");
+  return object({with_default("model", choice({"neo_hookean", "saint_venant_kirchhoff"}), "neo_hookean",
+                              "neo_hookean: the paper's law psi = c (tr C - 3) + c/beta (J^(-2 beta) - 1)"),
+                 required("E", positive("Pa"), "Young's modulus"),
+                 required("nu", range(number(), -1.0, 0.5, true, true), "Poisson's ratio"),
+                 with_default("density", nonnegative("kg/m^3"), "0", "reference density (needed for dynamic runs)")},
+                "Hyperelastic material.");
 }
 
 SchemaPtr solid_bc_schema() {
-  return object(
-      {required("boundary", string(), "name of a mesh boundary (or a node set)"),
-       required("type", choice({"displacement", "traction", "force"}),
-                "displacement (Dirichlet), traction (nominal, per reference length) or force "
-                "(a total force spread uniformly over the boundary's reference length)"),
-       with_default("components", choice({"all", "x", "y", "normal"}), "all",
-                    "which components a displacement condition fixes"),
-       required("value", list(expression(kXYT), 1, 2),
-                "[vx, vy] for all/traction/force, [v] for x, y or normal; expressions of x, y "
-                "(reference position) and t"),
-       optional("curve", string(), "name of a time curve multiplying the value")},
-      "A boundary condition.");
+  return object({required("boundary", string(), "name of a mesh boundary (or a node set)"),
+                 required("type", choice({"displacement", "traction", "force"}),
+                          "displacement (Dirichlet), traction (nominal, per reference length) or force "
+                          "(a total force spread uniformly over the boundary's reference length)"),
+                 with_default("components", choice({"all", "x", "y", "normal"}), "all",
+                              "which components a displacement condition fixes"),
+                 required("value", list(expression(kXYT), 1, 2),
+                          "[vx, vy] for all/traction/force, [v] for x, y or normal; expressions of x, y "
+                          "(reference position) and t"),
+                 optional("curve", string(), "name of a time curve multiplying the value")},
+                "A boundary condition.");
 }
-
 
 std::vector<Field> solid_body_fields() {
   return {
@@ -139,8 +134,7 @@ std::vector<Field> solid_body_fields() {
                    "which damps them (coupled to a BDF2 fluid: both sides the same scheme)"),
       with_default("boundary_conditions", list(solid_bc_schema()), "[]", "boundary conditions"),
       optional("body_force",
-               object({required("value", vec2(expression(kXYT, "N/m^3")),
-                                "force per unit reference volume [bx, by]"),
+               object({required("value", vec2(expression(kXYT, "N/m^3")), "force per unit reference volume [bx, by]"),
                        optional("curve", string(), "time curve multiplying the value")}),
                "a volume force"),
       optional("initial",
@@ -158,7 +152,8 @@ std::vector<Field> solid_body_fields() {
 SchemaPtr poro_material_schema() {
   return object(
       {required("E", positive("Pa"), "Young's modulus of the skeleton's Neo-Hookean part (ex1:strainenergysp)"),
-       required("nu", range(number(), -1.0, 0.5, true, true), "Poisson's ratio of the skeleton (0: the beta -> 0 limit)"),
+       required("nu", range(number(), -1.0, 0.5, true, true),
+                "Poisson's ratio of the skeleton (0: the beta -> 0 limit)"),
        with_default("c_tilde", nonnegative("Pa"), "0", "c~ of the c~ (tr C - 3)^alpha term"),
        with_default("alpha", range(integer(), 2, 20), "2",
                     "exponent alpha of that term (even, >= 2: stress-free reference, stiffening in compression)"),
@@ -177,9 +172,7 @@ SchemaPtr poro_material_schema() {
 SchemaPtr poro_bc_schema() {
   return object(
       {required("boundary", string(), "name of a mesh boundary (or a node set for displacement)"),
-       required("type",
-                choice({"displacement", "traction", "force", "fluid_velocity", "fluid_pressure",
-                        "no_outflow"}),
+       required("type", choice({"displacement", "traction", "force", "fluid_velocity", "fluid_pressure", "no_outflow"}),
                 "displacement, traction, force: skeleton / mixture as for solids; fluid_velocity: "
                 "prescribed fluid velocity (normal: the Darcy normal velocity of eq:porof_bcs); "
                 "fluid_pressure: prescribed pore pressure p (traction -p n on the fluid); "
@@ -196,36 +189,36 @@ SchemaPtr poro_bc_schema() {
 }
 
 std::vector<Field> poro_body_fields() {
-  auto section = object({required("name", string(), "section name (leak-rate monitors refer to it)"),
-                         required("from", vec2(number("m")), "start point (reference configuration)"),
-                         required("to", vec2(number("m")), "end point; flow to the right of from -> to counts positive")},
-                        "A straight cross-section for the leak rate eq:leakrate.");
-  auto stab = object(
-      {with_default("pspg", range(number(), 0.0, 2.0, true, true), "0.5",
-                    "delta of the Darcy-residual pressure stabilisation (tau = delta k / mu); stable "
-                    "for 0 < delta < 2"),
-       with_default("undrained", nonnegative(""), "1",
-                    "factor of tau_u = h^2 / (4 M_d) of the undrained-limit pressure stabilisation "
-                    "(rate form; vanishes in steady states; 0 switches it off)"),
-       with_default("nitsche", positive(""), "10",
-                    "no-outflow penalty 1/gamma_P = nitsche mu phi0 h / K0")},
-      "Stabilisation of the equal-order element (docs/poro.md).");
-  auto reference = object(
-      {required("type", choice({"terzaghi", "mandel", "layer_leak"}),
-                "terzaghi: 1D consolidation under a sudden load (pressure along the column and top "
-                "settlement); mandel: centre pressure of Mandel's problem (quarter model, centre at "
-                "the lower-left corner of the mesh); layer_leak: stationary leak rate against the 1D "
-                "reduction of docs/poro.md"),
-       optional("load", positive("Pa"), "terzaghi: the applied total stress"),
-       optional("force", positive("N/m"), "mandel: the force on the plate per unit depth (quarter model: half the total)"),
-       optional("section", string(), "layer_leak: the section whose leak rate is compared"),
-       optional("stress_boundary", string(), "layer_leak: boundary with the squeezing traction"),
-       optional("inlet", string(), "layer_leak: boundary with the inlet pressure"),
-       optional("outlet", string(), "layer_leak: boundary with the outlet pressure"),
-       required("times", list(nonnegative("s"), 1),
-                "comparison times (make them step times with time.hit)")},
-      "An analytic or reduced reference solution the run is compared with; the errors go to "
-      "metrics (docs/poro.md lists them).");
+  auto section =
+      object({required("name", string(), "section name (leak-rate monitors refer to it)"),
+              required("from", vec2(number("m")), "start point (reference configuration)"),
+              required("to", vec2(number("m")), "end point; flow to the right of from -> to counts positive")},
+             "A straight cross-section for the leak rate eq:leakrate.");
+  auto stab =
+      object({with_default("pspg", range(number(), 0.0, 2.0, true, true), "0.5",
+                           "delta of the Darcy-residual pressure stabilisation (tau = delta k / mu); stable "
+                           "for 0 < delta < 2"),
+              with_default("undrained", nonnegative(""), "1",
+                           "factor of tau_u = h^2 / (4 M_d) of the undrained-limit pressure stabilisation "
+                           "(rate form; vanishes in steady states; 0 switches it off)"),
+              with_default("nitsche", positive(""), "10", "no-outflow penalty 1/gamma_P = nitsche mu phi0 h / K0")},
+             "Stabilisation of the equal-order element (docs/poro.md).");
+  auto reference =
+      object({required("type", choice({"terzaghi", "mandel", "layer_leak"}),
+                       "terzaghi: 1D consolidation under a sudden load (pressure along the column and top "
+                       "settlement); mandel: centre pressure of Mandel's problem (quarter model, centre at "
+                       "the lower-left corner of the mesh); layer_leak: stationary leak rate against the 1D "
+                       "reduction of docs/poro.md"),
+              optional("load", positive("Pa"), "terzaghi: the applied total stress"),
+              optional("force", positive("N/m"),
+                       "mandel: the force on the plate per unit depth (quarter model: half the total)"),
+              optional("section", string(), "layer_leak: the section whose leak rate is compared"),
+              optional("stress_boundary", string(), "layer_leak: boundary with the squeezing traction"),
+              optional("inlet", string(), "layer_leak: boundary with the inlet pressure"),
+              optional("outlet", string(), "layer_leak: boundary with the outlet pressure"),
+              required("times", list(nonnegative("s"), 1), "comparison times (make them step times with time.hit)")},
+             "An analytic or reduced reference solution the run is compared with; the errors go to "
+             "metrics (docs/poro.md lists them).");
   return {
       required("mesh", mesh_schema(), "the layer's mesh"),
       required("material", poro_material_schema(), "poroelastic material"),
@@ -251,8 +244,7 @@ std::vector<Field> poro_body_fields() {
 }
 
 SchemaPtr body_schema() {
-  auto s = object({required("name", string(), "unique name of the body")},
-                  "A body of the scene, chosen by its type.");
+  auto s = object({required("name", string(), "unique name of the body")}, "A body of the scene, chosen by its type.");
   s->discriminator = "type";
   s->variants["solid"] = solid_body_fields();
   s->variants["poro"] = poro_body_fields();
@@ -274,51 +266,47 @@ SchemaPtr interface_schema() {
        optional("c_n", positive("Pa/m"),
                 "contact: complementarity constant of eq:w_KKT (default: the smaller Young's "
                 "modulus of the two bodies over the mean slave segment length)"),
-       with_default("search_distance", positive("m"), "0.1",
-                    "contact: surfaces farther apart are not paired")},
+       with_default("search_distance", positive("m"), "0.1", "contact: surfaces farther apart are not paired")},
       "An interface between two bodies of the scene.");
 }
 
 SchemaPtr participants_schema() {
-  return map_of(object(
-      {required("executable", string(),
-                "program playing this participant: a name in build/bin, or a path"),
-       with_default("args", list(string()), "[]", "extra arguments")},
-      "Which program plays a participant (to swap in another implementation)."));
+  return map_of(
+      object({required("executable", string(), "program playing this participant: a name in build/bin, or a path"),
+              with_default("args", list(string()), "[]", "extra arguments")},
+             "Which program plays a participant (to swap in another implementation)."));
 }
 
 SchemaPtr monitor_schema() {
-  return object(
-      {required("name", string(), "name of the time series and of its final-value metric"),
-       required("type", choice({"point", "energy", "reaction", "leak_rate", "force", "pressure_difference"}),
-                "point: a nodal value at the node nearest to `point` (fluid: the value at the "
-                "point); energy: kinetic + strain energy of the body; reaction: total reaction "
-                "force on a boundary; leak_rate: eq:leakrate through a section of a poro layer "
-                "(m^2/s per unit depth); force: force of the fluid on an embedded body (`boundary` "
-                "names it); pressure_difference: fluid p(point) - p(to)"),
-       required("body", string(), "the body monitored"),
-       optional("point", vec2(number("m")), "reference position (type point)"),
-       optional("boundary", string(), "boundary (type reaction)"),
-       optional("section", string(), "section of a poro layer (type leak_rate)"),
-       optional("to", vec2(number("m")), "second point (type pressure_difference)"),
-       with_default("quantity",
-                    choice({"displacement", "velocity", "position", "pressure", "fluid_velocity",
-                            "porosity", "seepage"}),
-                    "displacement",
-                    "nodal quantity (type point); velocity is the skeleton's for poro layers; "
-                    "pressure, fluid_velocity, porosity, seepage (phi (v - v_s)) only for poro layers"),
-       with_default("component", choice({"x", "y", "magnitude"}), "y", "component"),
-       with_default("scale", expression({}), "1", "factor applied to the value (e.g. 1/load)")},
-      "A monitored quantity, written to monitors.csv every step.");
+  return object({required("name", string(), "name of the time series and of its final-value metric"),
+                 required("type", choice({"point", "energy", "reaction", "leak_rate", "force", "pressure_difference"}),
+                          "point: a nodal value at the node nearest to `point` (fluid: the value at the "
+                          "point); energy: kinetic + strain energy of the body; reaction: total reaction "
+                          "force on a boundary; leak_rate: eq:leakrate through a section of a poro layer "
+                          "(m^2/s per unit depth); force: force of the fluid on an embedded body (`boundary` "
+                          "names it); pressure_difference: fluid p(point) - p(to)"),
+                 required("body", string(), "the body monitored"),
+                 optional("point", vec2(number("m")), "reference position (type point)"),
+                 optional("boundary", string(), "boundary (type reaction)"),
+                 optional("section", string(), "section of a poro layer (type leak_rate)"),
+                 optional("to", vec2(number("m")), "second point (type pressure_difference)"),
+                 with_default("quantity",
+                              choice({"displacement", "velocity", "position", "pressure", "fluid_velocity", "porosity",
+                                      "seepage"}),
+                              "displacement",
+                              "nodal quantity (type point); velocity is the skeleton's for poro layers; "
+                              "pressure, fluid_velocity, porosity, seepage (phi (v - v_s)) only for poro layers"),
+                 with_default("component", choice({"x", "y", "magnitude"}), "y", "component"),
+                 with_default("scale", expression({}), "1", "factor applied to the value (e.g. 1/load)")},
+                "A monitored quantity, written to monitors.csv every step.");
 }
 
 SchemaPtr metric_schema() {
   return object(
       {required("name", string(), "metric name in summary.json"),
        required("type",
-                choice({"final", "max", "min", "amplitude", "period", "relative_drift",
-                        "relative_error", "at_time", "max_of", "expression", "roughness", "spread",
-                        "median_spread"}),
+                choice({"final", "max", "min", "amplitude", "period", "relative_drift", "relative_error", "at_time",
+                        "max_of", "expression", "roughness", "spread", "median_spread"}),
                 "final/max/min/amplitude of a monitor; period: mean period from upward zero "
                 "crossings about the mean; relative_drift: max |m(t) - m(0)| / |m(0)|; "
                 "relative_error: |value - reference| / |reference| of a metric or monitor; "
@@ -337,27 +325,25 @@ SchemaPtr metric_schema() {
 }
 
 SchemaPtr study_schema() {
-  return object(
-      {optional("refinement",
-                object({required("cells", list(vec2(range(integer(), 1, 100000)), 2),
-                                 "meshes [nx, ny] from coarse to fine, for every generated mesh")}),
-                "mesh refinement study: errors per level and observed rates (needs a "
-                "manufactured solution)"),
-       optional("variants",
-                list(object({required("name", string(), "prefix of the variant's metrics"),
-                             required("set", map_of(any()),
-                                      "overrides key.path: value, as with --set")})),
-                "extra runs with overrides; each metric m of variant v is reported as v_m")},
-      "Studies run inside one invocation.");
+  return object({optional("refinement",
+                          object({required("cells", list(vec2(range(integer(), 1, 100000)), 2),
+                                           "meshes [nx, ny] from coarse to fine, for every generated mesh")}),
+                          "mesh refinement study: errors per level and observed rates (needs a "
+                          "manufactured solution)"),
+                 optional("variants",
+                          list(object({required("name", string(), "prefix of the variant's metrics"),
+                                       required("set", map_of(any()), "overrides key.path: value, as with --set")})),
+                          "extra runs with overrides; each metric m of variant v is reported as v_m")},
+                "Studies run inside one invocation.");
 }
 
 SchemaPtr output_schema() {
-  return object({with_default("every", range(integer(), 0, 1e9), "1",
-                              "write fields every n steps (0 = only the final state)"),
-              with_default("checkpoint_every", range(integer(), 0, 1e9), "100",
-                           "coupled runs: write the restart state every n windows and after the last "
-                           "one (0 = only after the last; `orchestrator run --restart-from`)")},
-                "Field output (HDF5 + XDMF).");
+  return object(
+      {with_default("every", range(integer(), 0, 1e9), "1", "write fields every n steps (0 = only the final state)"),
+       with_default("checkpoint_every", range(integer(), 0, 1e9), "100",
+                    "coupled runs: write the restart state every n windows and after the last "
+                    "one (0 = only after the last; `orchestrator run --restart-from`)")},
+      "Field output (HDF5 + XDMF).");
 }
 
 SchemaPtr coupling_schema() {
@@ -367,8 +353,7 @@ SchemaPtr coupling_schema() {
                       optional("interface", string(),
                                "a case interface: body participants use their side of it (the "
                                "owner's side defines the nodes)")});
-  auto data = object({required("name", string(), "data set name"),
-                      required("mesh", string(), "mesh it lives on"),
+  auto data = object({required("name", string(), "data set name"), required("mesh", string(), "mesh it lives on"),
                       with_default("components", range(integer(), 1, 9), "1", "values per node"),
                       required("from", string(), "the participant that writes it"),
                       required("to", list(string(), 1), "the participants that read it"),
@@ -398,8 +383,7 @@ SchemaPtr coupling_schema() {
                     "are dropped and the window goes on with its own secants; 0 = never"),
        with_default("data", list(string()), "[]",
                     "accelerated data; empty: serial = what the first participant reads, parallel = all"),
-       with_default("scaling", choice({"none", "value"}), "value",
-                    "per-data-set scaling by the RMS of its values"),
+       with_default("scaling", choice({"none", "value"}), "value", "per-data-set scaling by the RMS of its values"),
        with_default("on_topology_change", choice({"drop_all", "drop_spanning"}), "drop_all",
                     "when a participant reports a topology change (contact active set): drop every "
                     "stored secant, or only the one spanning the change (secants of the old active "
@@ -407,8 +391,7 @@ SchemaPtr coupling_schema() {
   return object(
       {required("participants", list(string(), 2), "participant names"),
        with_default("scheme",
-                    choice({"serial-explicit", "parallel-explicit", "serial-implicit",
-                            "parallel-implicit", "multi"}),
+                    choice({"serial-explicit", "parallel-explicit", "serial-implicit", "parallel-implicit", "multi"}),
                     "serial-implicit", "coupling scheme (multi = parallel-implicit, 3+ participants)"),
        optional("first", string(), "serial schemes: who solves first"),
        optional("controller", string(), "parallel schemes: who accelerates (default: the last participant)"),
@@ -419,10 +402,8 @@ SchemaPtr coupling_schema() {
        optional("end", positive("s"), "end time (default: time.end)"),
        with_default("min_iterations", range(integer(), 1, 100000), "1", "iterations at least per window"),
        with_default("max_iterations", range(integer(), 1, 100000), "50", "iterations at most per window"),
-       with_default("allow_unconverged", boolean(), "false",
-                    "go on after max_iterations instead of stopping the run"),
-       with_default("divergence_factor", positive(""), "1e8",
-                    "a window whose residual grows by this factor diverged"),
+       with_default("allow_unconverged", boolean(), "false", "go on after max_iterations instead of stopping the run"),
+       with_default("divergence_factor", positive(""), "1e8", "a window whose residual grows by this factor diverged"),
        with_default("cutback_on_divergence", boolean(), "false",
                     "restart a diverged window at half size instead of stopping"),
        with_default("cutback_on_max_iterations", boolean(), "false",
@@ -445,25 +426,24 @@ SchemaPtr coupling_schema() {
 }
 
 Schema build() {
-  auto s = object(
-      {optional("name", string(), "case name (default: the file name)"),
-       with_default("description", string(), "\"\"", "what the case shows"),
-       with_default("parameters", map_of(any()), "{}",
-                    "named numbers (or expressions of the parameters above) usable in any number "
-                    "or expression of the case"),
-       with_default("curves", map_of(curve_schema()), "{}", "named time curves"),
-       with_default("time", time_schema(), "{}", "time stepping"),
-       with_default("bodies", list(body_schema()), "[]", "the bodies of the scene"),
-       with_default("interfaces", list(interface_schema()), "[]", "interfaces between bodies"),
-       optional("coupling", coupling_schema(), "coupling of participants"),
-       with_default("participants", participants_schema(), "{}",
-                    "programs of the participants (default: derived from the scene)"),
-       with_default("monitors", list(monitor_schema()), "[]", "monitored time series"),
-       with_default("metrics", list(metric_schema()), "[]", "derived metrics"),
-       with_default("study", study_schema(), "{}", "refinement and variant studies"),
-       with_default("output", output_schema(), "{}", "field output")},
-      "A case describes one scene. Numbers may be written as expressions of `parameters`; SI "
-      "units throughout; 2D quantities are per unit depth.");
+  auto s = object({optional("name", string(), "case name (default: the file name)"),
+                   with_default("description", string(), "\"\"", "what the case shows"),
+                   with_default("parameters", map_of(any()), "{}",
+                                "named numbers (or expressions of the parameters above) usable in any number "
+                                "or expression of the case"),
+                   with_default("curves", map_of(curve_schema()), "{}", "named time curves"),
+                   with_default("time", time_schema(), "{}", "time stepping"),
+                   with_default("bodies", list(body_schema()), "[]", "the bodies of the scene"),
+                   with_default("interfaces", list(interface_schema()), "[]", "interfaces between bodies"),
+                   optional("coupling", coupling_schema(), "coupling of participants"),
+                   with_default("participants", participants_schema(), "{}",
+                                "programs of the participants (default: derived from the scene)"),
+                   with_default("monitors", list(monitor_schema()), "[]", "monitored time series"),
+                   with_default("metrics", list(metric_schema()), "[]", "derived metrics"),
+                   with_default("study", study_schema(), "{}", "refinement and variant studies"),
+                   with_default("output", output_schema(), "{}", "field output")},
+                  "A case describes one scene. Numbers may be written as expressions of `parameters`; SI "
+                  "units throughout; 2D quantities are per unit depth.");
   return *s;
 }
 

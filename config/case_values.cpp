@@ -17,8 +17,7 @@ TimeCurve curve_from_case(const CaseFile& c, const YAML::Node& holder) {
   }
 }
 
-VectorExpression vector_expression(const CaseFile& c, const YAML::Node& list,
-                                   const std::vector<std::string>& vars) {
+VectorExpression vector_expression(const CaseFile& c, const YAML::Node& list, const std::vector<std::string>& vars) {
   VectorExpression v{Expression::constant(0), Expression::constant(0)};
   for (size_t i = 0; i < list.size() && i < 2; ++i) v[i] = c.expression(list[i], vars);
   return v;
@@ -35,10 +34,11 @@ void read_vector_conditions(const CaseFile& c, const Mesh<2>& mesh, const YAML::
     std::string comps = bc["components"].as<std::string>();
     size_t need = is_dirichlet && comps != "all" ? 1 : 2;
     if (bc["value"].size() != need)
-      c.fail(bc["value"], "this condition needs " + std::to_string(need) + " value" +
-                              (need > 1 ? "s" : "") + ", got " + std::to_string(bc["value"].size()),
-             need == 1 ? "components " + comps + " takes one value: value: [v]"
-                       : "give both components: value: [vx, vy]");
+      c.fail(
+          bc["value"],
+          "this condition needs " + std::to_string(need) + " value" + (need > 1 ? "s" : "") + ", got " +
+              std::to_string(bc["value"].size()),
+          need == 1 ? "components " + comps + " takes one value: value: [v]" : "give both components: value: [vx, vy]");
     if (is_dirichlet) {
       require_boundary(c, mesh, bc["boundary"], true);
       DirichletCondition d;
@@ -52,8 +52,7 @@ void read_vector_conditions(const CaseFile& c, const Mesh<2>& mesh, const YAML::
       dirichlet.push_back(std::move(d));
     } else {
       require_boundary(c, mesh, bc["boundary"], false);
-      if (comps != "all")
-        c.fail(bc["components"], "'components' applies to " + dirichlet_type + " conditions only");
+      if (comps != "all") c.fail(bc["components"], "'components' applies to " + dirichlet_type + " conditions only");
       LoadCondition l;
       l.boundary = bc["boundary"].as<std::string>();
       l.value = vector_expression(c, bc["value"], kXYT);

@@ -17,8 +17,7 @@ namespace asperity::cfg {
 // holder["curve"] as a TimeCurve (the constant 1 if absent).
 TimeCurve curve_from_case(const CaseFile& c, const YAML::Node& holder);
 // A list of up to two expressions in `vars` (missing components are 0).
-VectorExpression vector_expression(const CaseFile& c, const YAML::Node& list,
-                                   const std::vector<std::string>& vars);
+VectorExpression vector_expression(const CaseFile& c, const YAML::Node& list, const std::vector<std::string>& vars);
 
 // Displacement-type and traction-type conditions of a solid-like boundary-condition list: entries
 // of type `dirichlet_type` become DirichletConditions, `traction` and `force` LoadConditions.

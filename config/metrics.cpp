@@ -1,8 +1,8 @@
 #include "config/metrics.hpp"
 
+#include "base/text.hpp"
 #include "config/case_file.hpp"
 #include "fem/expression.hpp"
-#include "base/text.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -50,8 +50,7 @@ namespace {
 bool glob_match(const std::string& pattern, const std::string& s);
 }  // namespace
 
-void derive_case_metrics(const cfg::CaseFile& c,
-                         const std::vector<std::pair<std::string, const TimeSeries*>>& series,
+void derive_case_metrics(const cfg::CaseFile& c, const std::vector<std::pair<std::string, const TimeSeries*>>& series,
                          std::map<std::string, double>& metrics) {
   std::vector<std::string> names;
   for (const auto& [name, s] : series) {
@@ -90,8 +89,8 @@ void derive_case_metrics(const cfg::CaseFile& c,
       if (!d["reference"]) c.fail(d, "a relative_error metric needs 'reference'");
       auto it = metrics.find(of);
       if (it == metrics.end())
-        c.fail(d["of"], "metric '" + name + "' refers to '" + of + "', which is not a metric" +
-                            did_you_mean(of, names));
+        c.fail(d["of"],
+               "metric '" + name + "' refers to '" + of + "', which is not a metric" + did_you_mean(of, names));
       double ref = c.number(d["reference"]);
       metrics[name] = std::abs(it->second - ref) / std::abs(ref);
       continue;
@@ -100,8 +99,9 @@ void derive_case_metrics(const cfg::CaseFile& c,
     for (const auto& [n, s] : series)
       if (n == of) mon = s;
     if (!mon)
-      c.fail(d["of"], "metric '" + name + "' refers to monitor '" + of + "', which does not exist" +
-                          did_you_mean(of, names), "monitors: " + join(names));
+      c.fail(d["of"],
+             "metric '" + name + "' refers to monitor '" + of + "', which does not exist" + did_you_mean(of, names),
+             "monitors: " + join(names));
     TimeSeries windowed;
     if (d["from"]) {  // only the part of the history after `from` (e.g. the periodic state)
       const double from = c.number(d["from"]);
@@ -163,8 +163,10 @@ void derive_study_metrics(const cfg::CaseFile& c, std::map<std::string, double>&
     for (const auto& [k, x] : metrics)
       if (glob_match(of, k)) v.push_back(x);
     if (v.size() < 2)
-      c.fail(d["of"], "metric '" + name + "': pattern '" + of + "' matches " + std::to_string(v.size()) +
-                          " metric(s); a spread needs at least two", "run study variants whose metrics it matches");
+      c.fail(d["of"],
+             "metric '" + name + "': pattern '" + of + "' matches " + std::to_string(v.size()) +
+                 " metric(s); a spread needs at least two",
+             "run study variants whose metrics it matches");
     std::sort(v.begin(), v.end());
     if (type == "spread") {
       metrics[name] = v.back() / v.front();

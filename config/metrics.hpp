@@ -26,8 +26,7 @@ double series_relative_drift(const TimeSeries& s);  // max |v - v0| / |v0|
 double observed_rate(double h_coarse, double e_coarse, double h_fine, double e_fine);
 
 // Final values of the named series and the case's `metrics` section derived from them.
-void derive_case_metrics(const cfg::CaseFile& c,
-                         const std::vector<std::pair<std::string, const TimeSeries*>>& series,
+void derive_case_metrics(const cfg::CaseFile& c, const std::vector<std::pair<std::string, const TimeSeries*>>& series,
                          std::map<std::string, double>& metrics);
 
 // Metrics over several runs of one invocation (spread, median_spread over study variants).

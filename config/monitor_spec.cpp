@@ -21,9 +21,10 @@ std::vector<MonitorSpec> monitor_specs(const CaseFile& c, const std::vector<std:
     auto it = std::find(bodies.begin(), bodies.end(), s.body);
     if (it == bodies.end()) {
       if (!unknown_is_error) continue;
-      c.fail(m["body"], "monitor '" + s.name + "' names body '" + s.body + "', which does not exist" +
-                            did_you_mean(s.body, bodies),
-             "bodies: " + join(bodies));
+      c.fail(
+          m["body"],
+          "monitor '" + s.name + "' names body '" + s.body + "', which does not exist" + did_you_mean(s.body, bodies),
+          "bodies: " + join(bodies));
     }
     s.body_index = int(it - bodies.begin());
     out.push_back(std::move(s));

@@ -4,8 +4,8 @@
 #include <sstream>
 
 #include "base/errors.hpp"
-#include "fem/expression.hpp"
 #include "base/text.hpp"
+#include "fem/expression.hpp"
 
 namespace asperity::cfg {
 
@@ -65,8 +65,8 @@ SchemaPtr map_of(SchemaPtr value) {
   return s;
 }
 SchemaPtr any() { return std::make_shared<Schema>(); }
-SchemaPtr range(SchemaPtr s, std::optional<double> min, std::optional<double> max,
-                bool min_exclusive, bool max_exclusive) {
+SchemaPtr range(SchemaPtr s, std::optional<double> min, std::optional<double> max, bool min_exclusive,
+                bool max_exclusive) {
   s->min = min;
   s->max = max;
   s->min_exclusive = min_exclusive;
@@ -87,34 +87,44 @@ namespace {
 
 std::string kind_name(const Schema& s) {
   switch (s.kind) {
-    case Kind::number: return "number";
-    case Kind::integer: return "integer";
-    case Kind::boolean: return "boolean";
-    case Kind::string: return "string";
-    case Kind::choice: return "one of `" + join(s.choices, "`, `") + "`";
+    case Kind::number:
+      return "number";
+    case Kind::integer:
+      return "integer";
+    case Kind::boolean:
+      return "boolean";
+    case Kind::string:
+      return "string";
+    case Kind::choice:
+      return "one of `" + join(s.choices, "`, `") + "`";
     case Kind::expression:
-      return s.variables.empty() ? "number or expression"
-                                 : "expression of (" + join(s.variables) + ")";
-    case Kind::list: return "list of " + kind_name(*s.element);
-    case Kind::object: return "mapping";
-    case Kind::map: return "mapping name -> " + kind_name(*s.element);
-    case Kind::any: return "any";
+      return s.variables.empty() ? "number or expression" : "expression of (" + join(s.variables) + ")";
+    case Kind::list:
+      return "list of " + kind_name(*s.element);
+    case Kind::object:
+      return "mapping";
+    case Kind::map:
+      return "mapping name -> " + kind_name(*s.element);
+    case Kind::any:
+      return "any";
   }
   return "?";
 }
 
 std::string range_text(const Schema& s) {
   std::string r;
-  if (s.min) r += (s.min_exclusive ? "> " : ">= ") + ([&] {
-                   std::ostringstream o;
-                   o << *s.min;
-                   return o.str();
-                 })();
-  if (s.max) r += std::string(r.empty() ? "" : ", ") + (s.max_exclusive ? "< " : "<= ") + ([&] {
-                   std::ostringstream o;
-                   o << *s.max;
-                   return o.str();
-                 })();
+  if (s.min)
+    r += (s.min_exclusive ? "> " : ">= ") + ([&] {
+           std::ostringstream o;
+           o << *s.min;
+           return o.str();
+         })();
+  if (s.max)
+    r += std::string(r.empty() ? "" : ", ") + (s.max_exclusive ? "< " : "<= ") + ([&] {
+           std::ostringstream o;
+           o << *s.max;
+           return o.str();
+         })();
   return r;
 }
 
@@ -125,13 +135,14 @@ class Validator {
 
   void check(YAML::Node node, const Schema& s, const std::string& path) {
     switch (s.kind) {
-      case Kind::any: return;
+      case Kind::any:
+        return;
       case Kind::number:
-      case Kind::integer: return check_number(node, s, path);
+      case Kind::integer:
+        return check_number(node, s, path);
       case Kind::boolean: {
         bool b;
-        if (!node.IsScalar() || !YAML::convert<bool>::decode(node, b))
-          error(node, path + " must be true or false");
+        if (!node.IsScalar() || !YAML::convert<bool>::decode(node, b)) error(node, path + " must be true or false");
         return;
       }
       case Kind::string:
@@ -145,15 +156,18 @@ class Validator {
         return error(node, "'" + v + "' is not a valid value for " + path + did_you_mean(v, s.choices),
                      "choose one of: " + join(s.choices));
       }
-      case Kind::expression: return check_expression(node, s, path);
-      case Kind::list: return check_list(node, s, path);
+      case Kind::expression:
+        return check_expression(node, s, path);
+      case Kind::list:
+        return check_list(node, s, path);
       case Kind::map: {
         if (!node.IsMap()) return error(node, path + " must be a mapping (name: value)");
         check_duplicates(node, path);
         for (auto it : node) check(it.second, *s.element, path + "." + it.first.as<std::string>());
         return;
       }
-      case Kind::object: return check_object(node, s, path);
+      case Kind::object:
+        return check_object(node, s, path);
     }
   }
 
@@ -181,18 +195,15 @@ class Validator {
       try {
         v = Expression::parse(text, {}, constants_)({});
       } catch (const ExpressionError& e) {
-        return error(node, path + " must be a number (or an expression of parameters): " +
-                               e.what());
+        return error(node, path + " must be a number (or an expression of parameters): " + e.what());
       }
       node = v;  // the resolved case shows the value that was used
     }
     if (!std::isfinite(v)) return error(node, path + " must be finite");
-    if (s.kind == Kind::integer && v != std::floor(v))
-      return error(node, path + " must be an integer, got " + text);
+    if (s.kind == Kind::integer && v != std::floor(v)) return error(node, path + " must be an integer, got " + text);
     bool low = s.min && (s.min_exclusive ? !(v > *s.min) : !(v >= *s.min));
     bool high = s.max && (s.max_exclusive ? !(v < *s.max) : !(v <= *s.max));
-    if (low || high)
-      error(node, path + " = " + text + " is out of range (must be " + range_text(s) + ")");
+    if (low || high) error(node, path + " = " + text + " is out of range (must be " + range_text(s) + ")");
   }
 
   void check_expression(YAML::Node node, const Schema& s, const std::string& path) {
@@ -210,11 +221,9 @@ class Validator {
     if (!node.IsSequence()) return error(node, path + " must be a list");
     int n = int(node.size());
     if (n < s.min_items || (s.max_items >= 0 && n > s.max_items)) {
-      std::string want = s.min_items == s.max_items
-                             ? "exactly " + std::to_string(s.min_items)
-                             : s.max_items < 0 ? "at least " + std::to_string(s.min_items)
-                                               : std::to_string(s.min_items) + " to " +
-                                                     std::to_string(s.max_items);
+      std::string want = s.min_items == s.max_items ? "exactly " + std::to_string(s.min_items)
+                         : s.max_items < 0          ? "at least " + std::to_string(s.min_items)
+                                           : std::to_string(s.min_items) + " to " + std::to_string(s.max_items);
       return error(node, path + " has " + std::to_string(n) + " items, needs " + want);
     }
     for (int i = 0; i < n; ++i) {
@@ -247,8 +256,7 @@ class Validator {
       std::string v = d.as<std::string>();
       auto it = s.variants.find(v);
       if (it == s.variants.end())
-        return error(d, "'" + v + "' is not a valid " + s.discriminator + " for " + path +
-                            did_you_mean(v, names),
+        return error(d, "'" + v + "' is not a valid " + s.discriminator + " for " + path + did_you_mean(v, names),
                      "choose one of: " + join(names));
       for (const Field& f : it->second) fields.push_back(&f);
     }
@@ -294,29 +302,31 @@ void markdown_object(std::ostringstream& out, const Schema& s, const std::string
     for (const Field& f : fields) {
       const Schema& fs = *f.schema;
       std::string type = kind_name(fs);
-      const Schema* nested = fs.kind == Kind::object                        ? &fs
-                             : (fs.kind == Kind::list || fs.kind == Kind::map) &&
-                                       fs.element->kind == Kind::object ? fs.element.get()
-                                                                         : nullptr;
+      const Schema* nested = fs.kind == Kind::object ? &fs
+                             : (fs.kind == Kind::list || fs.kind == Kind::map) && fs.element->kind == Kind::object
+                                 ? fs.element.get()
+                                 : nullptr;
       if (nested) {
         std::string sub = path.empty() ? f.key : path + "." + f.key;
         std::string anchor = sub;
         for (char& c : anchor) c = c == '.' ? '-' : c;
-        type = (fs.kind == Kind::list ? "list of " : fs.kind == Kind::map ? "mapping name -> " : "") +
+        type = (fs.kind == Kind::list  ? "list of "
+                : fs.kind == Kind::map ? "mapping name -> "
+                                       : "") +
                std::string("[mapping](#") + anchor + ")";
         pending.emplace_back(sub, nested);
       }
       std::string def = f.required ? "required" : f.default_yaml ? "`" + *f.default_yaml + "`" : "optional";
       std::string unit = fs.unit.empty() && fs.element ? fs.element->unit : fs.unit;
       std::string rng = range_text(fs.element && fs.kind == Kind::list ? *fs.element : fs);
-      out << "| `" << f.key << "` | " << type << " | " << (unit.empty() ? "-" : unit) << " | "
-          << def << " | " << (rng.empty() ? "-" : rng) << " | " << f.doc << " |\n";
+      out << "| `" << f.key << "` | " << type << " | " << (unit.empty() ? "-" : unit) << " | " << def << " | "
+          << (rng.empty() ? "-" : rng) << " | " << f.doc << " |\n";
     }
   };
   out << "\n### `" << (path.empty() ? "(top level)" : path) << "`\n\n";
   if (!s.doc.empty()) out << s.doc << "\n\n";
-  if (!s.one_of.empty()) out << "Give " << (s.one_of_required ? "exactly" : "at most") << " one of: `"
-                              << join(s.one_of, "`, `") << "`.\n\n";
+  if (!s.one_of.empty())
+    out << "Give " << (s.one_of_required ? "exactly" : "at most") << " one of: `" << join(s.one_of, "`, `") << "`.\n\n";
   out << "| key | type | unit | default | range | meaning |\n|---|---|---|---|---|---|\n";
   rows(s.fields);
   for (const auto& [name, fields] : s.variants) {

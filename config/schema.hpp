@@ -42,7 +42,10 @@ struct Schema {
   bool one_of_required = false;
 
   // Builder helpers, chained: num().unit("Pa").gt(0)
-  Schema& with_unit(std::string u) { unit = std::move(u); return *this; }
+  Schema& with_unit(std::string u) {
+    unit = std::move(u);
+    return *this;
+  }
 };
 
 // Constructors of schema nodes.
@@ -58,8 +61,8 @@ SchemaPtr object(std::vector<Field> fields, std::string doc = "");
 SchemaPtr map_of(SchemaPtr value);
 SchemaPtr any();
 // Range setters on number/integer schemas; return the same pointer.
-SchemaPtr range(SchemaPtr s, std::optional<double> min, std::optional<double> max,
-                bool min_exclusive = false, bool max_exclusive = false);
+SchemaPtr range(SchemaPtr s, std::optional<double> min, std::optional<double> max, bool min_exclusive = false,
+                bool max_exclusive = false);
 
 Field required(std::string key, SchemaPtr s, std::string doc);
 Field optional(std::string key, SchemaPtr s, std::string doc);  // absent = not given

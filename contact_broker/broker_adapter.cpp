@@ -78,8 +78,8 @@ void BrokerAdapter::read_pairs(const app::ParticipantContext& ctx) {
     }
     for (const Side* s : {&p.slave, &p.master})
       if (s->mesh.empty())
-        throw UserError("interface '" + p.name + "': no coupling mesh of body '" + s->body + "' (add meshes: [{name: ..., owner: " +
-                        s->body + ", interface: " + p.name + "}])");
+        throw UserError("interface '" + p.name + "': no coupling mesh of body '" + s->body +
+                        "' (add meshes: [{name: ..., owner: " + s->body + ", interface: " + p.name + "}])");
     for (const auto& d : ctx.config.data) {
       for (Side* s : {&p.slave, &p.master}) {
         if (d.mesh != s->mesh) continue;
@@ -91,8 +91,10 @@ void BrokerAdapter::read_pairs(const app::ParticipantContext& ctx) {
     }
     for (const Side* s : {&p.slave, &p.master})
       if (s->position.empty() || s->force.empty())
-        throw UserError("interface '" + p.name + "': body '" + s->body + "' needs a 'position' data set from it "
-                        "and a 'force' data set from '" + name + "' on mesh '" + s->mesh + "'");
+        throw UserError("interface '" + p.name + "': body '" + s->body +
+                        "' needs a 'position' data set from it "
+                        "and a 'force' data set from '" +
+                        name + "' on mesh '" + s->mesh + "'");
     if (p.lambda.empty())
       throw UserError("interface '" + p.name + "': the broker needs a 'multiplier' data set on mesh '" + p.slave.mesh +
                       "' written and read by '" + name + "'");
@@ -105,7 +107,8 @@ void BrokerAdapter::read_pairs(const app::ParticipantContext& ctx) {
     bindings_.push_back({p.lambda, p.slave.mesh, slave, Quantity::multiplier, 1, false, {}});
     bindings_.push_back({p.slave.force, p.slave.mesh, slave, Quantity::force, 2, false, {}});
     bindings_.push_back({p.master.force, p.master.mesh, master, Quantity::force, 2, false, {}});
-    if (!p.active_flags.empty()) bindings_.push_back({p.active_flags, p.slave.mesh, slave, Quantity::active, 1, false, {}});
+    if (!p.active_flags.empty())
+      bindings_.push_back({p.active_flags, p.slave.mesh, slave, Quantity::active, 1, false, {}});
     pairs_.push_back(std::move(p));
   }
 }

@@ -55,7 +55,7 @@ class BrokerAdapter {
   struct Side {
     std::string body, boundary;
     std::string mesh, position, force;  // coupling names
-    std::vector<double> x;               // positions as last read
+    std::vector<double> x;              // positions as last read
   };
   struct Pair {
     std::string name;
@@ -63,12 +63,12 @@ class BrokerAdapter {
     std::string lambda;        // data of the multipliers (on the slave mesh)
     std::string active_flags;  // optional: 1 on active slave nodes (a poro layer's no-outflow terms)
     double c_n = 0, search = 0.1;
-    std::vector<double> multipliers;       // as read, then updated
+    std::vector<double> multipliers;  // as read, then updated
     std::vector<double> slave_forces, master_forces;
     std::vector<char> active;
-    std::vector<double> restored;          // a restart's multipliers, for the first update
-    std::vector<double> monitored;         // force, peak_pressure, active_nodes, active_width, pressure_spread
-    std::string state_csv;                 // the last update, per slave node
+    std::vector<double> restored;   // a restart's multipliers, for the first update
+    std::vector<double> monitored;  // force, peak_pressure, active_nodes, active_width, pressure_spread
+    std::string state_csv;          // the last update, per slave node
   };
   void read_pairs(const app::ParticipantContext& ctx);
   void check_initial_surfaces(const app::Participant& p) const;

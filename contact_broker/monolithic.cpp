@@ -100,7 +100,8 @@ class MonolithicContact {
       peak = std::max(peak, lambda_[size_t(j)]);
     }
     dir.write_text("contact_" + pair_["name"].as<std::string>() + ".csv", csv);
-    summary["metrics"] = {{"touch_force", force}, {"touch_peak_pressure", peak}, {"touch_active_nodes", active_nodes()}};
+    summary["metrics"] = {
+        {"touch_force", force}, {"touch_peak_pressure", peak}, {"touch_active_nodes", active_nodes()}};
   }
 
  private:
@@ -133,8 +134,7 @@ class MonolithicContact {
     auto RA = slave().field->residual(), RB = master().field->residual();
     std::copy(RA.begin(), RA.end(), R.begin());
     std::copy(RB.begin(), RB.end(), R.begin() + nA);
-    for (int j = 0; j < ns_; ++j)
-      R[size_t(nA + nB + j)] = active_[size_t(j)] ? mc_.gap[size_t(j)] : lambda_[size_t(j)];
+    for (int j = 0; j < ns_; ++j) R[size_t(nA + nB + j)] = active_[size_t(j)] ? mc_.gap[size_t(j)] : lambda_[size_t(j)];
     return R;
   }
 
@@ -227,8 +227,7 @@ class MonolithicContact {
 
 }  // namespace
 
-int run_monolithic(const std::string& case_path, const std::vector<std::string>& overrides,
-                   const std::string& out) {
+int run_monolithic(const std::string& case_path, const std::vector<std::string>& overrides, const std::string& out) {
   try {
     const auto t0 = std::chrono::steady_clock::now();
     const cfg::CaseFile c = cfg::CaseFile::load(case_path, overrides, cfg::case_schema());
@@ -243,8 +242,11 @@ int run_monolithic(const std::string& case_path, const std::vector<std::string>&
                 << " Newton iterations, " << scene.active_nodes() << " active\n";
     }
     RunDirectory dir(out);
-    nlohmann::json summary = {{"status", "ok"}, {"case", case_path}, {"solver", "contact_monolithic"},
-                              {"steps", steps}, {"newton_iterations", newton_steps},
+    nlohmann::json summary = {{"status", "ok"},
+                              {"case", case_path},
+                              {"solver", "contact_monolithic"},
+                              {"steps", steps},
+                              {"newton_iterations", newton_steps},
                               {"wall_s", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()}};
     scene.write_results(dir, summary);
     dir.write_summary(summary);

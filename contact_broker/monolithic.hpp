@@ -13,7 +13,6 @@ namespace asperity::contact {
 
 // CASE with two solid bodies and one contact interface; writes OUT/summary.json and
 // OUT/contact_<interface>.csv (the format of the broker). Returns the exit code.
-int run_monolithic(const std::string& case_path, const std::vector<std::string>& overrides,
-                   const std::string& out);
+int run_monolithic(const std::string& case_path, const std::vector<std::string>& overrides, const std::string& out);
 
 }  // namespace asperity::contact

@@ -11,7 +11,8 @@ int main(int argc, char** argv) {
   std::vector<std::string> sets;
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
-    if ((a == "--out" || a == "--set") && i + 1 < argc) (a == "--out" ? out : (sets.emplace_back(), sets.back())) = argv[++i];
+    if ((a == "--out" || a == "--set") && i + 1 < argc)
+      (a == "--out" ? out : (sets.emplace_back(), sets.back())) = argv[++i];
     else case_path = a;
   }
   if (case_path.empty() || out.empty()) {

@@ -12,8 +12,7 @@ double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(
 
 // Parameter xi on the slave segment (xa, xb) whose point, moved along the interpolated normal,
 // passes through p: solves (x_s(xi) - p) x n(xi) = 0 by Newton (quadratic in xi).
-bool project_onto_slave(const Vec2& xa, const Vec2& xb, const Vec2& na, const Vec2& nb, const Vec2& p,
-                        double& xi) {
+bool project_onto_slave(const Vec2& xa, const Vec2& xb, const Vec2& na, const Vec2& nb, const Vec2& p, double& xi) {
   xi = 0;
   double step = 0;
   for (int it = 0; it < 30; ++it) {
@@ -45,8 +44,7 @@ std::vector<Vec2> nodal_normals(const Surface& s) {
   return n;
 }
 
-MortarCoupling mortar_coupling(const Surface& slave, const Surface& master, double search_distance,
-                               int gauss_points) {
+MortarCoupling mortar_coupling(const Surface& slave, const Surface& master, double search_distance, int gauss_points) {
   MortarCoupling mc;
   const size_t ns = slave.x.size();
   mc.normal = nodal_normals(slave);
@@ -118,9 +116,8 @@ MortarCoupling mortar_coupling(const Surface& slave, const Surface& master, doub
   return mc;
 }
 
-void contact_forces(const MortarCoupling& mc, const std::vector<double>& lambda,
-                    std::vector<double>& slave_forces, std::vector<double>& master_forces,
-                    int master_nodes) {
+void contact_forces(const MortarCoupling& mc, const std::vector<double>& lambda, std::vector<double>& slave_forces,
+                    std::vector<double>& master_forces, int master_nodes) {
   slave_forces.assign(2 * mc.D.size(), 0.0);
   master_forces.assign(2 * size_t(master_nodes), 0.0);
   for (size_t j = 0; j < mc.D.size(); ++j) {

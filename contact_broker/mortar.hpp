@@ -33,10 +33,10 @@ struct Surface {
 std::vector<Vec2> nodal_normals(const Surface& s);
 
 struct MortarCoupling {
-  std::vector<Vec2> normal;               // per slave node
-  std::vector<double> D, gap;             // per slave node
-  std::vector<std::map<int, double>> M;   // per slave node: master node -> value
-  std::vector<char> projected;            // slave node has any mortar segment
+  std::vector<Vec2> normal;              // per slave node
+  std::vector<double> D, gap;            // per slave node
+  std::vector<std::map<int, double>> M;  // per slave node: master node -> value
+  std::vector<char> projected;           // slave node has any mortar segment
   // For linearising the weighted gap (standard test functions): g_j ~ n_j . (sum_k Mt_jk x_k -
   // sum_l Dt_jl x_l) with Mt_jk = int N_j N^m_k, Dt_jl = int N_j N_l.
   std::vector<std::map<int, double>> Mt, Dt;
@@ -47,9 +47,8 @@ MortarCoupling mortar_coupling(const Surface& slave, const Surface& master, doub
                                int gauss_points = 5);
 
 // Nodal contact forces (2 per node) for normal multipliers lambda (per slave node).
-void contact_forces(const MortarCoupling& mc, const std::vector<double>& lambda,
-                    std::vector<double>& slave_forces, std::vector<double>& master_forces,
-                    int master_nodes);
+void contact_forces(const MortarCoupling& mc, const std::vector<double>& lambda, std::vector<double>& slave_forces,
+                    std::vector<double>& master_forces, int master_nodes);
 
 // The complementarity update of the multipliers: lambda <- f_n + max(0, lambda - f_n - c_n g);
 // returns the number of nodes whose active state changed. `active` is updated.

@@ -4,8 +4,7 @@
 
 namespace asperity::contact {
 
-SegmentTree::SegmentTree(const std::vector<Eigen::Vector2d>& x,
-                         const std::vector<std::array<int, 2>>& segments) {
+SegmentTree::SegmentTree(const std::vector<Eigen::Vector2d>& x, const std::vector<std::array<int, 2>>& segments) {
   std::vector<Eigen::Vector2d> centres;
   for (const auto& s : segments) {
     Box b;

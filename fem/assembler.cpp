@@ -57,7 +57,8 @@ Assembler::Assembler(const DofMap& dofs, std::vector<std::vector<int>> cell_dofs
   cell_pos_.assign(pos_offset_.back(), -1);
   std::vector<int>& position_in_row = mark;
   for (int r = 0; r < n_free_; ++r) {
-    for (PetscInt k = rowptr_[size_t(r)]; k < rowptr_[size_t(r) + 1]; ++k) position_in_row[size_t(col_[size_t(k)])] = int(k);
+    for (PetscInt k = rowptr_[size_t(r)]; k < rowptr_[size_t(r) + 1]; ++k)
+      position_in_row[size_t(col_[size_t(k)])] = int(k);
     for (size_t i = inc_ptr[size_t(r)]; i < inc_ptr[size_t(r) + 1]; ++i) {
       const size_t c = size_t(incident[i]);
       if (!cell_simple_[c]) continue;
@@ -116,9 +117,7 @@ void Assembler::add_cell(int cell, const double* Ke, const double* Re) {
   }
 }
 
-void Assembler::add_dofs(std::span<const int> dofs, const double* Ke, const double* Re) {
-  add_general(dofs, Ke, Re);
-}
+void Assembler::add_dofs(std::span<const int> dofs, const double* Ke, const double* Re) { add_general(dofs, Ke, Re); }
 
 void Assembler::add_general(std::span<const int> dofs, const double* Ke, const double* Re) {
   const size_t n = dofs.size();

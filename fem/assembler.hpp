@@ -48,7 +48,7 @@ class Assembler {
   std::vector<std::vector<int>> cell_dofs_;
   int n_free_, n_local_;
   std::vector<PetscInt> rowptr_, col_;
-  std::vector<int> cell_pos_;     // per simple patch: n^2 CSR positions (-1 = dropped)
+  std::vector<int> cell_pos_;       // per simple patch: n^2 CSR positions (-1 = dropped)
   std::vector<size_t> pos_offset_;  // start of each patch's block in cell_pos_
   std::vector<char> cell_simple_;
   std::vector<double> residual_;

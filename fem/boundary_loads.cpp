@@ -4,8 +4,8 @@
 
 namespace asperity {
 
-void add_traction_loads(const Mesh<2>& m, const std::vector<LoadCondition>& loads, double t, double weight,
-                        int stride, std::vector<double>& f) {
+void add_traction_loads(const Mesh<2>& m, const std::vector<LoadCondition>& loads, double t, double weight, int stride,
+                        std::vector<double>& f) {
   const double gp = 1.0 / std::sqrt(3.0);
   for (const LoadCondition& load : loads) {
     const auto& facets = m.boundary(load.boundary);

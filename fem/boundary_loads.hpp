@@ -12,8 +12,8 @@ namespace asperity {
 
 // The nominal tractions of `loads` at time t (2-point Gauss on each facet, a total force spread
 // over the boundary's reference length), times `weight`, added to f[stride * node + i].
-void add_traction_loads(const Mesh<2>& m, const std::vector<LoadCondition>& loads, double t, double weight,
-                        int stride, std::vector<double>& f);
+void add_traction_loads(const Mesh<2>& m, const std::vector<LoadCondition>& loads, double t, double weight, int stride,
+                        std::vector<double>& f);
 
 // Nodal forces of a boundary, 2 per node in Mesh::boundary_nodes order, times `weight`, added to
 // f[stride * node + offset + i].

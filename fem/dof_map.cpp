@@ -34,8 +34,7 @@ void DofMap::finalize() {
   std::vector<char> tied(size_t(n_dofs()), 0);
   for (auto [m, d] : ties_) tied[size_t(d)] = 1;
   std::vector<std::vector<int>> of_node{size_t(n_nodes_)};
-  for (size_t i = 0; i < constraints_.size(); ++i)
-    of_node[size_t(constraints_[i].node)].push_back(int(i));
+  for (size_t i = 0; i < constraints_.size(); ++i) of_node[size_t(constraints_[i].node)].push_back(int(i));
   free_of_dof_.assign(size_t(n_dofs()), 0);
   fixed_constraint_of_dof_.assign(size_t(n_dofs()), -1);
   fixed_sign_of_dof_.assign(size_t(n_dofs()), 1.0);
@@ -47,8 +46,8 @@ void DofMap::finalize() {
     for (int id : of_node[size_t(node)]) {
       bool replaced = false;
       for (int& kept : ids)
-        if (std::abs(std::abs(constraints_[size_t(kept)].direction.dot(
-                         constraints_[size_t(id)].direction)) - 1) < 1e-12)
+        if (std::abs(std::abs(constraints_[size_t(kept)].direction.dot(constraints_[size_t(id)].direction)) - 1) <
+            1e-12)
           kept = id, replaced = true;
       if (!replaced) ids.push_back(id);
     }
@@ -73,8 +72,7 @@ void DofMap::finalize() {
       continue;
     }
     Eigen::MatrixXd N(Eigen::Index(ids.size()), nc_);
-    for (size_t i = 0; i < ids.size(); ++i)
-      N.row(Eigen::Index(i)) = constraints_[size_t(ids[i])].direction.transpose();
+    for (size_t i = 0; i < ids.size(); ++i) N.row(Eigen::Index(i)) = constraints_[size_t(ids[i])].direction.transpose();
     Eigen::JacobiSVD<Eigen::MatrixXd> svd(N, Eigen::ComputeFullV);
     int rank = 0;
     for (Eigen::Index i = 0; i < svd.singularValues().size(); ++i)

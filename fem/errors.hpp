@@ -31,9 +31,10 @@ class LocalStateError : public SolverError {
 class InvertedElementError : public LocalStateError {
  public:
   InvertedElementError(int element, int qp, double J)
-      : LocalStateError("element " + std::to_string(element) + " is inverted (J = " +
-                    std::to_string(J) + " at quadrature point " + std::to_string(qp) + ")"),
-        element_(element), J_(J) {}
+      : LocalStateError("element " + std::to_string(element) + " is inverted (J = " + std::to_string(J) +
+                        " at quadrature point " + std::to_string(qp) + ")"),
+        element_(element),
+        J_(J) {}
   int element() const { return element_; }
   double J() const { return J_; }
 

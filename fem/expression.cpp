@@ -4,8 +4,8 @@
 #include <cmath>
 #include <cstdlib>
 
-#include "fem/jet.hpp"
 #include "base/text.hpp"
+#include "fem/jet.hpp"
 
 namespace asperity {
 
@@ -32,10 +32,10 @@ struct FunctionInfo {
   int arity;
 };
 constexpr FunctionInfo kFunctions[] = {
-    {"sin", Op::sin, 1},   {"cos", Op::cos, 1},     {"tan", Op::tan, 1},   {"asin", Op::asin, 1},
+    {"sin", Op::sin, 1},   {"cos", Op::cos, 1},     {"tan", Op::tan, 1},     {"asin", Op::asin, 1},
     {"acos", Op::acos, 1}, {"atan", Op::atan, 1},   {"atan2", Op::atan2, 2}, {"sinh", Op::sinh, 1},
-    {"cosh", Op::cosh, 1}, {"tanh", Op::tanh, 1},   {"exp", Op::exp, 1},   {"log", Op::log, 1},
-    {"sqrt", Op::sqrt, 1}, {"abs", Op::abs, 1},     {"pow", Op::pow, 2},   {"min", Op::min, 2},
+    {"cosh", Op::cosh, 1}, {"tanh", Op::tanh, 1},   {"exp", Op::exp, 1},     {"log", Op::log, 1},
+    {"sqrt", Op::sqrt, 1}, {"abs", Op::abs, 1},     {"pow", Op::pow, 2},     {"min", Op::min, 2},
     {"max", Op::max, 2},   {"floor", Op::floor, 1}, {"ceil", Op::ceil, 1}};
 
 class Parser {
@@ -52,8 +52,7 @@ class Parser {
 
  private:
   [[noreturn]] void fail(const std::string& what) const {
-    throw ExpressionError("in expression \"" + s_ + "\" at column " + std::to_string(pos_ + 1) +
-                              ": " + what,
+    throw ExpressionError("in expression \"" + s_ + "\" at column " + std::to_string(pos_ + 1) + ": " + what,
                           int(pos_ + 1));
   }
   void skip() {
@@ -155,9 +154,7 @@ class Parser {
     }
     if (std::isalpha(static_cast<unsigned char>(ch)) || ch == '_') {
       size_t start = pos_;
-      while (pos_ < s_.size() &&
-             (std::isalnum(static_cast<unsigned char>(s_[pos_])) || s_[pos_] == '_'))
-        ++pos_;
+      while (pos_ < s_.size() && (std::isalnum(static_cast<unsigned char>(s_[pos_])) || s_[pos_] == '_')) ++pos_;
       std::string name = s_.substr(start, pos_ - start);
       skip();
       if (pos_ < s_.size() && s_[pos_] == '(') return call(name, start);
@@ -189,8 +186,7 @@ class Parser {
     pos_ = start;
     std::string known;
     for (const auto& v : vars_) known += (known.empty() ? "" : ", ") + v;
-    fail("unknown name '" + name + "'" + suggestion(name) +
-         (known.empty() ? "" : " (variables here: " + known + ")"));
+    fail("unknown name '" + name + "'" + suggestion(name) + (known.empty() ? "" : " (variables here: " + known + ")"));
   }
   std::string suggestion(const std::string& name) const {
     std::vector<std::string> candidates(vars_.begin(), vars_.end());
@@ -208,48 +204,87 @@ class Parser {
 
 template <class T>
 T eval(const std::vector<Expression::Node>& n, int i, std::span<const T> vars) {
-  using std::abs, std::acos, std::asin, std::atan, std::atan2, std::cos, std::cosh, std::exp,
-      std::log, std::pow, std::sin, std::sinh, std::sqrt, std::tan, std::tanh;
+  using std::abs, std::acos, std::asin, std::atan, std::atan2, std::cos, std::cosh, std::exp, std::log, std::pow,
+      std::sin, std::sinh, std::sqrt, std::tan, std::tanh;
   const Expression::Node& e = n[size_t(i)];
   auto A = [&] { return eval<T>(n, e.a, vars); };
   auto B = [&] { return eval<T>(n, e.b, vars); };
   auto truth = [](bool b) { return T(b ? 1.0 : 0.0); };
   switch (e.op) {
-    case Op::number: return T(e.value);
-    case Op::variable: return vars[size_t(e.slot)];
-    case Op::neg: return -A();
-    case Op::add: return A() + B();
-    case Op::sub: return A() - B();
-    case Op::mul: return A() * B();
-    case Op::div: return A() / B();
-    case Op::pow: return pow(A(), B());
-    case Op::lt: return truth(value_of(A()) < value_of(B()));
-    case Op::le: return truth(value_of(A()) <= value_of(B()));
-    case Op::gt: return truth(value_of(A()) > value_of(B()));
-    case Op::ge: return truth(value_of(A()) >= value_of(B()));
-    case Op::eq: return truth(value_of(A()) == value_of(B()));
-    case Op::ne: return truth(value_of(A()) != value_of(B()));
-    case Op::land: return truth(value_of(A()) != 0 && value_of(B()) != 0);
-    case Op::lor: return truth(value_of(A()) != 0 || value_of(B()) != 0);
-    case Op::select: return value_of(A()) != 0 ? B() : eval<T>(n, e.c, vars);
-    case Op::sin: return sin(A());
-    case Op::cos: return cos(A());
-    case Op::tan: return tan(A());
-    case Op::asin: return asin(A());
-    case Op::acos: return acos(A());
-    case Op::atan: return atan(A());
-    case Op::atan2: return atan2(A(), B());
-    case Op::sinh: return sinh(A());
-    case Op::cosh: return cosh(A());
-    case Op::tanh: return tanh(A());
-    case Op::exp: return exp(A());
-    case Op::log: return log(A());
-    case Op::sqrt: return sqrt(A());
-    case Op::abs: return abs(A());
-    case Op::min: { T a = A(), b = B(); return value_of(a) <= value_of(b) ? a : b; }
-    case Op::max: { T a = A(), b = B(); return value_of(a) >= value_of(b) ? a : b; }
-    case Op::floor: return T(std::floor(value_of(A())));  // piecewise constant: no derivative
-    case Op::ceil: return T(std::ceil(value_of(A())));
+    case Op::number:
+      return T(e.value);
+    case Op::variable:
+      return vars[size_t(e.slot)];
+    case Op::neg:
+      return -A();
+    case Op::add:
+      return A() + B();
+    case Op::sub:
+      return A() - B();
+    case Op::mul:
+      return A() * B();
+    case Op::div:
+      return A() / B();
+    case Op::pow:
+      return pow(A(), B());
+    case Op::lt:
+      return truth(value_of(A()) < value_of(B()));
+    case Op::le:
+      return truth(value_of(A()) <= value_of(B()));
+    case Op::gt:
+      return truth(value_of(A()) > value_of(B()));
+    case Op::ge:
+      return truth(value_of(A()) >= value_of(B()));
+    case Op::eq:
+      return truth(value_of(A()) == value_of(B()));
+    case Op::ne:
+      return truth(value_of(A()) != value_of(B()));
+    case Op::land:
+      return truth(value_of(A()) != 0 && value_of(B()) != 0);
+    case Op::lor:
+      return truth(value_of(A()) != 0 || value_of(B()) != 0);
+    case Op::select:
+      return value_of(A()) != 0 ? B() : eval<T>(n, e.c, vars);
+    case Op::sin:
+      return sin(A());
+    case Op::cos:
+      return cos(A());
+    case Op::tan:
+      return tan(A());
+    case Op::asin:
+      return asin(A());
+    case Op::acos:
+      return acos(A());
+    case Op::atan:
+      return atan(A());
+    case Op::atan2:
+      return atan2(A(), B());
+    case Op::sinh:
+      return sinh(A());
+    case Op::cosh:
+      return cosh(A());
+    case Op::tanh:
+      return tanh(A());
+    case Op::exp:
+      return exp(A());
+    case Op::log:
+      return log(A());
+    case Op::sqrt:
+      return sqrt(A());
+    case Op::abs:
+      return abs(A());
+    case Op::min: {
+      T a = A(), b = B();
+      return value_of(a) <= value_of(b) ? a : b;
+    }
+    case Op::max: {
+      T a = A(), b = B();
+      return value_of(a) >= value_of(b) ? a : b;
+    }
+    case Op::floor:
+      return T(std::floor(value_of(A())));  // piecewise constant: no derivative
+    case Op::ceil:
+      return T(std::ceil(value_of(A())));
   }
   return T(0.0);
 }

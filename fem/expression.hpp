@@ -19,8 +19,7 @@ namespace asperity {
 // A parse error; `column` is 1-based within the expression text.
 class ExpressionError : public UserError {
  public:
-  ExpressionError(const std::string& what, int column)
-      : UserError(what), column_(column) {}
+  ExpressionError(const std::string& what, int column) : UserError(what), column_(column) {}
   int column() const { return column_; }
 
  private:

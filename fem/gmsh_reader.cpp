@@ -153,8 +153,7 @@ Mesh<2> read_gmsh(const std::string& path) {
         tk.integer("entity tag");
         long parametric = tk.integer("parametric flag");
         long n = tk.integer("nodes in block");
-        if (parametric) tk.fail("parametric node coordinates are not supported",
-                                "save without Mesh.SaveParametric");
+        if (parametric) tk.fail("parametric node coordinates are not supported", "save without Mesh.SaveParametric");
         std::vector<long> tags(static_cast<size_t>(n));
         for (long& tag : tags) tag = tk.integer("node tag");
         for (long tag : tags) {
@@ -179,9 +178,9 @@ Mesh<2> read_gmsh(const std::string& path) {
         long n = tk.integer("elements in block");
         int nn = type == 15 ? 1 : type == 1 ? 2 : type == 3 ? 4 : -1;
         if (nn < 0) {
-          std::string kind = type == 2 ? "triangles" : type == 8 || type == 10 || type == 16
-                                                           ? "second-order elements"
-                                                           : "element type " + std::to_string(type);
+          std::string kind = type == 2                               ? "triangles"
+                             : type == 8 || type == 10 || type == 16 ? "second-order elements"
+                                                                     : "element type " + std::to_string(type);
           tk.fail("the mesh contains " + kind + "; asperity needs first-order quadrilaterals",
                   "in Gmsh use 'Mesh.RecombineAll = 1;' (or Recombine Surface{...}) and "
                   "'Mesh.ElementOrder = 1;'");
@@ -222,8 +221,7 @@ Mesh<2> read_gmsh(const std::string& path) {
     if (it == entity_physicals.end()) return names;
     for (long p : it->second) {
       auto n = physical_name[e.dim].find(p);
-      names.push_back(n != physical_name[e.dim].end() ? n->second
-                                                      : "physical_" + std::to_string(p));
+      names.push_back(n != physical_name[e.dim].end() ? n->second : "physical_" + std::to_string(p));
     }
     return names;
   };
@@ -252,16 +250,14 @@ Mesh<2> read_gmsh(const std::string& path) {
     for (const std::string& name : group_names(l.entity)) {
       if (it == face_of.end())
         throw InputError(path, 0, 0,
-                         "boundary '" + name + "' has a line (nodes " +
-                             std::to_string(l.nodes[0]) + ", " + std::to_string(l.nodes[1]) +
-                             ") that is not a face of any quadrilateral",
+                         "boundary '" + name + "' has a line (nodes " + std::to_string(l.nodes[0]) + ", " +
+                             std::to_string(l.nodes[1]) + ") that is not a face of any quadrilateral",
                          "boundary curves must be meshed together with the surface they bound");
       mesh.boundaries[name].push_back(it->second);
     }
   }
   for (const auto& [tag, entity] : points)
-    for (const std::string& name : group_names(entity))
-      mesh.node_sets[name].push_back(node_index[tag]);
+    for (const std::string& name : group_names(entity)) mesh.node_sets[name].push_back(node_index[tag]);
   return mesh;
 }
 

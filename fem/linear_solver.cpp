@@ -18,8 +18,7 @@ LinearSolver::LinearSolver(LinearSolverOptions options) : options_(std::move(opt
   } else {
     ASP_PETSC(KSPSetType(ksp_, options_.method == "cg" ? KSPCG : KSPGMRES));
     ASP_PETSC(PCSetType(pc, options_.preconditioner.c_str()));
-    ASP_PETSC(KSPSetTolerances(ksp_, options_.rtol, 1e-300, PETSC_DEFAULT,
-                               options_.max_iterations));
+    ASP_PETSC(KSPSetTolerances(ksp_, options_.rtol, 1e-300, PETSC_DEFAULT, options_.max_iterations));
     if (options_.method == "gmres") ASP_PETSC(KSPGMRESSetRestart(ksp_, options_.restart));
     if (options_.preconditioner == "ilu") ASP_PETSC(PCFactorSetLevels(pc, options_.ilu_levels));
   }
@@ -68,8 +67,7 @@ void LinearSolver::solve(Mat A, std::span<const double> b, std::span<double> x) 
     if (options_.method == "direct")
       throw SolverError("the direct linear solve failed (" + std::string(KSPConvergedReasons[reason]) +
                         ", preconditioner status " + std::to_string(int(pc_reason)) + ")");
-    throw SolverError("the iterative linear solver did not converge (" +
-                      std::string(KSPConvergedReasons[reason]) +
+    throw SolverError("the iterative linear solver did not converge (" + std::string(KSPConvergedReasons[reason]) +
                       "); try linear_solver: direct, or another preconditioner");
   }
   PetscInt its;

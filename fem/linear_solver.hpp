@@ -9,7 +9,7 @@
 namespace asperity {
 
 struct LinearSolverOptions {
-  std::string method = "direct";  // direct | gmres | cg
+  std::string method = "direct";        // direct | gmres | cg
   std::string preconditioner = "gamg";  // for Krylov methods: gamg | ilu | jacobi | hypre
   double rtol = 1e-10;
   int max_iterations = 2000;

@@ -10,8 +10,7 @@ namespace asperity {
 template <int dim>
 std::array<int, Mesh<dim>::nfv> Mesh<dim>::facet_nodes(const Facet& f) const {
   std::array<int, nfv> out;
-  for (int k = 0; k < nfv; ++k)
-    out[k] = cells[size_t(f.cell)][size_t(ReferenceCell<dim>::face_vertex[f.face][k])];
+  for (int k = 0; k < nfv; ++k) out[k] = cells[size_t(f.cell)][size_t(ReferenceCell<dim>::face_vertex[f.face][k])];
   return out;
 }
 
@@ -26,8 +25,7 @@ template <int dim>
 const std::vector<typename Mesh<dim>::Facet>& Mesh<dim>::boundary(const std::string& name) const {
   auto it = boundaries.find(name);
   if (it == boundaries.end())
-    throw UserError("the mesh has no boundary named '" + name + "'; its boundaries are: " +
-                    boundary_names());
+    throw UserError("the mesh has no boundary named '" + name + "'; its boundaries are: " + boundary_names());
   return it->second;
 }
 
@@ -53,8 +51,8 @@ int Mesh<dim>::nearest_node(const Point& p) const {
 }
 
 template <>
-std::vector<Mesh<2>::Point> Mesh<2>::boundary_node_normals(
-    const std::string& name, const std::vector<int>& nodes_of_boundary) const {
+std::vector<Mesh<2>::Point> Mesh<2>::boundary_node_normals(const std::string& name,
+                                                           const std::vector<int>& nodes_of_boundary) const {
   std::vector<Point> normals(nodes_of_boundary.size(), Point::Zero());
   for (const Facet& f : boundary(name)) {
     auto fn = facet_nodes(f);
@@ -71,18 +69,16 @@ std::vector<Mesh<2>::Point> Mesh<2>::boundary_node_normals(
 
 template <>
 int Mesh<2>::orient_cells() {
-  if (!boundaries.empty())
-    throw std::logic_error("orient_cells must run before boundary facets are built");
+  if (!boundaries.empty()) throw std::logic_error("orient_cells must run before boundary facets are built");
   int flipped = 0;
   for (size_t c = 0; c < cells.size(); ++c) {
     Cell& cell = cells[c];
-    const Point &a = nodes[size_t(cell[0])], &b = nodes[size_t(cell[1])],
-                &d = nodes[size_t(cell[2])], &e = nodes[size_t(cell[3])];
+    const Point &a = nodes[size_t(cell[0])], &b = nodes[size_t(cell[1])], &d = nodes[size_t(cell[2])],
+                &e = nodes[size_t(cell[3])];
     // Twice the signed area of the quadrilateral (shoelace on its diagonals).
     Point d1 = d - a, d2 = e - b;
     double area2 = d1.x() * d2.y() - d1.y() * d2.x();
-    if (std::abs(area2) < 1e-300)
-      throw UserError("mesh cell " + std::to_string(c) + " is degenerate (zero area)");
+    if (std::abs(area2) < 1e-300) throw UserError("mesh cell " + std::to_string(c) + " is degenerate (zero area)");
     if (area2 < 0) {
       std::swap(cell[1], cell[3]);
       ++flipped;

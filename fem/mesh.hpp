@@ -38,7 +38,7 @@ class Mesh {
 
   std::vector<Point> nodes;
   std::vector<Cell> cells;
-  std::vector<int> cell_subdomain;                    // index into subdomain_names
+  std::vector<int> cell_subdomain;  // index into subdomain_names
   std::vector<std::string> subdomain_names;
   std::map<std::string, std::vector<Facet>> boundaries;
   std::map<std::string, std::vector<int>> node_sets;  // named single points (corners, probes)
@@ -53,8 +53,7 @@ class Mesh {
   std::string boundary_names() const;  // "a, b, c" for messages
   int nearest_node(const Point& p) const;
   // Outward unit normals at the nodes of a boundary, averaged over adjacent facets by length.
-  std::vector<Point> boundary_node_normals(const std::string& name,
-                                           const std::vector<int>& nodes_of_boundary) const;
+  std::vector<Point> boundary_node_normals(const std::string& name, const std::vector<int>& nodes_of_boundary) const;
   // Reorders clockwise cells and rejects degenerate ones; returns how many were flipped. Must run
   // before boundary facets are built (they refer to local faces).
   int orient_cells();
@@ -62,8 +61,7 @@ class Mesh {
 
 // Dimension-specific members (only 2D exists so far).
 template <>
-std::vector<Mesh<2>::Point> Mesh<2>::boundary_node_normals(const std::string&,
-                                                           const std::vector<int>&) const;
+std::vector<Mesh<2>::Point> Mesh<2>::boundary_node_normals(const std::string&, const std::vector<int>&) const;
 template <>
 int Mesh<2>::orient_cells();
 extern template class Mesh<2>;

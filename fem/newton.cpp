@@ -70,8 +70,8 @@ struct Trial {
 };
 }  // namespace
 
-NewtonReport solve_newton(NonlinearProblem& problem, LinearSolver& solver,
-                          const NewtonOptions& opt, const Logger& log) {
+NewtonReport solve_newton(NonlinearProblem& problem, LinearSolver& solver, const NewtonOptions& opt,
+                          const Logger& log) {
   NewtonReport rep;
   auto t0 = std::chrono::steady_clock::now();
   // A tangent kept from an earlier solve of the same unknowns may start this one with chord steps.
@@ -79,7 +79,8 @@ NewtonReport solve_newton(NonlinearProblem& problem, LinearSolver& solver,
   try {
     problem.assemble(!chord_start);
   } catch (const LocalStateError& e) {
-    rep.failure = std::string(e.what()) + " in the initial guess of the step (the prescribed "
+    rep.failure = std::string(e.what()) +
+                  " in the initial guess of the step (the prescribed "
                   "values of the step alone make the state inadmissible)";
     rep.residuals.push_back(std::numeric_limits<double>::infinity());
     return rep;
@@ -104,8 +105,8 @@ NewtonReport solve_newton(NonlinearProblem& problem, LinearSolver& solver,
   auto log_step = [&](double applied, bool chord_step) {
     if (!log.enabled(LogLevel::debug)) return;
     char buf[128];
-    std::snprintf(buf, sizeof buf, "newton %2d: |R| = %.3e  step %.3g  (linear its %d%s)", rep.iterations, r,
-                  applied, solver.last_iterations(), chord_step ? ", chord" : "");
+    std::snprintf(buf, sizeof buf, "newton %2d: |R| = %.3e  step %.3g  (linear its %d%s)", rep.iterations, r, applied,
+                  solver.last_iterations(), chord_step ? ", chord" : "");
     log.debug(buf);
   };
   while (!converged(r)) {
@@ -159,14 +160,12 @@ NewtonReport solve_newton(NonlinearProblem& problem, LinearSolver& solver,
     if (watchdog && std::isfinite(r_trial)) {
       if (r_trial <= (1 - 1e-4 * applied) * r_ref || converged(r_trial)) {
         since_ref.clear();
-      } else if (since_ref.empty() ||
-                 (r_trial <= 0.5 * r && int(since_ref.size()) < opt.watchdog_steps)) {
+      } else if (since_ref.empty() || (r_trial <= 0.5 * r && int(since_ref.size()) < opt.watchdog_steps)) {
         since_ref.emplace_back(delta, applied);  // first rise, or falling fast from a peak
       } else {
         // the full steps did not pay off: back to the reference, backtrack along its step
         problem.update(delta, -applied);
-        for (auto it = since_ref.rbegin(); it != since_ref.rend(); ++it)
-          problem.update(it->first, -it->second);
+        for (auto it = since_ref.rbegin(); it != since_ref.rend(); ++it) problem.update(it->first, -it->second);
         delta = since_ref.front().first;
         const double first = since_ref.front().second;
         since_ref.clear();

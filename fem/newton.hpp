@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "fem/linear_solver.hpp"
 #include "base/log.hpp"
+#include "fem/linear_solver.hpp"
 
 namespace asperity {
 
@@ -61,15 +61,15 @@ struct NewtonOptions {
 struct NewtonReport {
   bool converged = false;
   int iterations = 0;
-  int jacobians = 0;  // tangents assembled (and factorised): iterations minus the chord steps
+  int jacobians = 0;              // tangents assembled (and factorised): iterations minus the chord steps
   std::vector<double> residuals;  // norm before each iteration and at the end
   std::vector<double> step_lengths;
-  std::string failure;            // why it stopped, if not converged
+  std::string failure;  // why it stopped, if not converged
   double assemble_s = 0, solve_s = 0;
-  std::string history() const;    // table for error messages and logs
+  std::string history() const;  // table for error messages and logs
 };
 
-NewtonReport solve_newton(NonlinearProblem& problem, LinearSolver& solver,
-                          const NewtonOptions& options, const Logger& log);
+NewtonReport solve_newton(NonlinearProblem& problem, LinearSolver& solver, const NewtonOptions& options,
+                          const Logger& log);
 
 }  // namespace asperity

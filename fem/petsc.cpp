@@ -9,8 +9,8 @@ void petsc_check(PetscErrorCode code, const char* call, const char* file, int li
   if (code == 0) return;
   const char* text = nullptr;
   PetscErrorMessage(code, &text, nullptr);
-  throw SolverError(std::string("PETSc call failed: ") + call + " (" + (text ? text : "?") +
-                    ") at " + file + ":" + std::to_string(line));
+  throw SolverError(std::string("PETSc call failed: ") + call + " (" + (text ? text : "?") + ") at " + file + ":" +
+                    std::to_string(line));
 }
 
 namespace {
@@ -28,8 +28,6 @@ struct Session {
 };
 }  // namespace
 
-void ensure_petsc() {
-  static Session session;
-}
+void ensure_petsc() { static Session session; }
 
 }  // namespace asperity

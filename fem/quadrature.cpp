@@ -7,8 +7,7 @@
 namespace asperity {
 
 QuadratureRule<1> gauss_1d(int n) {
-  if (n < 1 || n > 6)
-    throw UserError("Gauss rule with " + std::to_string(n) + " points: use 1 to 6");
+  if (n < 1 || n > 6) throw UserError("Gauss rule with " + std::to_string(n) + " points: use 1 to 6");
   // Newton iteration on the Legendre polynomial P_n from the Chebyshev guess; converges to
   // machine precision in a few steps for n <= 6.
   QuadratureRule<1> q;
@@ -37,7 +36,8 @@ const GaussPoints& gauss_points(int n) {
     std::vector<GaussPoints> r(7);
     for (int k = 1; k <= 6; ++k) {
       const QuadratureRule<1> q = gauss_1d(k);
-      for (int i = 0; i < k; ++i) r[size_t(k)].x.push_back(q.points[size_t(i)][0]), r[size_t(k)].w.push_back(q.weights[size_t(i)]);
+      for (int i = 0; i < k; ++i)
+        r[size_t(k)].x.push_back(q.points[size_t(i)][0]), r[size_t(k)].w.push_back(q.weights[size_t(i)]);
     }
     return r;
   }();

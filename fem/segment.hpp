@@ -12,7 +12,8 @@ inline double segment_parameter(const Eigen::Vector2d& a, const Eigen::Vector2d&
   return len2 > 0 ? std::clamp((p - a).dot(b - a) / len2, 0.0, 1.0) : 0.0;
 }
 
-inline Eigen::Vector2d nearest_on_segment(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& p) {
+inline Eigen::Vector2d nearest_on_segment(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                                          const Eigen::Vector2d& p) {
   return a + segment_parameter(a, b, p) * (b - a);
 }
 

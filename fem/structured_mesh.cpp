@@ -6,11 +6,9 @@
 
 namespace asperity {
 
-StructuredQuadSpec rectangle(const Eigen::Vector2d& origin, const Eigen::Vector2d& size, int nx,
-                             int ny) {
+StructuredQuadSpec rectangle(const Eigen::Vector2d& origin, const Eigen::Vector2d& size, int nx, int ny) {
   StructuredQuadSpec s;
-  s.corners = {origin, origin + Eigen::Vector2d(size.x(), 0), origin + size,
-               origin + Eigen::Vector2d(0, size.y())};
+  s.corners = {origin, origin + Eigen::Vector2d(size.x(), 0), origin + size, origin + Eigen::Vector2d(0, size.y())};
   s.nx = nx;
   s.ny = ny;
   return s;
@@ -29,10 +27,9 @@ std::vector<double> graded_points(int n, double grading) {
 
 Mesh<2> make_structured_quad_mesh(const StructuredQuadSpec& spec) {
   if (spec.nx < 1 || spec.ny < 1)
-    throw UserError("a structured mesh needs at least 1 cell per direction (got " +
-                    std::to_string(spec.nx) + " x " + std::to_string(spec.ny) + ")");
-  if (!(spec.grading_x > 0) || !(spec.grading_y > 0))
-    throw UserError("mesh grading must be positive");
+    throw UserError("a structured mesh needs at least 1 cell per direction (got " + std::to_string(spec.nx) + " x " +
+                    std::to_string(spec.ny) + ")");
+  if (!(spec.grading_x > 0) || !(spec.grading_y > 0)) throw UserError("mesh grading must be positive");
   Mesh<2> m;
   const int nx = spec.nx, ny = spec.ny;
   auto sx = graded_points(nx, spec.grading_x), sy = graded_points(ny, spec.grading_y);
@@ -41,17 +38,16 @@ Mesh<2> make_structured_quad_mesh(const StructuredQuadSpec& spec) {
   for (int j = 0; j <= ny; ++j)
     for (int i = 0; i <= nx; ++i) {
       double u = sx[size_t(i)], v = sy[size_t(j)];
-      m.nodes.push_back((1 - u) * (1 - v) * c[0] + u * (1 - v) * c[1] + u * v * c[2] +
-                        (1 - u) * v * c[3]);
+      m.nodes.push_back((1 - u) * (1 - v) * c[0] + u * (1 - v) * c[1] + u * v * c[2] + (1 - u) * v * c[3]);
     }
   auto node = [&](int i, int j) { return j * (nx + 1) + i; };
   m.cells.reserve(size_t(nx * ny));
   for (int j = 0; j < ny; ++j)
-    for (int i = 0; i < nx; ++i)
-      m.cells.push_back({node(i, j), node(i + 1, j), node(i + 1, j + 1), node(i, j + 1)});
+    for (int i = 0; i < nx; ++i) m.cells.push_back({node(i, j), node(i + 1, j), node(i + 1, j + 1), node(i, j + 1)});
   if (m.orient_cells() != 0)
-    throw UserError("structured mesh corners must be given counter-clockwise "
-                    "(bottom-left, bottom-right, top-right, top-left)");
+    throw UserError(
+        "structured mesh corners must be given counter-clockwise "
+        "(bottom-left, bottom-right, top-right, top-left)");
   m.cell_subdomain.assign(m.cells.size(), 0);
   m.subdomain_names = {spec.subdomain};
   auto cell = [&](int i, int j) { return j * nx + i; };

@@ -12,16 +12,15 @@ namespace asperity {
 
 struct StructuredQuadSpec {
   // Corners counter-clockwise: bottom-left, bottom-right, top-right, top-left.
-  std::array<Eigen::Vector2d, 4> corners{Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 0),
-                                         Eigen::Vector2d(1, 1), Eigen::Vector2d(0, 1)};
+  std::array<Eigen::Vector2d, 4> corners{Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 0), Eigen::Vector2d(1, 1),
+                                         Eigen::Vector2d(0, 1)};
   int nx = 1, ny = 1;
   // Ratio of the last to the first cell size along x and y (1 = uniform).
   double grading_x = 1, grading_y = 1;
   std::string subdomain = "domain";
 };
 
-StructuredQuadSpec rectangle(const Eigen::Vector2d& origin, const Eigen::Vector2d& size, int nx,
-                             int ny);
+StructuredQuadSpec rectangle(const Eigen::Vector2d& origin, const Eigen::Vector2d& size, int nx, int ny);
 Mesh<2> make_structured_quad_mesh(const StructuredQuadSpec& spec);
 
 // Logical coordinates in [0, 1] of n cells whose sizes grow geometrically by `grading` overall.

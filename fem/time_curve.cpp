@@ -16,8 +16,7 @@ double TimeCurve::operator()(double t) const {
   if (table_.empty()) return expr_({t});
   if (t <= table_.front().first) return table_.front().second;
   if (t >= table_.back().first) return table_.back().second;
-  auto hi = std::upper_bound(table_.begin(), table_.end(), t,
-                             [](double v, const auto& row) { return v < row.first; });
+  auto hi = std::upper_bound(table_.begin(), table_.end(), t, [](double v, const auto& row) { return v < row.first; });
   auto lo = hi - 1;
   double w = (t - lo->first) / (hi->first - lo->first);
   return (1 - w) * lo->second + w * hi->second;

@@ -13,13 +13,12 @@ void check(herr_t status, const std::string& what) {
 }
 }  // namespace
 
-XdmfWriter::XdmfWriter(const std::string& h5_path, const std::string& xdmf_path,
-                       const Mesh<2>& mesh, const std::string& grid_name)
+XdmfWriter::XdmfWriter(const std::string& h5_path, const std::string& xdmf_path, const Mesh<2>& mesh,
+                       const std::string& grid_name)
     : grid_name_(grid_name), n_nodes_(mesh.n_nodes()), n_cells_(mesh.n_cells()) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors are reported by us
   h5_file_ = H5Fcreate(h5_path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-  if (h5_file_ < 0)
-    throw UserError("cannot create '" + h5_path + "': check that the folder exists and is writable");
+  if (h5_file_ < 0) throw UserError("cannot create '" + h5_path + "': check that the folder exists and is writable");
   h5_name_ = h5_path.substr(h5_path.find_last_of('/') + 1);
   std::vector<double> xyz;
   xyz.reserve(size_t(n_nodes_) * 3);
@@ -31,10 +30,8 @@ XdmfWriter::XdmfWriter(const std::string& h5_path, const std::string& xdmf_path,
     for (const auto& c : mesh.cells) topo.insert(topo.end(), c.begin(), c.end());
     hsize_t dims[2] = {hsize_t(n_cells_), 4};
     hid_t space = H5Screate_simple(2, dims, nullptr);
-    hid_t set = H5Dcreate2(h5_file_, "/mesh/topology", H5T_NATIVE_INT, space, H5P_DEFAULT,
-                           H5P_DEFAULT, H5P_DEFAULT);
-    check(H5Dwrite(set, H5T_NATIVE_INT, H5S_ALL, H5S_ALL, H5P_DEFAULT, topo.data()),
-          "mesh topology");
+    hid_t set = H5Dcreate2(h5_file_, "/mesh/topology", H5T_NATIVE_INT, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    check(H5Dwrite(set, H5T_NATIVE_INT, H5S_ALL, H5S_ALL, H5P_DEFAULT, topo.data()), "mesh topology");
     H5Dclose(set);
     H5Sclose(space);
   }
@@ -56,14 +53,12 @@ XdmfWriter::~XdmfWriter() {
   if (h5_file_ >= 0) H5Fclose(h5_file_);
 }
 
-void XdmfWriter::write_dataset(const std::string& path, const std::vector<double>& v, int rows,
-                               int cols) {
+void XdmfWriter::write_dataset(const std::string& path, const std::vector<double>& v, int rows, int cols) {
   hid_t lcpl = H5Pcreate(H5P_LINK_CREATE);
   H5Pset_create_intermediate_group(lcpl, 1);
   hsize_t dims[2] = {hsize_t(rows), hsize_t(cols)};
   hid_t space = H5Screate_simple(cols == 1 ? 1 : 2, dims, nullptr);
-  hid_t set = H5Dcreate2(h5_file_, path.c_str(), H5T_NATIVE_DOUBLE, space, lcpl, H5P_DEFAULT,
-                         H5P_DEFAULT);
+  hid_t set = H5Dcreate2(h5_file_, path.c_str(), H5T_NATIVE_DOUBLE, space, lcpl, H5P_DEFAULT, H5P_DEFAULT);
   if (set < 0) throw UserError("HDF5 output failed: cannot create " + path);
   check(H5Dwrite(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()), path);
   H5Dclose(set);
@@ -85,8 +80,7 @@ void XdmfWriter::write_step(double time, const std::vector<OutputField>& fields)
                 "        <Geometry GeometryType=\"XYZ\">\n"
                 "          <DataItem Dimensions=\"%d 3\" NumberType=\"Float\" Precision=\"8\" "
                 "Format=\"HDF\">%s:/mesh/geometry</DataItem>\n        </Geometry>\n",
-                grid_name_.c_str(), steps_, time, n_cells_, n_cells_, h5_name_.c_str(), n_nodes_,
-                h5_name_.c_str());
+                grid_name_.c_str(), steps_, time, n_cells_, n_cells_, h5_name_.c_str(), n_nodes_, h5_name_.c_str());
   block += buf;
   for (const OutputField& f : fields) {
     int rows = f.center == OutputField::Center::node ? n_nodes_ : n_cells_;
@@ -95,14 +89,13 @@ void XdmfWriter::write_step(double time, const std::vector<OutputField>& fields)
     std::string path = std::string(group) + "/" + f.name;
     write_dataset(path, f.values, rows, f.components);
     const char* type = f.components == 1 ? "Scalar" : f.components == 3 ? "Vector" : "Tensor";
-    std::string dims = f.components == 1 ? std::to_string(rows)
-                                         : std::to_string(rows) + " " + std::to_string(f.components);
+    std::string dims =
+        f.components == 1 ? std::to_string(rows) : std::to_string(rows) + " " + std::to_string(f.components);
     std::snprintf(buf, sizeof buf,
                   "        <Attribute Name=\"%s\" AttributeType=\"%s\" Center=\"%s\">\n"
                   "          <DataItem Dimensions=\"%s\" NumberType=\"Float\" Precision=\"8\" "
                   "Format=\"HDF\">%s:%s</DataItem>\n        </Attribute>\n",
-                  f.name.c_str(), type,
-                  f.center == OutputField::Center::node ? "Node" : "Cell", dims.c_str(),
+                  f.name.c_str(), type, f.center == OutputField::Center::node ? "Node" : "Cell", dims.c_str(),
                   h5_name_.c_str(), path.c_str());
     block += buf;
   }

@@ -174,10 +174,10 @@ std::vector<BodyBoundary> CutMesh::checked_outlines(const std::vector<BodyBounda
     }
     for (const Vec2& p : b.vertices)
       if (p.x() < box_lo.x() || p.x() > box_hi.x() || p.y() < box_lo.y() || p.y() > box_hi.y())
-        throw OutlineError(b.name, "body '" + b.name + "' leaves the fluid box: vertex (" + std::to_string(p.x()) + ", " +
-                        std::to_string(p.y()) + ") is outside [" + std::to_string(box_lo.x()) + ", " +
-                        std::to_string(box_hi.x()) + "] x [" + std::to_string(box_lo.y()) + ", " +
-                        std::to_string(box_hi.y()) + "]; enlarge the box or move the body");
+        throw OutlineError(b.name, "body '" + b.name + "' leaves the fluid box: vertex (" + std::to_string(p.x()) +
+                                       ", " + std::to_string(p.y()) + ") is outside [" + std::to_string(box_lo.x()) +
+                                       ", " + std::to_string(box_hi.x()) + "] x [" + std::to_string(box_lo.y()) + ", " +
+                                       std::to_string(box_hi.y()) + "]; enlarge the box or move the body");
     // Vertices within 1e-10 of a cell size from a grid line are put on it: round-off in the
     // coordinates must not leave an edge a hair off a grid line, between two cells.
     for (Vec2& p : b.vertices) snap_to_grid(grid_, p);
@@ -186,11 +186,12 @@ std::vector<BodyBoundary> CutMesh::checked_outlines(const std::vector<BodyBounda
     poly.outer().push_back(bp(b.vertices.front()));
     std::string why;
     if (bg::intersects(poly))
-      throw OutlineError(b.name, "body '" + b.name + "': its boundary crosses itself; list the vertices in order around "
-                      "the body so that no two edges cross");
+      throw OutlineError(b.name, "body '" + b.name +
+                                     "': its boundary crosses itself; list the vertices in order around "
+                                     "the body so that no two edges cross");
     if (!bg::is_valid(poly, why))
       throw OutlineError(b.name, "body '" + b.name + "': its boundary is not a simple closed polygon (" + why +
-                      "); check the vertex order and that no edges cross");
+                                     "); check the vertex order and that no edges cross");
   }
   return bodies;
 }

@@ -71,11 +71,11 @@ struct InterfacePiece {
 
 struct CellCut {
   CellKind kind = CellKind::fluid;
-  double fluid_fraction = 1;                 // fluid area / cell area
-  std::vector<QuadraturePoint> points;       // cut cells only (uncut cells use Gauss rules)
-  std::vector<std::vector<Vec2>> polygons;   // cut cells: the fluid part (rings, outer ones ccw)
-  std::vector<InterfacePiece> interface;     // cut cells only
-  int region = -1;                           // connected fluid region; -1 outside
+  double fluid_fraction = 1;                // fluid area / cell area
+  std::vector<QuadraturePoint> points;      // cut cells only (uncut cells use Gauss rules)
+  std::vector<std::vector<Vec2>> polygons;  // cut cells: the fluid part (rings, outer ones ccw)
+  std::vector<InterfacePiece> interface;    // cut cells only
+  int region = -1;                          // connected fluid region; -1 outside
   // A covered cell kept active on request (CutMesh::retain): kind cut without fluid, only the
   // ghost penalty on its faces acts on its unknowns.
   bool ghost_only = false;
@@ -88,15 +88,15 @@ struct GridFace {
 };
 
 struct CutOptions {
-  int order = 3;                     // Gauss points per direction in the divergence rule
-  double min_fraction = 1e-12;       // a cell with less fluid than this (area fraction) is outside
-  double island_fraction = 1e-3;     // regions smaller than this share of the fluid are dropped
-  double recut_tolerance = 1e-10;    // re-cut only if a vertex moved more than this * min h
+  int order = 3;                   // Gauss points per direction in the divergence rule
+  double min_fraction = 1e-12;     // a cell with less fluid than this (area fraction) is outside
+  double island_fraction = 1e-3;   // regions smaller than this share of the fluid are dropped
+  double recut_tolerance = 1e-10;  // re-cut only if a vertex moved more than this * min h
 };
 
 struct CutStatistics {
   int fluid = 0, cut = 0, outside = 0, ghost_faces = 0, regions = 0, dropped_islands = 0;
-  int retained = 0;  // covered cells kept active (ghost_only), counted in neither cut nor outside
+  int retained = 0;              // covered cells kept active (ghost_only), counted in neither cut nor outside
   double smallest_fraction = 1;  // over cut cells
   double fluid_area = 0;
 };
@@ -141,8 +141,8 @@ class CutMesh {
 
   BackgroundGrid grid_;
   CutOptions options_;
-  std::vector<BodyBoundary> bodies_;   // counter-clockwise copies
-  std::vector<char> reversed_;         // body given clockwise (pieces refer to the given order)
+  std::vector<BodyBoundary> bodies_;           // counter-clockwise copies
+  std::vector<char> reversed_;                 // body given clockwise (pieces refer to the given order)
   std::vector<char> retain_, applied_retain_;  // see retain(); the set of the last cut
   std::vector<CellCut> cells_;
   std::vector<GridFace> faces_;

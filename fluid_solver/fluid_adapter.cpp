@@ -56,8 +56,10 @@ FluidAdapter::FluidAdapter(const app::ParticipantContext& ctx)
   for (const app::BodyBinding& b : bindings_) {
     auto it = body_of_.find(b.boundary);
     if (it == body_of_.end() || !setup_.bodies[size_t(it->second)].driven)
-      throw UserError("coupling data '" + b.data + "' lives on '" + b.boundary + "', which is not a wetted "
-                      "solid boundary of the fluid (an fsi interface side fluid." + b.boundary + ")");
+      throw UserError("coupling data '" + b.data + "' lives on '" + b.boundary +
+                      "', which is not a wetted "
+                      "solid boundary of the fluid (an fsi interface side fluid." +
+                      b.boundary + ")");
   }
 }
 
@@ -132,8 +134,8 @@ void FluidAdapter::on_iteration(int w, int i) {
   const cut::CutStatistics& cs = field_->cut_mesh().statistics();
   log_.debug("window " + std::to_string(w + 1) + ", iteration " + std::to_string(i + 1) + ": " +
              (changed ? "the active cells changed, " : "") + std::to_string(field_->n_free_dofs()) + " unknowns, " +
-             std::to_string(cs.cut) + " cut cells (smallest fraction " + std::to_string(cs.smallest_fraction) +
-             "), " + std::to_string(cs.retained) + " retained, " + std::to_string(cs.ghost_faces) + " ghost faces");
+             std::to_string(cs.cut) + " cut cells (smallest fraction " + std::to_string(cs.smallest_fraction) + "), " +
+             std::to_string(cs.retained) + " retained, " + std::to_string(cs.ghost_faces) + " ghost faces");
 }
 
 void FluidAdapter::report(nlohmann::json& extra) const {

@@ -22,14 +22,17 @@ std::vector<double> axis_points(const cfg::CaseFile& c, const YAML::Node& grid, 
     xs.push_back(x0);
     for (const YAML::Node& s : seg) {
       const double to = c.number(s["to"]);
-      if (!(to > start)) c.fail(s["to"], "segment end " + std::to_string(to) + " is not beyond its start " + std::to_string(start));
+      if (!(to > start))
+        c.fail(s["to"], "segment end " + std::to_string(to) + " is not beyond its start " + std::to_string(start));
       for (double u : graded_points(s["cells"].as<int>(), c.number(s["grading"])))
         if (u > 0) xs.push_back(start + u * (to - start));
       start = to;
     }
     if (std::abs(start - (x0 + L)) > 1e-12 * L)
-      c.fail(seg, std::string("the ") + key + " segments end at " + std::to_string(start) + ", the box at " +
-                      std::to_string(x0 + L), "make the last segment's 'to' the box edge");
+      c.fail(seg,
+             std::string("the ") + key + " segments end at " + std::to_string(start) + ", the box at " +
+                 std::to_string(x0 + L),
+             "make the last segment's 'to' the box edge");
     xs.back() = x0 + L;
     return xs;
   }
@@ -67,8 +70,7 @@ std::shared_ptr<const ExactFlow> exact_from_expressions(const cfg::CaseFile& c, 
     Jet<2> v[2] = {Jet<2>::variable(x.x(), 0), Jet<2>::variable(x.y(), 1)};
     const Jet<2> pj = p.evaluate<Jet<2>>(std::span<const Jet<2>>(v, 2));
     Vec2 f;
-    for (int i = 0; i < 2; ++i)
-      f[i] = rho * (j[0].v * j[i].g[0] + j[1].v * j[i].g[1]) - mu * j[i].h.trace() + pj.g[i];
+    for (int i = 0; i < 2; ++i) f[i] = rho * (j[0].v * j[i].g[0] + j[1].v * j[i].g[1]) - mu * j[i].h.trace() + pj.g[i];
     return f;
   };
   // The forcing assumes div u = 0; check it on a few points of the box.
@@ -77,9 +79,9 @@ std::shared_ptr<const ExactFlow> exact_from_expressions(const cfg::CaseFile& c, 
       const Vec2 x(a, b);
       const Eigen::Matrix2d G = e->grad_u(x);
       if (std::abs(G.trace()) > 1e-9 * (G.norm() + 1e-30) && std::abs(G.trace()) > 1e-12)
-        c.fail(man["velocity"], "the manufactured velocity is not divergence-free (div u = " +
-                                    std::to_string(G.trace()) + " at (" + std::to_string(a) + ", " +
-                                    std::to_string(b) + "))",
+        c.fail(man["velocity"],
+               "the manufactured velocity is not divergence-free (div u = " + std::to_string(G.trace()) + " at (" +
+                   std::to_string(a) + ", " + std::to_string(b) + "))",
                "derive it from a stream function psi: u = (d psi/dy, -d psi/dx)");
     }
   return e;
@@ -125,21 +127,24 @@ FluidSetup fluid_setup_from_case(const cfg::CaseFile& c, const YAML::Node& body)
     given.push_back(side);
     SideCondition sc;
     sc.side = side;
-    sc.type = type == "velocity" ? SideCondition::Type::velocity
+    sc.type = type == "velocity"   ? SideCondition::Type::velocity
               : type == "traction" ? SideCondition::Type::traction
                                    : SideCondition::Type::do_nothing;
     if (type == "do_nothing" && bc["value"]) c.fail(bc["value"], "a do_nothing side takes no value", "remove 'value'");
     const std::string comps = bc["components"].as<std::string>();
     if (comps != "all" && type != "velocity")
       c.fail(bc["components"], "'components: " + comps + "' applies to velocity sides only");
-    sc.components = comps == "normal" ? SideCondition::Components::normal
+    sc.components = comps == "normal"       ? SideCondition::Components::normal
                     : comps == "tangential" ? SideCondition::Components::tangential
                                             : SideCondition::Components::all;
     if (s.exact && sc.type != SideCondition::Type::do_nothing) {
       // Manufactured: the data follow from the exact solution.
       auto ex = s.exact;
       const double mu = s.flow.mu;
-      const Vec2 n = side == "left" ? Vec2(-1, 0) : side == "right" ? Vec2(1, 0) : side == "bottom" ? Vec2(0, -1) : Vec2(0, 1);
+      const Vec2 n = side == "left"     ? Vec2(-1, 0)
+                     : side == "right"  ? Vec2(1, 0)
+                     : side == "bottom" ? Vec2(0, -1)
+                                        : Vec2(0, 1);
       if (sc.type == SideCondition::Type::velocity) sc.value = [ex](const Vec2& x, double) { return ex->u(x); };
       else
         sc.value = [ex, mu, n](const Vec2& x, double) {
@@ -198,7 +203,8 @@ FluidSetup fluid_setup_from_case(const cfg::CaseFile& c, const YAML::Node& body)
       EmbeddedBody b;
       b.name = sd.substr(sd.find('.') + 1);
       for (const EmbeddedBody& o : s.bodies)
-        if (o.name == b.name) c.fail(side, "the fluid already has an embedded body '" + b.name + "'", "name the fsi side differently");
+        if (o.name == b.name)
+          c.fail(side, "the fluid already has an embedded body '" + b.name + "'", "name the fsi side differently");
       b.driven = true;  // vertices and velocities come from the solid
       s.bodies.push_back(std::move(b));
     }

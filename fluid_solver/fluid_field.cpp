@@ -8,15 +8,14 @@
 
 #include "fem/errors.hpp"
 #include "fem/petsc.hpp"
+#include "fem/quadrature.hpp"
 #include "fem/segment.hpp"
 #include "fluid_solver/body_motion.hpp"
-#include "fem/quadrature.hpp"
 
 namespace asperity::fluid {
 namespace {
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-
 
 template <int N>
 void unpack(const Dual<N>* R, int n, double* Re, double* Ke) {
@@ -47,7 +46,11 @@ Vec2 EmbeddedBody::velocity_at(const Vec2& x, double t) const {
 }
 
 FluidField::FluidField(FluidSetup setup)
-    : setup_(std::move(setup)), cut_(setup_.grid, setup_.cut), topo_(setup_, cut_), solver_(setup_.linear), log_("fluid") {
+    : setup_(std::move(setup)),
+      cut_(setup_.grid, setup_.cut),
+      topo_(setup_, cut_),
+      solver_(setup_.linear),
+      log_("fluid") {
   const cut::BackgroundGrid& g = setup_.grid;
   if (g.nx() < 1 || g.ny() < 1) throw UserError("the fluid grid needs at least one cell in each direction");
   for (int n = 0; n < g.n_nodes(); ++n) mesh_.nodes.push_back(g.node_point(n));
@@ -233,8 +236,7 @@ void FluidField::cell_terms(int c, const T* x, T* R) const {
         const Vec2 p = piece.a + 0.5 * (1 + s) * (piece.b - piece.a);
         const Vec2 gv = boundary_velocity(piece, p);
         const double gd[2] = {gv.x(), gv.y()};
-        kernels::nitsche_point(setup_.flow, setup_.stabilisation, sp, x, shape(c, p), piece.normal,
-                               gd, h, 0.5 * L, R);
+        kernels::nitsche_point(setup_.flow, setup_.stabilisation, sp, x, shape(c, p), piece.normal, gd, h, 0.5 * L, R);
       }
     }
   }
@@ -265,8 +267,7 @@ void FluidField::cell_terms(int c, const T* x, T* R) const {
         const Vec2 tv = sc.value(p, t_new_);
         t[0] = tv.x(), t[1] = tv.y();
       }
-      kernels::outer_point(setup_.flow, x, shape(c, p), n, t,
-                           sc.type == SideCondition::Type::do_nothing, 0.5 * L, R);
+      kernels::outer_point(setup_.flow, x, shape(c, p), n, t, sc.type == SideCondition::Type::do_nothing, 0.5 * L, R);
     }
   }
 }
@@ -414,7 +415,7 @@ void FluidField::accept_step() {
     if (active_node[n] && !accepted_active_node_[n]) ++exposed_nodes_;
   accepted_active_node_ = active_node;
   accepted_active_cell_ = topo_.active_cells();
-  retention_.forget();  // the next window starts from its own cut
+  retention_.forget();        // the next window starts from its own cut
   have_older_ = t_new_ > t_;  // a real step: the old state becomes history for BDF2
   dt_old_ = dt_;
   t_ = t_new_;

@@ -10,10 +10,10 @@
 #include <string>
 #include <vector>
 
+#include "base/log.hpp"
 #include "fem/assembler.hpp"
 #include "fem/dof_map.hpp"
 #include "fem/linear_solver.hpp"
-#include "base/log.hpp"
 #include "fem/mesh.hpp"
 #include "fem/newton.hpp"
 #include "fem/state_file.hpp"
@@ -21,8 +21,8 @@
 #include "fluid_solver/cut_geometry.hpp"
 #include "fluid_solver/cut_topology.hpp"
 #include "fluid_solver/fluid_setup.hpp"
-#include "fluid_solver/step_retention.hpp"
 #include "fluid_solver/kernels.hpp"
+#include "fluid_solver/step_retention.hpp"
 
 namespace asperity::fluid {
 
@@ -106,9 +106,9 @@ class FluidField final : public NonlinearProblem {
   void cell_terms(int c, const T* x, T* R) const;
   template <class T>
   void face_terms(int f, const T* x1, const T* x2, T* R) const;
-  std::array<double, 12> gather(int c) const;  // the unknowns of c's host cell
+  std::array<double, 12> gather(int c) const;      // the unknowns of c's host cell
   int host(int c) const { return topo_.host(c); }  // the cell whose polynomial c uses
-  BoxShape shape(int c, const Vec2& p) const;       // Q1 shape of c's (host's) polynomial at p
+  BoxShape shape(int c, const Vec2& p) const;      // Q1 shape of c's (host's) polynomial at p
   kernels::StepParameters step_parameters() const;
   Vec2 boundary_velocity(const cut::InterfacePiece& piece, const Vec2& x) const;
   // Calls visit(piece, point, traction times weight) at every Nitsche point on body b: the
@@ -128,10 +128,10 @@ class FluidField final : public NonlinearProblem {
   bool have_older_ = false;
   double dt_old_ = 1;
   std::vector<char> accepted_active_node_, accepted_active_cell_;  // of the accepted state
-  std::vector<std::vector<Vec2>> cut_body_vertices_;  // body vertices of the current cut
-  int exposed_nodes_ = 0;                        // nodes that joined the fluid so far
-  double motion_limit_cells_ = 1;                // see set_motion_limit
-  std::string oversized_motion_;                 // of the last solve_step
+  std::vector<std::vector<Vec2>> cut_body_vertices_;               // body vertices of the current cut
+  int exposed_nodes_ = 0;                                          // nodes that joined the fluid so far
+  double motion_limit_cells_ = 1;                                  // see set_motion_limit
+  std::string oversized_motion_;                                   // of the last solve_step
   bool jacobian_assembled_ = false;  // the assembler's matrix holds a tangent of its unknowns
   // The last converged solve of a step (from iterate_from_ to iterate_to_): the next solve of
   // the same step (a coupling iteration) starts from it.

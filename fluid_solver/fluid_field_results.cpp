@@ -6,9 +6,9 @@
 #include <cmath>
 
 #include "fem/petsc.hpp"
+#include "fem/quadrature.hpp"
 #include "fem/segment.hpp"
 #include "fluid_solver/fluid_field.hpp"
-#include "fem/quadrature.hpp"
 
 namespace asperity::fluid {
 
@@ -39,8 +39,8 @@ void FluidField::visit_traction_points(int b, const TractionVisitor& visit) cons
         const double gd[2] = {gv.x(), gv.y()};
         visit(piece, p,
               0.5 * piece.length() *
-                  kernels::body_traction(setup_.flow, setup_.stabilisation, step_parameters(), x.data(),
-                                         shape(c, p), piece.normal, gd, g.h(c)));
+                  kernels::body_traction(setup_.flow, setup_.stabilisation, step_parameters(), x.data(), shape(c, p),
+                                         piece.normal, gd, g.h(c)));
       }
     }
   }
@@ -133,7 +133,8 @@ std::vector<OutputField> FluidField::output_fields() const {
 
 double FluidField::condition_number() {
   const int n = n_free_dofs();
-  if (n > 6000) throw UserError("condition_estimate: " + std::to_string(n) + " unknowns is too many for a dense SVD (limit 6000)");
+  if (n > 6000)
+    throw UserError("condition_estimate: " + std::to_string(n) + " unknowns is too many for a dense SVD (limit 6000)");
   assemble(true);
   Eigen::MatrixXd A = Eigen::MatrixXd::Zero(n, n);
   for (PetscInt r = 0; r < n; ++r) {

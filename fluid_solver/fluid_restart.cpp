@@ -72,8 +72,10 @@ void FluidField::load_state(const StateFile& s) {
     // Another vertex count: the solid restarts on another mesh (its state moved onto it). The old
     // outline is the body at t for this state; the first coupling iterate brings the new one.
     if (v.size() != b.vertices.size())
-      log_.info("body '" + b.name + "': the state has " + std::to_string(v.size()) + " boundary vertices, the "
-                "coupled solid now " + std::to_string(b.vertices.size()) + " (restarted on another mesh)");
+      log_.info("body '" + b.name + "': the state has " + std::to_string(v.size()) +
+                " boundary vertices, the "
+                "coupled solid now " +
+                std::to_string(b.vertices.size()) + " (restarted on another mesh)");
     b.vertices = b.accepted_vertices = v;
     b.driven_velocities = w;
   }
@@ -105,7 +107,8 @@ void FluidField::load_state(const StateFile& s) {
       const int c = source_cell(old, old_node, p);
       if (c < 0)
         throw UserError("state file '" + s.path() + "': the fluid at node (" + std::to_string(p.x()) + ", " +
-                        std::to_string(p.y()) + ") of the new grid has no fluid cell of the old grid within two "
+                        std::to_string(p.y()) +
+                        ") of the new grid has no fluid cell of the old grid within two "
                         "cells; the new grid must cover the old fluid domain");
       const BoxShape sh = box_shape(old.lower(c), old.upper(c), p);
       const auto nodes = old.cell_nodes(c);

@@ -21,14 +21,14 @@ struct Flow {
 
 // Stabilisation parameters (dimensionless), docs/fluid.md.
 struct Stabilisation {
-  double convective = 0.01;    // gamma_beta: streamline CIP, rho |u.n| h^2 [d_n u][d_n v]
-  double divergence = 0.05;    // gamma_div: rho |u| h^2 [div u][div v]
-  double pressure = 0.2;       // gamma_p: h^2 / (mu/h + rho |u| + rho h/dt) [d_n p][d_n q]
-  double ghost_viscous = 0.05; // gamma_nu: (mu h + rho h^3/dt) [d_n u][d_n v] on ghost faces
+  double convective = 0.01;     // gamma_beta: streamline CIP, rho |u.n| h^2 [d_n u][d_n v]
+  double divergence = 0.05;     // gamma_div: rho |u| h^2 [div u][div v]
+  double pressure = 0.2;        // gamma_p: h^2 / (mu/h + rho |u| + rho h/dt) [d_n p][d_n q]
+  double ghost_viscous = 0.05;  // gamma_nu: (mu h + rho h^3/dt) [d_n u][d_n v] on ghost faces
   // Ghost weight: 1 next to cut cells with less fluid than this, fading linearly to 0 at a full
   // cell; 1 = no fading (full weight on every face of a cut cell)
   double ghost_full_below = 1;
-  double nitsche = 10;         // 1/gamma of eq:w_fsi
+  double nitsche = 10;  // 1/gamma of eq:w_fsi
   // adjoint term of the viscous part: +1 the paper's skew form (stable for any penalty), -1 the
   // symmetric one (adjoint consistent; needs the penalty to dominate)
   double nitsche_adjoint = 1;
@@ -77,8 +77,8 @@ T speed(const T* u) {
 // Volume terms at one point of weight w: momentum rho (u - u_old)/dt + rho u.grad u
 // - div(2 mu eps(u)) + grad p = f and continuity div u = 0 (tested with +q).
 template <class T>
-void volume_point(const Flow& fl, const StepParameters& sp, const T* x, const double* u_old,
-                  const double* u_older, const BoxShape& s, double w, const double* f, T* R) {
+void volume_point(const Flow& fl, const StepParameters& sp, const T* x, const double* u_old, const double* u_older,
+                  const BoxShape& s, double w, const double* f, T* R) {
   const Fields<T> F = fields(x, s);
   T conv[2], eps[2][2];
   for (int i = 0; i < 2; ++i) {
@@ -123,8 +123,8 @@ void face_point(const Flow& fl, const Stabilisation& st, const StepParameters& s
   const T abs_un = sqrt(un * un + 1e-30);
   const T U = speed(u_mean);
   const double sigma = sp.sigma(fl.rho);
-  const T c_u = st.convective * fl.rho * abs_un * (h * h) +
-                T(ghost * st.ghost_viscous * (fl.mu * h + sigma * h * h * h));
+  const T c_u =
+      st.convective * fl.rho * abs_un * (h * h) + T(ghost * st.ghost_viscous * (fl.mu * h + sigma * h * h * h));
   const T c_div = st.divergence * fl.rho * U * (h * h);
   const T c_p = st.pressure * (h * h) / (fl.mu / h + fl.rho * U + sigma * h);
   for (int side = 0; side < 2; ++side) {
@@ -133,8 +133,7 @@ void face_point(const Flow& fl, const Stabilisation& st, const StepParameters& s
     T* Rs = R + 12 * side;
     for (int a = 0; a < 4; ++a) {
       const double dn = sign * (s.dN[a][0] * n.x() + s.dN[a][1] * n.y());  // [d_n N_a]
-      for (int i = 0; i < 2; ++i)
-        Rs[3 * a + i] += w * (c_u * jump_u[i] * dn + c_div * jump_div * (sign * s.dN[a][i]));
+      for (int i = 0; i < 2; ++i) Rs[3 * a + i] += w * (c_u * jump_u[i] * dn + c_div * jump_div * (sign * s.dN[a][i]));
       Rs[3 * a + 2] += w * c_p * jump_p * dn;
     }
   }
@@ -162,8 +161,8 @@ void nitsche_point(const Flow& fl, const Stabilisation& st, const StepParameters
     const double dNn = s.dN[a][0] * n.x() + s.dN[a][1] * n.y();
     const T dN_du = s.dN[a][0] * du[0] + s.dN[a][1] * du[1];
     for (int k = 0; k < 2; ++k)
-      R[3 * a + k] += w * (-s.N[a] * sn[k] + st.nitsche_adjoint * fl.mu * (dNn * du[k] + n[k] * dN_du) +
-                            pen * s.N[a] * du[k]);
+      R[3 * a + k] +=
+          w * (-s.N[a] * sn[k] + st.nitsche_adjoint * fl.mu * (dNn * du[k] + n[k] * dN_du) + pen * s.N[a] * du[k]);
     R[3 * a + 2] -= (w * s.N[a]) * du_n;
   }
 }

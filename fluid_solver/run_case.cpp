@@ -33,8 +33,11 @@ class StandaloneFluid final : public app::StandaloneFields {
       FluidSetup setup = fluid_setup_from_case(c, body_);
       for (const EmbeddedBody& b : setup.bodies)
         if (b.driven)
-          c.fail(body_, "embedded body '" + b.name + "' is the wetted boundary of a solid (fsi interface): "
-                        "the scene is coupled", "run it with the orchestrator: orchestrator run CASE");
+          c.fail(body_,
+                 "embedded body '" + b.name +
+                     "' is the wetted boundary of a solid (fsi interface): "
+                     "the scene is coupled",
+                 "run it with the orchestrator: orchestrator run CASE");
       field_ = std::make_unique<FluidField>(std::move(setup));
       field_->initialize(0.0);
     } catch (const InputError&) {
@@ -45,9 +48,9 @@ class StandaloneFluid final : public app::StandaloneFields {
     monitors_ = read_monitors(c, *field_);
     // Consistent nodal forces on each embedded body's boundary vertices (the coupling data).
     for (const EmbeddedBody& b : field_->setup().bodies)
-      nodal_csv_.push_back(std::make_unique<TimeSeriesWriter>(
-          dir.path("results/" + prefix + b.name + "_nodal_forces.csv"),
-          std::vector<std::string>{"t", "vertex", "x", "y", "fx", "fy"}));
+      nodal_csv_.push_back(
+          std::make_unique<TimeSeriesWriter>(dir.path("results/" + prefix + b.name + "_nodal_forces.csv"),
+                                             std::vector<std::string>{"t", "vertex", "x", "y", "fx", "fy"}));
   }
 
   bool initial_state_is_solution() const override { return false; }
@@ -57,16 +60,16 @@ class StandaloneFluid final : public app::StandaloneFields {
   long dofs() const override { return field_->n_free_dofs(); }
   std::string describe() const override {
     const cut::CutStatistics& st = field_->cut_mesh().statistics();
-    return std::to_string(field_->setup().grid.nx()) + " x " + std::to_string(field_->setup().grid.ny()) +
-           " grid, " + std::to_string(st.cut) + " cut cells, " + std::to_string(st.outside) +
-           " outside (not integrated), " + std::to_string(field_->n_free_dofs()) + " unknowns";
+    return std::to_string(field_->setup().grid.nx()) + " x " + std::to_string(field_->setup().grid.ny()) + " grid, " +
+           std::to_string(st.cut) + " cut cells, " + std::to_string(st.outside) + " outside (not integrated), " +
+           std::to_string(field_->n_free_dofs()) + " unknowns";
   }
   int step(int s, double, double t, app::SteppingStats& stats) override {
     const NewtonReport rep = field_->solve_step(t);
     if (!rep.converged) {
       char head[160];
-      std::snprintf(head, sizeof head, "fluid '%s': Newton did not converge in step %d (t = %.6g): ",
-                    field_->setup().name.c_str(), s, t);
+      std::snprintf(head, sizeof head,
+                    "fluid '%s': Newton did not converge in step %d (t = %.6g): ", field_->setup().name.c_str(), s, t);
       throw UserError(std::string(head) + rep.failure + "\n" + rep.history() +
                       "  hint: reduce time.step, refine the grid where the flow is steep, or check "
                       "the boundary data and units");

@@ -82,7 +82,9 @@ json write_coupling_tables(const std::string& dir, bool serial) {
       accel_w = wall_w = over_w = 0;
     }
   }
-  json t = {{"acceleration_s", accel_total}, {"overhead_s", over_total}, {"wall_s", wall_total},
+  json t = {{"acceleration_s", accel_total},
+            {"overhead_s", over_total},
+            {"wall_s", wall_total},
             {"overhead_share", wall_total > 0 ? over_total / wall_total : 0.0}};
   t["solve_s"] = json::object();
   for (const auto& [p, s] : solve_total) t["solve_s"][p] = s;

@@ -15,9 +15,7 @@
 
 namespace asperity::orchestrator {
 namespace {
-double now_s() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
+double now_s() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 }  // namespace
 
 Launcher::Launcher() : t0_(now_s()) {}
@@ -45,13 +43,13 @@ std::string Launcher::find_executable(const std::string& name) {
     }
   }
   throw UserError("program '" + name + "' was not found next to the orchestrator (" +
-                  (ec ? std::string("?") : self.parent_path().string()) + ") or on PATH; it may "
+                  (ec ? std::string("?") : self.parent_path().string()) +
+                  ") or on PATH; it may "
                   "not be built yet, or name its path in participants.<name>.executable");
 }
 
-void Launcher::start(const std::string& name, const std::string& executable,
-                     const std::vector<std::string>& args, const std::map<std::string, std::string>& env,
-                     const std::string& log) {
+void Launcher::start(const std::string& name, const std::string& executable, const std::vector<std::string>& args,
+                     const std::map<std::string, std::string>& env, const std::string& log) {
   const std::string exe = find_executable(executable);
   pid_t pid = fork();
   if (pid < 0) throw UserError("cannot start '" + name + "': " + std::strerror(errno));

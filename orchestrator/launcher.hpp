@@ -13,9 +13,9 @@ struct ChildProcess {
   std::string name, executable, log;
   pid_t pid = -1;
   bool running = false;
-  int exit_code = 0;   // valid when !running
-  int signal = 0;      // > 0 if it ended by a signal
-  double ended_at = 0; // seconds since launch
+  int exit_code = 0;    // valid when !running
+  int signal = 0;       // > 0 if it ended by a signal
+  double ended_at = 0;  // seconds since launch
 };
 
 class Launcher {

@@ -3,9 +3,9 @@
 #include <string>
 #include <vector>
 
-#include "config/case_schema.hpp"
 #include "base/errors.hpp"
 #include "base/text.hpp"
+#include "config/case_schema.hpp"
 #include "orchestrator/plan.hpp"
 #include "orchestrator/run.hpp"
 #include "orchestrator/sweep.hpp"
@@ -45,7 +45,8 @@ Args parse(int argc, char** argv, int from) {
     else if (s == "--metric") a.metric = value();
     else if (s == "--restart-from") a.restart_from = value();
     else if (!s.empty() && s[0] == '-')
-      throw UserError("unknown option '" + s + "'" + did_you_mean(s, {"--set", "--out", "--fix", "--metric", "--restart-from"}));
+      throw UserError("unknown option '" + s + "'" +
+                      did_you_mean(s, {"--set", "--out", "--fix", "--metric", "--restart-from"}));
     else a.positional.push_back(s);
   }
   return a;
@@ -94,7 +95,8 @@ int main(int argc, char** argv) {
     }
     if (cmd == "sweep") return sweep(need_case(), a.sets, a.fixed, a.metric, a.out);
     std::cerr << "orchestrator: unknown command '" << cmd << "'"
-              << did_you_mean(cmd, {"validate", "plan", "run", "plot", "sweep"}) << "\n" << kUsage;
+              << did_you_mean(cmd, {"validate", "plan", "run", "plot", "sweep"}) << "\n"
+              << kUsage;
     return 2;
   } catch (const UserError& e) {
     std::cerr << "orchestrator: " << e.what() << "\n";

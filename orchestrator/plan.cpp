@@ -9,8 +9,7 @@ namespace asperity::orchestrator {
 namespace {
 
 const std::map<std::string, std::string> kSolverOfRole = {
-    {"solid", "solid_solver"}, {"poro", "poro_solver"}, {"fluid", "fluid_solver"},
-    {"contact", "contact_broker"}};
+    {"solid", "solid_solver"}, {"poro", "poro_solver"}, {"fluid", "fluid_solver"}, {"contact", "contact_broker"}};
 
 // Participants the physics of the scene calls for: one per coupled body, plus a contact broker
 // when there are contact interfaces.
@@ -61,8 +60,11 @@ Plan make_plan(const cfg::CaseFile& c) {
       for (const auto& a : programs[name]["args"]) pp.args.push_back(a.as<std::string>());
     }
     if (pp.executable.empty())
-      c.fail(p, "participant '" + name + "' is neither a body nor a known role, so its program "
-                "is unknown", "add participants: {" + name + ": {executable: PROGRAM}}");
+      c.fail(p,
+             "participant '" + name +
+                 "' is neither a body nor a known role, so its program "
+                 "is unknown",
+             "add participants: {" + name + ": {executable: PROGRAM}}");
     plan.participants.push_back(pp);
   }
   // The scene's needs must be covered: a contact interface needs a contact participant.

@@ -6,9 +6,7 @@
 
 namespace asperity::orchestrator {
 namespace {
-double now_s() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
+double now_s() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 std::string clock_text(double s) {
   char buf[32];
   if (s < 60) std::snprintf(buf, sizeof buf, "%.1f s", s);
@@ -56,18 +54,17 @@ void ProgressView::show(const nlohmann::json& j) {
   if (kind == "step")
     std::snprintf(what, sizeof what, "step %d/%d, newton %d", j.value("step", 0), j.value("steps", 0),
                   j.value("newton", 0));
-  else
-    std::snprintf(what, sizeof what, "window %d, iteration %d", j.value("window", 0), j.value("iteration", 0));
+  else std::snprintf(what, sizeof what, "window %d, iteration %d", j.value("window", 0), j.value("iteration", 0));
   if (terminal_) {
     const int width = 24, full = int(std::round(frac * width));
     std::string bar = std::string(size_t(full), '#') + std::string(size_t(width - full), '-');
-    std::fprintf(stdout, "\r  t = %-10.4g [%s] %3.0f%%  %s %s  %s, ETA %s   ", t, bar.c_str(),
-                 100 * frac, what, res.c_str(), clock_text(elapsed).c_str(), clock_text(eta).c_str());
+    std::fprintf(stdout, "\r  t = %-10.4g [%s] %3.0f%%  %s %s  %s, ETA %s   ", t, bar.c_str(), 100 * frac, what,
+                 res.c_str(), clock_text(elapsed).c_str(), clock_text(eta).c_str());
     std::fflush(stdout);
     drawn_ = true;
   } else if (kind != "iteration") {
-    std::fprintf(stdout, "  t = %-10.4g %3.0f%%  %s%s%s  (%s)\n", t, 100 * frac, what,
-                 res.empty() ? "" : "  residuals", res.c_str(), clock_text(elapsed).c_str());
+    std::fprintf(stdout, "  t = %-10.4g %3.0f%%  %s%s%s  (%s)\n", t, 100 * frac, what, res.empty() ? "" : "  residuals",
+                 res.c_str(), clock_text(elapsed).c_str());
     std::fflush(stdout);
   }
 }

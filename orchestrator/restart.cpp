@@ -3,10 +3,10 @@
 #include <filesystem>
 #include <set>
 
-#include "coupling_lib/binding/restart_files.hpp"
 #include "base/errors.hpp"
-#include "fem/state_file.hpp"
 #include "base/text.hpp"
+#include "coupling_lib/binding/restart_files.hpp"
+#include "fem/state_file.hpp"
 
 namespace asperity::orchestrator {
 namespace fs = std::filesystem;
@@ -15,7 +15,8 @@ RestartPoint find_restart(const std::string& run_dir, const std::vector<std::str
   RestartPoint r;
   r.checkpoint_dir = fs::absolute(run_dir + "/checkpoint").lexically_normal().string();
   if (!fs::is_directory(r.checkpoint_dir))
-    throw UserError("--restart-from " + run_dir + ": no checkpoint/ directory there (a coupled run writes one "
+    throw UserError("--restart-from " + run_dir +
+                    ": no checkpoint/ directory there (a coupled run writes one "
                     "every output.checkpoint_every windows and after its last)");
   std::set<double> common;
   for (size_t k = 0; k < participants.size(); ++k) {
@@ -26,7 +27,8 @@ RestartPoint find_restart(const std::string& run_dir, const std::vector<std::str
     }
     if (times.empty())
       throw UserError("--restart-from " + run_dir + ": no state of participant '" + participants[k] + "' in " +
-                      r.checkpoint_dir + " (the solvers and the contact broker write restart states; a program swapped in "
+                      r.checkpoint_dir +
+                      " (the solvers and the contact broker write restart states; a program swapped in "
                       "for one may not)");
     if (k == 0) {
       common = times;

@@ -15,6 +15,7 @@
 #include <random>
 #include <thread>
 
+#include "base/run_context.hpp"
 #include "config/case_checks.hpp"
 #include "config/case_schema.hpp"
 #include "config/run_dir.hpp"
@@ -24,7 +25,6 @@
 #include "orchestrator/plan.hpp"
 #include "orchestrator/progress_view.hpp"
 #include "orchestrator/restart.hpp"
-#include "base/run_context.hpp"
 
 #ifndef ASPERITY_SOURCE_DIR
 #define ASPERITY_SOURCE_DIR "."
@@ -39,9 +39,7 @@ namespace {
 std::atomic<int> g_signal{0};
 void on_signal(int s) { g_signal = s; }
 
-double now_s() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
+double now_s() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 
 std::string random_id() {
   std::random_device rd;
@@ -51,8 +49,7 @@ std::string random_id() {
 }
 
 std::string default_out(const cfg::CaseFile& c) {
-  std::string name = c.root()["name"] ? c.root()["name"].as<std::string>()
-                                      : fs::path(c.path()).stem().string();
+  std::string name = c.root()["name"] ? c.root()["name"].as<std::string>() : fs::path(c.path()).stem().string();
   char stamp[32];
   std::time_t t = std::time(nullptr);
   std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", std::localtime(&t));
@@ -76,8 +73,9 @@ cfg::CaseFile load_checked(const std::string& path, const std::vector<std::strin
 }
 
 void print_summary(const json& s, const std::string& dir, const cfg::CaseFile& c) {
-  std::cout << "\n" << (s.value("status", "") == "ok" ? "done" : "FAILED") << ": " << s.value("case", "")
-            << "  (" << s.value("wall_s", 0.0) << " s)\n";
+  std::cout << "\n"
+            << (s.value("status", "") == "ok" ? "done" : "FAILED") << ": " << s.value("case", "") << "  ("
+            << s.value("wall_s", 0.0) << " s)\n";
   if (s.contains("reason")) std::cout << "  reason: " << s["reason"].get<std::string>() << "\n";
   if (s.contains("last_log_lines")) {
     std::cout << "  last lines of logs/" << s.value("failed_participant", "") << ".log:\n";
@@ -86,8 +84,8 @@ void print_summary(const json& s, const std::string& dir, const cfg::CaseFile& c
   if (s.contains("coupling") && s["coupling"].value("scheme", "none") != "none")
     std::cout << "  coupling: " << s["coupling"].value("scheme", "") << ", "
               << s["coupling"].value("converged_windows", 0) << " windows, iterations mean "
-              << s["coupling"].value("iterations_mean", 0.0) << " max "
-              << s["coupling"].value("iterations_max", 0) << "\n";
+              << s["coupling"].value("iterations_mean", 0.0) << " max " << s["coupling"].value("iterations_max", 0)
+              << "\n";
   if (s.contains("coupling") && s["coupling"].contains("solve_s") && s["coupling"].value("wall_s", 0.0) > 0) {
     const double wall = s["coupling"]["wall_s"].get<double>();
     char buf[96];
@@ -125,8 +123,7 @@ void print_summary(const json& s, const std::string& dir, const cfg::CaseFile& c
         ++shown;
       }
     }
-    if (int(s["metrics"].size()) > shown)
-      std::cout << "  (" << s["metrics"].size() << " metrics in summary.json)\n";
+    if (int(s["metrics"].size()) > shown) std::cout << "  (" << s["metrics"].size() << " metrics in summary.json)\n";
   }
   std::cout << "  results: " << dir << "/  (summary.json, results.xdmf for ParaView, plots/, logs/)\n";
 }
@@ -146,8 +143,8 @@ bool validate_case(const std::string& path, const std::vector<std::string>& over
 }
 
 int post_process(const std::string& run_dir) {
-  std::string cmd = "/usr/bin/python3 '" ASPERITY_SOURCE_DIR "/tools/run_post.py' '" + run_dir + "' > '" +
-                    run_dir + "/logs/post.log' 2>&1";
+  std::string cmd = "/usr/bin/python3 '" ASPERITY_SOURCE_DIR "/tools/run_post.py' '" + run_dir + "' > '" + run_dir +
+                    "/logs/post.log' 2>&1";
   return std::system(cmd.c_str()) == 0 ? 0 : 1;
 }
 
@@ -205,7 +202,8 @@ std::optional<int> prepare_run_directory(Run& r, RunOutcome& out) {
   std::string env_restart;
   if (!r.o.restart_from.empty()) {
     if (fs::path(r.restart.checkpoint_dir).parent_path() == fs::path(r.dir)) {
-      std::cerr << "orchestrator: --restart-from " << r.o.restart_from << " and --out are the same directory; the "
+      std::cerr << "orchestrator: --restart-from " << r.o.restart_from
+                << " and --out are the same directory; the "
                    "restarted run writes a new one (give --out another directory)\n";
       return 2;
     }
@@ -226,8 +224,7 @@ std::optional<int> prepare_run_directory(Run& r, RunOutcome& out) {
            {"OMPI_MCA_btl_tcp_if_include", "lo"},
            {"OMPI_MCA_oob_tcp_if_include", "lo"}};
   if (!env_restart.empty()) r.env[env::restart_dir] = env_restart;
-  if (!std::getenv("CYCLONEDDS_URI"))
-    r.env["CYCLONEDDS_URI"] = "file://" ASPERITY_SOURCE_DIR "/config/cyclonedds.xml";
+  if (!std::getenv("CYCLONEDDS_URI")) r.env["CYCLONEDDS_URI"] = "file://" ASPERITY_SOURCE_DIR "/config/cyclonedds.xml";
   return std::nullopt;
 }
 
@@ -244,8 +241,7 @@ void launch(Run& r, Launcher& launcher) {
       std::vector<std::string> args{case_abs};
       if (r.plan.coupled)
         args.insert(args.end(), {"--participant", p.name, "--report", r.dir + "/reports/" + p.name + ".json"});
-      else
-        args.insert(args.end(), {"--out", r.dir});
+      else args.insert(args.end(), {"--out", r.dir});
       args.insert(args.end(), p.args.begin(), p.args.end());
       for (const auto& s : r.overrides) args.insert(args.end(), {"--set", s});
       launcher.start(p.name, p.executable, args, r.env, r.dir + "/logs/" + p.name + ".log");
@@ -293,7 +289,8 @@ void summarize_status(Run& r, const Launcher& launcher) {
   if (!r.failed.empty()) {
     r.summary["status"] = "failed";
     std::string why = r.reason;
-    if (r.summary.contains("reason") && r.failed != "orchestrator") why += ": " + r.summary["reason"].get<std::string>();
+    if (r.summary.contains("reason") && r.failed != "orchestrator")
+      why += ": " + r.summary["reason"].get<std::string>();
     r.summary["reason"] = why;
     r.summary["failed_participant"] = r.failed;
     for (const auto& ch : launcher.children())
@@ -333,8 +330,11 @@ void summarize_coupled(Run& r, const Launcher& launcher, const ProgressView& vie
   }
   r.summary["participants"] = participants;
   r.summary["steps"] = windows;
-  r.summary["coupling"] = {{"scheme", scheme},         {"iterations_mean", its_mean},  {"iterations_max", its_max},
-                           {"iterations_total", its_total}, {"converged_windows", windows}};
+  r.summary["coupling"] = {{"scheme", scheme},
+                           {"iterations_mean", its_mean},
+                           {"iterations_max", its_max},
+                           {"iterations_total", its_total},
+                           {"converged_windows", windows}};
   const bool serial = scheme.rfind("serial", 0) == 0;
   r.summary["coupling"].update(write_coupling_tables(r.dir, serial));
   std::vector<std::string> names;

@@ -54,8 +54,8 @@ std::string safe(const std::string& s) {
 }
 }  // namespace
 
-int sweep(const std::string& case_path, const std::vector<std::string>& sets,
-          const std::vector<std::string>& fixed, const std::string& metric, const std::string& out_dir) {
+int sweep(const std::string& case_path, const std::vector<std::string>& sets, const std::vector<std::string>& fixed,
+          const std::string& metric, const std::string& out_dir) {
   std::vector<Axis> axes;
   for (const auto& s : sets) {
     auto eq = s.find('=');

@@ -8,7 +8,6 @@
 namespace asperity::orchestrator {
 
 int sweep(const std::string& case_path, const std::vector<std::string>& sets,
-          const std::vector<std::string>& fixed_overrides, const std::string& metric,
-          const std::string& out);
+          const std::vector<std::string>& fixed_overrides, const std::string& metric, const std::string& out);
 
 }  // namespace asperity::orchestrator

@@ -19,7 +19,8 @@ std::vector<double> mandel_roots(double A, int n) {
     double flo = f(lo);
     for (int it = 0; it < 200; ++it) {
       double mid = 0.5 * (lo + hi), fm = f(mid);
-      if ((fm < 0) == (flo < 0)) lo = mid, flo = fm; else hi = mid;
+      if ((fm < 0) == (flo < 0)) lo = mid, flo = fm;
+      else hi = mid;
     }
     r.push_back(0.5 * (lo + hi));
   }
@@ -42,9 +43,7 @@ BiotConstants biot_constants(const PoroMaterial& m) {
 }
 
 double Terzaghi::cv() const { return k.mobility / (1 / k.M + k.alpha * k.alpha / k.constrained()); }
-double Terzaghi::p0() const {
-  return k.alpha * k.M * load / (k.constrained() + k.alpha * k.alpha * k.M);
-}
+double Terzaghi::p0() const { return k.alpha * k.M * load / (k.constrained() + k.alpha * k.alpha * k.M); }
 
 double Terzaghi::pressure(double z, double t) const {
   if (t <= 0) return p0();
@@ -108,21 +107,20 @@ double confined_stretch(const PoroMaterial& m, double sigma, double p) {
       lo = mid;  // pores closed: the stretch is larger
       continue;
     }
-    if (r > 0) hi = mid; else lo = mid;
+    if (r > 0) hi = mid;
+    else lo = mid;
   }
   return 0.5 * (lo + hi);
 }
 
 double layer_leak_rate(const PoroMaterial& m, double sigma, double p_in, double p_out, double H0, double L) {
   // Q = H0 / (mu L) * integral of K(J phi(p)) dp from p_out to p_in (20-point Gauss-Legendre).
-  static const double x[10] = {0.0765265211334973, 0.2277858511416451, 0.3737060887154195,
-                               0.5108670019508271, 0.6360536807265150, 0.7463319064601508,
-                               0.8391169718222188, 0.9122344282513259, 0.9639719272779138,
-                               0.9931285991850949};
-  static const double w[10] = {0.1527533871307258, 0.1491729864726037, 0.1420961093183820,
-                               0.1316886384491766, 0.1181945319615184, 0.1019301198172404,
-                               0.0832767415767048, 0.0626720483341091, 0.0406014298003869,
-                               0.0176140071391521};
+  static const double x[10] = {0.0765265211334973, 0.2277858511416451, 0.3737060887154195, 0.5108670019508271,
+                               0.6360536807265150, 0.7463319064601508, 0.8391169718222188, 0.9122344282513259,
+                               0.9639719272779138, 0.9931285991850949};
+  static const double w[10] = {0.1527533871307258, 0.1491729864726037, 0.1420961093183820, 0.1316886384491766,
+                               0.1181945319615184, 0.1019301198172404, 0.0832767415767048, 0.0626720483341091,
+                               0.0406014298003869, 0.0176140071391521};
   const double mid = 0.5 * (p_in + p_out), half = 0.5 * (p_in - p_out);
   double integral = 0;
   for (int i = 0; i < 10; ++i)

@@ -11,11 +11,11 @@ namespace asperity::poro {
 //   drained lambda = 4 c beta + [alpha == 2] 8 c~ + a b/(a + b), G = 2 c.
 struct BiotConstants {
   double alpha = 0, M = 0, lambda = 0, G = 0;
-  double mobility = 0;  // K0 / mu
+  double mobility = 0;                                   // K0 / mu
   double constrained() const { return lambda + 2 * G; }  // drained M_d
   double bulk() const { return lambda + 2 * G / 3; }     // drained K (3D)
   double undrained_bulk() const { return bulk() + alpha * alpha * M; }
-  double nu() const;            // drained Poisson ratio
+  double nu() const;  // drained Poisson ratio
   double nu_undrained() const;
   double skempton() const { return alpha * M / undrained_bulk(); }
 };
@@ -26,8 +26,8 @@ BiotConstants biot_constants(const PoroMaterial& m);
 struct Terzaghi {
   BiotConstants k;
   double load = 0, H = 0;
-  double cv() const;             // consolidation coefficient (1D)
-  double p0() const;             // undrained initial pressure
+  double cv() const;  // consolidation coefficient (1D)
+  double p0() const;  // undrained initial pressure
   double pressure(double z, double t) const;
   double settlement(double t) const;  // top displacement magnitude (u0 at t = 0+)
 };

@@ -41,11 +41,11 @@ struct PointState0 {
 
 template <class T>
 struct PointFields {
-  M2<T> F, Fi;          // deformation gradient and its inverse
+  M2<T> F, Fi;  // deformation gradient and its inverse
   T J, p, phi, Jphi, K;
-  V2<T> Gp, gp;         // pressure gradient: reference, spatial
-  V2<T> v, vs;          // fluid and skeleton velocity
-  M2<T> gv;             // spatial velocity gradient of the fluid
+  V2<T> Gp, gp;  // pressure gradient: reference, spatial
+  V2<T> v, vs;   // fluid and skeleton velocity
+  M2<T> gv;      // spatial velocity gradient of the fluid
 };
 
 // Nodal values of a cell as T.
@@ -83,8 +83,8 @@ CellUnknowns<T> cell_unknowns(const T* x, const CellOld& old, const StepParamete
 
 // Fields at a point; throws LocalStateError naming the cell for inadmissible states.
 template <class T>
-PointFields<T> point_fields(const PoroMaterial& m, const CellUnknowns<T>& u, const PointShape& ps,
-                            int cell, int point) {
+PointFields<T> point_fields(const PoroMaterial& m, const CellUnknowns<T>& u, const PointShape& ps, int cell,
+                            int point) {
   PointFields<T> f;
   f.F = M2<T>::identity();
   f.p = T(0.0);
@@ -119,8 +119,7 @@ PointFields<T> point_fields(const PoroMaterial& m, const CellUnknowns<T>& u, con
     f.Jphi = st.Jphi;
     f.K = material_permeability(m, f.Jphi);
   } catch (const PorosityFailure& e) {
-    throw LocalStateError("element " + std::to_string(cell) + ", point " + std::to_string(point) +
-                          ": " + e.reason);
+    throw LocalStateError("element " + std::to_string(cell) + ", point " + std::to_string(point) + ": " + e.reason);
   }
   return f;
 }
@@ -135,9 +134,9 @@ struct PointSources {
 // Volume terms at one point: adds w * (integrand) to rate[] and G[] (kLocal entries each).
 // tau_u: coefficient of the undrained-limit pressure stabilisation of the cell (m^2/Pa).
 template <class T>
-void volume_point(const PoroMaterial& m, const StepParameters& sp, const CellUnknowns<T>& u,
-                  const CellOld& old, const PointShape& ps, const PointState0& s0,
-                  const PointSources& src, double tau_u, int cell, int point, T* rate, T* G) {
+void volume_point(const PoroMaterial& m, const StepParameters& sp, const CellUnknowns<T>& u, const CellOld& old,
+                  const PointShape& ps, const PointState0& s0, const PointSources& src, double tau_u, int cell,
+                  int point, T* rate, T* G) {
   const PointFields<T> f = point_fields(m, u, ps, cell, point);
   const M2<T> FiT = transpose(f.Fi);
   const M2<T> C = transpose(f.F) * f.F, Cinv = f.Fi * FiT;
@@ -192,8 +191,8 @@ void volume_point(const PoroMaterial& m, const StepParameters& sp, const CellUnk
     G[5 * a + 4] += Jw * (dot(gNa, flux_stab) - dot(gNa, seep) - Na * src.f_p);
     if (sp.steady) continue;
     // Rates: d(J phi)/dt per reference volume, the undrained-limit stabilisation, inertia.
-    rate[5 * a + 4] += w * (Na * (f.Jphi - s0.Jphi0) / sp.dt) +
-                       (w * tau_u / sp.dt) * dot(f.Gp - Gp0, dNa) + Jw * dot(gNa, flux_stab_rate);
+    rate[5 * a + 4] += w * (Na * (f.Jphi - s0.Jphi0) / sp.dt) + (w * tau_u / sp.dt) * dot(f.Gp - Gp0, dNa) +
+                       Jw * dot(gNa, flux_stab_rate);
     if (sp.inertia) {
       rate[5 * a] += (w * rho_s * Na) * as.x;
       rate[5 * a + 1] += (w * rho_s * Na) * as.y;
@@ -206,7 +205,7 @@ void volume_point(const PoroMaterial& m, const StepParameters& sp, const CellUnk
 // Conditions on one boundary facet point.
 struct FacetConditions {
   bool has_pressure = false;
-  double pressure = 0;  // prescribed fluid pressure (traction -p n)
+  double pressure = 0;    // prescribed fluid pressure (traction -p n)
   double no_outflow = 0;  // weight chi in [0, 1] of the no-outflow Nitsche terms (eq:w_contact_f)
   double inv_gamma = 0;   // Nitsche penalty 1 / gamma_P (Pa s / m)
 };
@@ -214,8 +213,8 @@ struct FacetConditions {
 // Facet terms at one facet point of face `face` (vertices face and face + 1 of the cell):
 // the weak pressure condition, the mass flux through the boundary and the no-outflow terms.
 template <class T>
-void facet_point(const PoroMaterial& m, const CellUnknowns<T>& u, const double (*X)[2], int face,
-                 const PointShape& ps, const FacetConditions& fc, int cell, int point, T* G) {
+void facet_point(const PoroMaterial& m, const CellUnknowns<T>& u, const double (*X)[2], int face, const PointShape& ps,
+                 const FacetConditions& fc, int cell, int point, T* G) {
   using std::sqrt;
   const PointFields<T> f = point_fields(m, u, ps, cell, point);
   const int A = face, B = (face + 1) % 4;
@@ -227,7 +226,7 @@ void facet_point(const PoroMaterial& m, const CellUnknowns<T>& u, const double (
   const V2<T> rel = f.v - f.vs;
   const T flux = f.phi * dot(rel, nda);  // phi (v - v_s) . n da
   const double chi = fc.no_outflow;
-  T normal_rel = dot(rel, nda) / da;     // (v - v_s) . n
+  T normal_rel = dot(rel, nda) / da;  // (v - v_s) . n
   for (int a = 0; a < 4; ++a) {
     const double Na = ps.N[a];
     if (Na == 0) continue;

@@ -37,8 +37,7 @@ ManufacturedPoint manufactured_point(const Manufactured& m, const Eigen::Vector2
   return out;
 }
 
-kernels::PointSources manufactured_sources(const PoroMaterial& mat, const Manufactured& m,
-                                           const Eigen::Vector2d& X) {
+kernels::PointSources manufactured_sources(const PoroMaterial& mat, const Manufactured& m, const Eigen::Vector2d& X) {
   using D = Dual<2>;
   Jets j = evaluate(m, X);
   auto entry = [](const Jet<2>& u, int J, double delta) {

@@ -20,7 +20,6 @@ struct ManufacturedPoint {
 };
 
 ManufacturedPoint manufactured_point(const Manufactured& m, const Eigen::Vector2d& X);
-kernels::PointSources manufactured_sources(const PoroMaterial& mat, const Manufactured& m,
-                                           const Eigen::Vector2d& X);
+kernels::PointSources manufactured_sources(const PoroMaterial& mat, const Manufactured& m, const Eigen::Vector2d& X);
 
 }  // namespace asperity::poro

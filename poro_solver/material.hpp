@@ -22,14 +22,14 @@
 namespace asperity::poro {
 
 struct PoroMaterial {
-  double E = 0, nu = 0;         // skeleton Neo-Hookean part
-  double c_tilde = 0;           // c~ of the (tr C - 3)^alpha term
+  double E = 0, nu = 0;  // skeleton Neo-Hookean part
+  double c_tilde = 0;    // c~ of the (tr C - 3)^alpha term
   int alpha = 2;
-  double kappa = 0, eta = 0;    // psi_vol, psi_pen
-  double phi0 = 0.5;            // initial porosity
-  double K0 = 0;                // initial material permeability (m^2)
-  bool kozeny_carman = true;    // false: K = K0 (constant material permeability)
-  double viscosity = 0;         // fluid dynamic viscosity (Pa s)
+  double kappa = 0, eta = 0;  // psi_vol, psi_pen
+  double phi0 = 0.5;          // initial porosity
+  double K0 = 0;              // initial material permeability (m^2)
+  bool kozeny_carman = true;  // false: K = K0 (constant material permeability)
+  double viscosity = 0;       // fluid dynamic viscosity (Pa s)
   double fluid_density = 0, solid_density = 0;
 
   double c() const { return E / (4 * (1 + nu)); }
@@ -61,7 +61,8 @@ PorosityState<T> solve_porosity(const PoroMaterial& m, const T& J, const T& p) {
   double lo = 0, hi = Jv, s = std::min(Jv * (1 - f0), 0.5 * Jv);
   for (int it = 0; it < 200; ++it) {
     double gs = g(s);
-    if (gs > 0) lo = s; else hi = s;  // g decreases
+    if (gs > 0) lo = s;
+    else hi = s;  // g decreases
     double dg = -k / (s * s) - e / ((Jv - s) * (Jv - s));
     double next = s - gs / dg;
     if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
@@ -96,8 +97,7 @@ T material_permeability(const PoroMaterial& m, const T& Jphi) {
 
 // Second Piola-Kirchhoff stress of the mixture (eq:poro_constitutive1).
 template <class T>
-M2<T> mixture_stress(const PoroMaterial& m, const M2<T>& C, const M2<T>& Cinv, const T& J,
-                     const T& Jphi, const T& p) {
+M2<T> mixture_stress(const PoroMaterial& m, const M2<T>& C, const M2<T>& Cinv, const T& J, const T& Jphi, const T& p) {
   using std::exp, std::log;
   const double c = m.c(), beta = m.beta();
   T I1m3 = trace(C) - 2.0;  // tr C - 3 with C33 = 1

@@ -33,8 +33,8 @@ std::vector<Monitor> read_monitors(const cfg::CaseFile& c, const std::vector<con
       std::vector<std::string> sections;
       for (const Section& sec : f.setup().sections) sections.push_back(sec.name);
       if (std::find(sections.begin(), sections.end(), mon.section) == sections.end())
-        c.fail(m["section"], "layer '" + body + "' has no section '" + mon.section + "'" +
-                                 did_you_mean(mon.section, sections),
+        c.fail(m["section"],
+               "layer '" + body + "' has no section '" + mon.section + "'" + did_you_mean(mon.section, sections),
                sections.empty() ? "define it under the layer's 'sections:'" : "sections: " + join(sections));
     }
     out.push_back(std::move(mon));

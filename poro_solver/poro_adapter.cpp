@@ -9,22 +9,31 @@ PoroAdapter::PoroAdapter(const app::ParticipantContext& ctx)
     : BodyAdapter(
           ctx,
           [&](const std::vector<app::BodyBinding>& bindings) {
-            return app::as_participant(poro_setup_from_case(ctx.c, coupling::case_body(ctx.c, ctx.name, "poro", "poro layer")),
-                                       bindings, ctx.name);
+            return app::as_participant(
+                poro_setup_from_case(ctx.c, coupling::case_body(ctx.c, ctx.name, "poro", "poro layer")), bindings,
+                ctx.name);
           },
           [&](const PoroField& f) { return read_monitors(ctx.c, {&f}); }) {
-  coupling::check_quantities(
-      bindings_, program, {Quantity::displacement, Quantity::force, Quantity::fluid_force, Quantity::active},
-      {Quantity::force, Quantity::position, Quantity::displacement, Quantity::velocity, Quantity::seepage,
-       Quantity::porosity, Quantity::permeability, Quantity::pressure});
+  coupling::check_quantities(bindings_, program,
+                             {Quantity::displacement, Quantity::force, Quantity::fluid_force, Quantity::active},
+                             {Quantity::force, Quantity::position, Quantity::displacement, Quantity::velocity,
+                              Quantity::seepage, Quantity::porosity, Quantity::permeability, Quantity::pressure});
 }
 
 void PoroAdapter::read(const app::BodyBinding& b, std::span<const double> values) {
   switch (b.quantity) {
-    case Quantity::displacement: field_.set_interface_displacements(b.boundary, values); break;
-    case Quantity::force: field_.set_interface_forces(b.boundary, b.data, PoroField::Phase::skeleton, values); break;
-    case Quantity::fluid_force: field_.set_interface_forces(b.boundary, b.data, PoroField::Phase::fluid, values); break;
-    default: field_.set_contact_flags(b.boundary, values); break;  // active
+    case Quantity::displacement:
+      field_.set_interface_displacements(b.boundary, values);
+      break;
+    case Quantity::force:
+      field_.set_interface_forces(b.boundary, b.data, PoroField::Phase::skeleton, values);
+      break;
+    case Quantity::fluid_force:
+      field_.set_interface_forces(b.boundary, b.data, PoroField::Phase::fluid, values);
+      break;
+    default:
+      field_.set_contact_flags(b.boundary, values);
+      break;  // active
   }
 }
 
@@ -57,10 +66,18 @@ std::vector<double> PoroAdapter::write(const app::BodyBinding& b) const {
         out.insert(out.end(), {v.x(), v.y()});
         break;
       }
-      case Quantity::seepage: out.insert(out.end(), {pr.seepage[2 * k], pr.seepage[2 * k + 1]}); break;
-      case Quantity::porosity: out.push_back(pr.porosity[k]); break;
-      case Quantity::permeability: out.push_back(pr.permeability[k]); break;
-      default: out.push_back(field_.nodal_pressure(n)); break;  // pressure
+      case Quantity::seepage:
+        out.insert(out.end(), {pr.seepage[2 * k], pr.seepage[2 * k + 1]});
+        break;
+      case Quantity::porosity:
+        out.push_back(pr.porosity[k]);
+        break;
+      case Quantity::permeability:
+        out.push_back(pr.permeability[k]);
+        break;
+      default:
+        out.push_back(field_.nodal_pressure(n));
+        break;  // pressure
     }
   }
   return out;

@@ -1,9 +1,9 @@
 #include "poro_solver/poro_case.hpp"
 
+#include "base/text.hpp"
 #include "config/case_checks.hpp"
 #include "config/case_mesh.hpp"
 #include "config/case_values.hpp"
-#include "base/text.hpp"
 
 namespace asperity::poro {
 namespace {
@@ -22,8 +22,10 @@ PoroSetup poro_setup_from_case(const cfg::CaseFile& c, const YAML::Node& body) {
   m.c_tilde = mat["c_tilde"].as<double>();
   m.alpha = mat["alpha"].as<int>();
   if (m.c_tilde > 0 && m.alpha % 2 != 0)
-    c.fail(mat["alpha"], "alpha = " + std::to_string(m.alpha) + " is odd: c~ (tr C - 3)^alpha would be "
-           "negative and unbounded below in compression",
+    c.fail(mat["alpha"],
+           "alpha = " + std::to_string(m.alpha) +
+               " is odd: c~ (tr C - 3)^alpha would be "
+               "negative and unbounded below in compression",
            "use an even alpha (the paper's layers use 8), or c_tilde: 0");
   m.kappa = mat["kappa"].as<double>();
   m.eta = mat["eta"].as<double>();
@@ -46,8 +48,7 @@ PoroSetup poro_setup_from_case(const cfg::CaseFile& c, const YAML::Node& body) {
       c.fail(bc["components"], "'components' does not apply to " + type + " conditions");
     const std::string b = bc["boundary"].as<std::string>();
     if (type == "no_outflow") {
-      if (bc["value"].size() != 0)
-        c.fail(bc["value"], "a no_outflow condition takes no value", "remove 'value'");
+      if (bc["value"].size() != 0) c.fail(bc["value"], "a no_outflow condition takes no value", "remove 'value'");
       s.no_outflow.push_back(b);
       continue;
     }
@@ -87,8 +88,7 @@ PoroSetup poro_setup_from_case(const cfg::CaseFile& c, const YAML::Node& body) {
     c.fail(mat, "layer '" + s.name + "': a dynamic run needs material.density > 0",
            "set material.density, or time.mode: static (consolidation without inertia)");
   if (const YAML::Node man = body["manufactured"]) {
-    if (!s.steady)
-      c.fail(man, "the manufactured solution is stationary: it needs time.mode: steady");
+    if (!s.steady) c.fail(man, "the manufactured solution is stationary: it needs time.mode: steady");
     Manufactured mm;
     mm.displacement = cfg::vector_expression(c, man["displacement"], kXY);
     mm.velocity = cfg::vector_expression(c, man["fluid_velocity"], kXY);

@@ -4,9 +4,9 @@
 #include <cmath>
 #include <map>
 
+#include "fem/boundary_loads.hpp"
 #include "fem/dual.hpp"
 #include "fem/q1.hpp"
-#include "fem/boundary_loads.hpp"
 #include "poro_solver/manufactured.hpp"
 
 namespace asperity::poro {
@@ -61,10 +61,7 @@ double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(
 }  // namespace
 
 PoroField::PoroField(PoroSetup setup)
-    : setup_(std::move(setup)),
-      dofs_(setup_.mesh.n_nodes(), 5),
-      solver_(setup_.linear),
-      log_("poro:" + setup_.name) {
+    : setup_(std::move(setup)), dofs_(setup_.mesh.n_nodes(), 5), solver_(setup_.linear), log_("poro:" + setup_.name) {
   const PoroMaterial& m = setup_.material;
   if (setup_.steady) setup_.theta = 1;
   precompute();
@@ -164,8 +161,8 @@ void PoroField::precompute() {
   auto facet_of = [&](const Mesh<2>::Facet& f) -> FacetRef& {
     auto it = facet_index_.find({f.cell, f.face});
     if (it == facet_index_.end())
-      throw UserError("layer '" + setup_.name + "': a named boundary facet of cell " +
-                      std::to_string(f.cell) + " is shared by two cells (an interior line); "
+      throw UserError("layer '" + setup_.name + "': a named boundary facet of cell " + std::to_string(f.cell) +
+                      " is shared by two cells (an interior line); "
                       "conditions go on the outer boundary");
     return cells_[size_t(f.cell)].facets[size_t(it->second)];
   };
@@ -197,7 +194,8 @@ void PoroField::precompute() {
           continue;
         }
         double t = -a0 / a1;
-        if (a1 > 0) t0 = std::max(t0, t); else t1 = std::min(t1, t);
+        if (a1 > 0) t0 = std::max(t0, t);
+        else t1 = std::min(t1, t);
       }
       if (!(t1 - t0 > 1e-12)) continue;
       double weight = 1;
@@ -212,8 +210,7 @@ void PoroField::precompute() {
         pts.push_back(sp);
       }
     }
-    if (pts.empty())
-      throw UserError("layer '" + setup_.name + "': section '" + s.name + "' does not cross the mesh");
+    if (pts.empty()) throw UserError("layer '" + setup_.name + "': section '" + s.name + "' does not cross the mesh");
     sections_.push_back(std::move(pts));
   }
 }
@@ -233,8 +230,7 @@ void PoroField::setup_constraints() {
       std::vector<int> nodes;
       if (auto it = m.node_sets.find(bc.boundary); it != m.node_sets.end() && !m.has_boundary(bc.boundary))
         nodes = it->second;
-      else
-        nodes = m.boundary_nodes(bc.boundary);
+      else nodes = m.boundary_nodes(bc.boundary);
       std::vector<Vec2> normals;
       using C = DirichletCondition::Components;
       if (bc.components == C::normal) normals = m.boundary_node_normals(bc.boundary, nodes);
@@ -246,8 +242,12 @@ void PoroField::setup_constraints() {
             for (int i = 0; i < 2; ++i)
               constraint_refs_.push_back({int(k), n, dofs_.constrain_component(n, off + i), i, fluid, X});
             break;
-          case C::x: constraint_refs_.push_back({int(k), n, dofs_.constrain_component(n, off), 0, fluid, X}); break;
-          case C::y: constraint_refs_.push_back({int(k), n, dofs_.constrain_component(n, off + 1), 1, fluid, X}); break;
+          case C::x:
+            constraint_refs_.push_back({int(k), n, dofs_.constrain_component(n, off), 0, fluid, X});
+            break;
+          case C::y:
+            constraint_refs_.push_back({int(k), n, dofs_.constrain_component(n, off + 1), 1, fluid, X});
+            break;
           case C::normal: {
             Eigen::VectorXd dir = Eigen::VectorXd::Zero(5);
             dir[off] = normals[j].x();
@@ -265,8 +265,7 @@ void PoroField::setup_constraints() {
     auto nodes = m.boundary_nodes(b);
     external_values_[b].assign(2 * nodes.size(), 0.0);
     for (size_t j = 0; j < nodes.size(); ++j)
-      for (int i = 0; i < 2; ++i)
-        external_refs_.push_back({b, int(2 * j) + i, dofs_.constrain_component(nodes[j], i)});
+      for (int i = 0; i < 2; ++i) external_refs_.push_back({b, int(2 * j) + i, dofs_.constrain_component(nodes[j], i)});
   }
   for (const std::string& b : setup_.rigid_plates) {
     auto nodes = m.boundary_nodes(b);
@@ -275,15 +274,16 @@ void PoroField::setup_constraints() {
   try {
     dofs_.finalize();
   } catch (const std::logic_error& e) {
-    throw UserError("layer '" + setup_.name + "': a rigid plate boundary also carries a normal "
-                    "(direction) condition; give the plate's nodes x/y conditions only (" + e.what() + ")");
+    throw UserError("layer '" + setup_.name +
+                    "': a rigid plate boundary also carries a normal "
+                    "(direction) condition; give the plate's nodes x/y conditions only (" +
+                    e.what() + ")");
   }
 }
 
 void PoroField::set_dirichlet_values(double t) {
   for (const ConstraintRef& r : constraint_refs_) {
-    const DirichletCondition& bc =
-        (r.fluid ? setup_.fluid_dirichlet : setup_.skeleton_dirichlet)[size_t(r.condition)];
+    const DirichletCondition& bc = (r.fluid ? setup_.fluid_dirichlet : setup_.skeleton_dirichlet)[size_t(r.condition)];
     int which = r.component == 1 && bc.components == DirichletCondition::Components::all ? 1 : 0;
     dofs_.set_value(r.id, bc.value[size_t(which)]({r.position.x(), r.position.y(), t}) * bc.curve(t));
   }
@@ -340,8 +340,8 @@ void PoroField::cell_parts(int c, const T* x, double t, T* rate, T* G) const {
   const kernels::PointSources none;
   for (size_t q = 0; q < nq; ++q) {
     kernels::PointState0 s0{Jphi_old_.empty() ? 0.0 : Jphi_old_[size_t(c) * nq + q]};
-    kernels::volume_point(setup_.material, sp, u, old, g.points[q], s0,
-                          g.sources.empty() ? none : g.sources[q], g.tau_u, c, int(q), rate, G);
+    kernels::volume_point(setup_.material, sp, u, old, g.points[q], s0, g.sources.empty() ? none : g.sources[q],
+                          g.tau_u, c, int(q), rate, G);
   }
   for (const FacetRef& fr : g.facets) {
     for (int k = 0; k < 2; ++k) {
@@ -656,9 +656,8 @@ std::vector<OutputField> PoroField::output_fields() const {
   const Mesh<2>& m = setup_.mesh;
   using C = OutputField::Center;
   OutputField disp{"displacement", C::node, 3, {}}, vel{"fluid_velocity", C::node, 3, {}},
-      pres{"pressure", C::node, 1, {}}, svel{"skeleton_velocity", C::node, 3, {}},
-      por{"porosity", C::node, 1, {}}, perm{"permeability", C::node, 1, {}},
-      seep{"seepage", C::node, 3, {}};
+      pres{"pressure", C::node, 1, {}}, svel{"skeleton_velocity", C::node, 3, {}}, por{"porosity", C::node, 1, {}},
+      perm{"permeability", C::node, 1, {}}, seep{"seepage", C::node, 3, {}};
   Projected pr = projected();
   for (int n = 0; n < m.n_nodes(); ++n) {
     Vec2 d = nodal_displacement(n), v = nodal_fluid_velocity(n), s = nodal_skeleton_velocity(n);
@@ -731,8 +730,8 @@ void PoroField::set_interface_displacements(const std::string& boundary, std::sp
   if (it == external_values_.end())
     throw UserError("layer '" + setup_.name + "': boundary '" + boundary + "' does not take coupled displacements");
   if (values.size() != it->second.size())
-    throw UserError("interface displacements on '" + boundary + "': expected " +
-                    std::to_string(it->second.size()) + " values, got " + std::to_string(values.size()));
+    throw UserError("interface displacements on '" + boundary + "': expected " + std::to_string(it->second.size()) +
+                    " values, got " + std::to_string(values.size()));
   it->second.assign(values.begin(), values.end());
 }
 

@@ -47,9 +47,9 @@ struct Manufactured {
 };
 
 struct Stabilisation {
-  double pspg = 0.5;        // delta of the Darcy-residual term, in (0, 2)
-  double undrained = 1.0;   // factor of h^2 / (4 M_d) of the undrained-limit term
-  double nitsche = 10.0;    // 1/gamma_P = nitsche * mu * phi0 * h / K0 on no-outflow facets
+  double pspg = 0.5;       // delta of the Darcy-residual term, in (0, 2)
+  double undrained = 1.0;  // factor of h^2 / (4 M_d) of the undrained-limit term
+  double nitsche = 10.0;   // 1/gamma_P = nitsche * mu * phi0 * h / K0 on no-outflow facets
 };
 
 struct PoroSetup {
@@ -73,7 +73,6 @@ struct PoroSetup {
   NewtonOptions newton;
   LinearSolverOptions linear;
 };
-
 
 struct PoroErrors {
   double d_l2 = 0, d_h1 = 0, v_l2 = 0, p_l2 = 0, p_h1 = 0;

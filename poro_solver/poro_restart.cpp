@@ -24,8 +24,7 @@ void PoroField::load_state(const StateFile& s) {
                     "); a poro layer restarts on the mesh it stopped on");
   auto sized = [&](const char* name, size_t n) -> const std::vector<double>& {
     const std::vector<double>& v = s.get(name);
-    if (v.size() != n)
-      s.damaged(name, "holds " + std::to_string(v.size()) + " values, expected " + std::to_string(n));
+    if (v.size() != n) s.damaged(name, "holds " + std::to_string(v.size()) + " values, expected " + std::to_string(n));
     return v;
   };
   Checkpoint c{s.scalar("t"), sized("x", x_old_.size()), sized("vs", vs_old_.size()), sized("G", G_old_.size()),

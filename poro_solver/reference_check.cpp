@@ -5,8 +5,8 @@
 #include <limits>
 #include <vector>
 
-#include "config/metrics.hpp"
 #include "base/text.hpp"
+#include "config/metrics.hpp"
 #include "poro_solver/analytic.hpp"
 
 namespace asperity::poro {
@@ -35,7 +35,8 @@ class TerzaghiCheck final : public ReferenceCheck {
  public:
   TerzaghiCheck(Terzaghi ref, std::vector<double> times, const PoroField& f, const RunDirectory& dir,
                 const std::string& prefix)
-      : ref_(ref), times_(std::move(times)),
+      : ref_(ref),
+        times_(std::move(times)),
         csv_(dir.path(prefix + "terzaghi.csv"), {"t", "z", "p", "p_exact", "settlement", "settlement_exact"}) {
     Bounds b = bounds(f.mesh());
     top_ = b.y1;
@@ -46,7 +47,8 @@ class TerzaghiCheck final : public ReferenceCheck {
     const Mesh<2>& m = f.mesh();
     if (step == 1) {
       double hi = -1e300, lo = 1e300;
-      for (int n = 0; n < m.n_nodes(); ++n) hi = std::max(hi, f.nodal_pressure(n)), lo = std::min(lo, f.nodal_pressure(n));
+      for (int n = 0; n < m.n_nodes(); ++n)
+        hi = std::max(hi, f.nodal_pressure(n)), lo = std::min(lo, f.nodal_pressure(n));
       overshoot_ = std::max({0.0, hi - ref_.p0(), -lo}) / ref_.load;
     }
     int k = time_index(times_, t);
@@ -88,7 +90,9 @@ class MandelCheck final : public ReferenceCheck {
  public:
   MandelCheck(Mandel ref, std::vector<double> times, const PoroField& f, const RunDirectory& dir,
               const std::string& prefix)
-      : ref_(ref), times_(std::move(times)), csv_(dir.path(prefix + "mandel.csv"), {"t", "p_center", "p_center_exact"}) {
+      : ref_(ref),
+        times_(std::move(times)),
+        csv_(dir.path(prefix + "mandel.csv"), {"t", "p_center", "p_center_exact"}) {
     Bounds b = bounds(f.mesh());
     centre_ = f.mesh().nearest_node({b.x0, b.y0});
   }
@@ -121,8 +125,11 @@ class LayerLeakCheck final : public ReferenceCheck {
  public:
   LayerLeakCheck(std::string section, std::string stress, std::string inlet, std::string outlet,
                  std::vector<double> times, const PoroField& f, const RunDirectory& dir, const std::string& prefix)
-      : section_(std::move(section)), stress_(std::move(stress)), inlet_(std::move(inlet)),
-        outlet_(std::move(outlet)), times_(std::move(times)),
+      : section_(std::move(section)),
+        stress_(std::move(stress)),
+        inlet_(std::move(inlet)),
+        outlet_(std::move(outlet)),
+        times_(std::move(times)),
         csv_(dir.path(prefix + "leak_curve.csv"),
              {"t", "solid_stress", "p_in", "p_out", "leak_rate", "leak_rate_1d", "rel_err"}) {
     Bounds b = bounds(f.mesh());
@@ -172,9 +179,9 @@ class LayerLeakCheck final : public ReferenceCheck {
 
 }  // namespace
 
-std::unique_ptr<ReferenceCheck> make_reference_check(const cfg::CaseFile& c, const YAML::Node& body,
-                                                     const PoroField& f, const std::vector<double>& step_times,
-                                                     const RunDirectory& dir, const std::string& prefix) {
+std::unique_ptr<ReferenceCheck> make_reference_check(const cfg::CaseFile& c, const YAML::Node& body, const PoroField& f,
+                                                     const std::vector<double>& step_times, const RunDirectory& dir,
+                                                     const std::string& prefix) {
   const YAML::Node r = body["reference"];
   if (!r) return nullptr;
   std::vector<double> times;
@@ -206,15 +213,16 @@ std::unique_ptr<ReferenceCheck> make_reference_check(const cfg::CaseFile& c, con
     YAML::Node n = need(key);
     std::string name = n.as<std::string>();
     if (!f.mesh().has_boundary(name))
-      c.fail(n, "layer '" + f.setup().name + "' has no boundary '" + name + "'", "boundaries: " + f.mesh().boundary_names());
+      c.fail(n, "layer '" + f.setup().name + "' has no boundary '" + name + "'",
+             "boundaries: " + f.mesh().boundary_names());
     return name;
   };
   std::string section = need("section").as<std::string>();
   bool found = false;
   for (const Section& s : f.setup().sections) found = found || s.name == section;
   if (!found) c.fail(r["section"], "layer '" + f.setup().name + "' has no section '" + section + "'");
-  return std::make_unique<LayerLeakCheck>(section, boundary("stress_boundary"), boundary("inlet"),
-                                          boundary("outlet"), times, f, dir, prefix);
+  return std::make_unique<LayerLeakCheck>(section, boundary("stress_boundary"), boundary("inlet"), boundary("outlet"),
+                                          times, f, dir, prefix);
 }
 
 }  // namespace asperity::poro

@@ -24,8 +24,8 @@ class ReferenceCheck {
 
 // Null if the layer names no reference. `step_times` are the run's step times: every comparison
 // time must be one of them.
-std::unique_ptr<ReferenceCheck> make_reference_check(const cfg::CaseFile& c, const YAML::Node& body,
-                                                     const PoroField& f, const std::vector<double>& step_times,
-                                                     const RunDirectory& dir, const std::string& prefix);
+std::unique_ptr<ReferenceCheck> make_reference_check(const cfg::CaseFile& c, const YAML::Node& body, const PoroField& f,
+                                                     const std::vector<double>& step_times, const RunDirectory& dir,
+                                                     const std::string& prefix);
 
 }  // namespace asperity::poro

@@ -31,7 +31,8 @@ class PoroLayers final : public app::SteppedBodies<PoroField, Monitor> {
       bodies.push_back(body);
     }
     if (fields_.empty())
-      c.fail(c.root()["bodies"], "the case has no poro layer for poro_solver", "add a body of type poro under 'bodies:'");
+      c.fail(c.root()["bodies"], "the case has no poro layer for poro_solver",
+             "add a body of type poro under 'bodies:'");
     set_up([&](const std::vector<const PoroField*>& views) { return read_monitors(c, views); });
     const std::vector<double> times = cfg::time_grid(cfg::time_grid_spec(c.root()["time"]));
     for (size_t b = 0; b < fields_.size(); ++b)
@@ -62,8 +63,8 @@ class PoroLayers final : public app::SteppedBodies<PoroField, Monitor> {
  private:
   std::string newton_failure(const PoroField& f, int step, double t, const NewtonReport& rep) const override {
     char head[256];
-    std::snprintf(head, sizeof head, "layer '%s': Newton did not converge in step %d (t = %.6g): ",
-                  f.setup().name.c_str(), step, t);
+    std::snprintf(head, sizeof head,
+                  "layer '%s': Newton did not converge in step %d (t = %.6g): ", f.setup().name.c_str(), step, t);
     const bool local = rep.failure.find("porosity") != std::string::npos ||
                        rep.failure.find("inverted") != std::string::npos ||
                        rep.failure.find("J phi") != std::string::npos;

@@ -93,7 +93,9 @@ PYBIND11_MODULE(asperity_coupling, m) {
       .value("serial_implicit", SchemeKind::serial_implicit)
       .value("parallel_implicit", SchemeKind::parallel_implicit);
   py::class_<MeshConfig>(m, "MeshConfig")
-      .def(py::init([](std::string name, std::string owner, int dim) { return MeshConfig{name, owner, dim, ""}; }),
+      .def(py::init([](std::string name, std::string owner, int dim) {
+             return MeshConfig{name, owner, dim, ""};
+           }),
            py::arg("name"), py::arg("owner"), py::arg("dim") = 2)
       .def_readwrite("name", &MeshConfig::name)
       .def_readwrite("owner", &MeshConfig::owner)
@@ -133,10 +135,11 @@ PYBIND11_MODULE(asperity_coupling, m) {
       .def("set_mesh", &set_mesh, py::arg("mesh"), py::arg("coords"), py::arg("segments") = py::none(),
            "the nodes of a mesh this participant owns, node-major (before initialize)")
       .def("initialize", &Participant::initialize, py::call_guard<py::gil_scoped_release>())
-      .def("mesh_coords", [](const Participant& p, const std::string& mesh) {
-        const MeshView& v = p.mesh(mesh);
-        return Array(py::ssize_t(v.coords.size()), v.coords.data());
-      })
+      .def("mesh_coords",
+           [](const Participant& p, const std::string& mesh) {
+             const MeshView& v = p.mesh(mesh);
+             return Array(py::ssize_t(v.coords.size()), v.coords.data());
+           })
       .def("is_coupling_ongoing", &Participant::is_coupling_ongoing)
       .def("max_time_step_size", &Participant::max_time_step_size)
       .def("is_time_window_complete", &Participant::is_time_window_complete)

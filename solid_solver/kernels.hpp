@@ -35,21 +35,18 @@ inline FbarGradient fbar_gradient(const Mat2& H, double J0_minus_one) {
 }
 
 // Standard displacement element: R_ai += P_iJ N_a,J; K_ai,bk += A_iJkL N_a,J N_b,L (times w).
-inline void internal_force(const Grads& dN, const Response2& r, double w, LocalVec& R,
-                           LocalMat* K) {
+inline void internal_force(const Grads& dN, const Response2& r, double w, LocalVec& R, LocalMat* K) {
   const Eigen::Matrix<double, 2, 4> PdN = r.P * dN;  // column a = P grad N_a
   for (int a = 0; a < 4; ++a) R.segment<2>(2 * a) += w * PdN.col(a);
   if (!K) return;
   for (int a = 0; a < 4; ++a) {
     // B(i, 2k+L) = sum_J A(2i+J, 2k+L) N_a,J
     Eigen::Matrix<double, 2, 4> B;
-    for (int i = 0; i < 2; ++i)
-      B.row(i) = dN(0, a) * r.A.row(2 * i) + dN(1, a) * r.A.row(2 * i + 1);
+    for (int i = 0; i < 2; ++i) B.row(i) = dN(0, a) * r.A.row(2 * i) + dN(1, a) * r.A.row(2 * i + 1);
     for (int b = 0; b < 4; ++b)
       for (int i = 0; i < 2; ++i)
         for (int k = 0; k < 2; ++k)
-          (*K)(2 * a + i, 2 * b + k) +=
-              w * (B(i, 2 * k) * dN(0, b) + B(i, 2 * k + 1) * dN(1, b));
+          (*K)(2 * a + i, 2 * b + k) += w * (B(i, 2 * k) * dN(0, b) + B(i, 2 * k + 1) * dN(1, b));
   }
 }
 
@@ -57,9 +54,8 @@ inline void internal_force(const Grads& dN, const Response2& r, double w, LocalV
 // Jacobian at the cell centre. `r` is the response at Fbar. dN0/F0 are centre quantities.
 // Residual:  R_a = w [ s P dN_a + (s/2) (P:F) (g0_a - g_a) ],  g_a = F^-T dN_a, g0_a = F0^-T dN0_a.
 // The tangent is the exact second variation (docs/solid.md).
-inline void fbar_internal_force(const Grads& dN, const Grads& dN0, const Mat2& F, const Mat2& F0,
-                                double s, const Response2& r, double w, LocalVec& R,
-                                LocalMat* K) {
+inline void fbar_internal_force(const Grads& dN, const Grads& dN0, const Mat2& F, const Mat2& F0, double s,
+                                const Response2& r, double w, LocalVec& R, LocalMat* K) {
   const Eigen::Matrix<double, 2, 4> p = r.P * dN;
   const Eigen::Matrix<double, 2, 4> g = F.inverse().transpose() * dN;
   const Eigen::Matrix<double, 2, 4> g0 = F0.inverse().transpose() * dN0;
@@ -73,8 +69,7 @@ inline void fbar_internal_force(const Grads& dN, const Grads& dN0, const Mat2& F
     for (int i = 0; i < 2; ++i) {
       Eigen::Vector4d d;
       for (int m = 0; m < 2; ++m)
-        for (int n = 0; n < 2; ++n)
-          d(2 * m + n) = (m == i ? s * dN(n, a) : 0.0) + 0.5 * s * h(i, a) * F(m, n);
+        for (int n = 0; n < 2; ++n) d(2 * m + n) = (m == i ? s * dN(n, a) : 0.0) + 0.5 * s * h(i, a) * F(m, n);
       D.col(2 * a + i) = d;
     }
   AD = r.A * D;
@@ -90,8 +85,7 @@ inline void fbar_internal_force(const Grads& dN, const Grads& dN0, const Mat2& F
 }
 
 // Consistent mass: M_ab = rho N_a N_b w, identity in components. Adds M * dv to R and m * M to K.
-inline void inertia(const Values& N, double rho_w, const Nodal& dv, double m, LocalVec& R,
-                    LocalMat* K) {
+inline void inertia(const Values& N, double rho_w, const Nodal& dv, double m, LocalVec& R, LocalMat* K) {
   const Eigen::Vector2d v = dv * N;  // dv interpolated at the point
   for (int a = 0; a < 4; ++a) {
     R.segment<2>(2 * a) += rho_w * N[a] * v;

@@ -8,8 +8,7 @@ namespace {
 
 class NeoHookean final : public Material {
  public:
-  explicit NeoHookean(ElasticConstants k)
-      : k_(k), c_(k.E / (4 * (1 + k.nu))), beta_(k.nu / (1 - 2 * k.nu)) {}
+  explicit NeoHookean(ElasticConstants k) : k_(k), c_(k.E / (4 * (1 + k.nu))), beta_(k.nu / (1 - 2 * k.nu)) {}
 
   void evaluate(const Mat3& H, bool with_tangent, Response3& out) const override {
     const Mat3 F = Mat3::Identity() + H;
@@ -29,9 +28,8 @@ class NeoHookean final : public Material {
       for (int J_ = 0; J_ < 3; ++J_)
         for (int k = 0; k < 3; ++k)
           for (int L = 0; L < 3; ++L)
-            out.A(3 * i + J_, 3 * k + L) =
-                (i == k && J_ == L ? 2 * c_ : 0.0) +
-                a * (2 * beta_ * FinvT(i, J_) * FinvT(k, L) + Finv(L, i) * Finv(J_, k));
+            out.A(3 * i + J_, 3 * k + L) = (i == k && J_ == L ? 2 * c_ : 0.0) +
+                                           a * (2 * beta_ * FinvT(i, J_) * FinvT(k, L) + Finv(L, i) * Finv(J_, k));
   }
   double shear_modulus() const override { return k_.mu(); }
   double lame_lambda() const override { return k_.lambda(); }
@@ -78,9 +76,7 @@ double det_minus_one(const Mat3& H) {
   return tr + 0.5 * (tr * tr - (H * H).trace()) + H.determinant();
 }
 
-std::unique_ptr<Material> make_neo_hookean(ElasticConstants k) {
-  return std::make_unique<NeoHookean>(k);
-}
+std::unique_ptr<Material> make_neo_hookean(ElasticConstants k) { return std::make_unique<NeoHookean>(k); }
 std::unique_ptr<Material> make_saint_venant_kirchhoff(ElasticConstants k) {
   return std::make_unique<SaintVenantKirchhoff>(k);
 }

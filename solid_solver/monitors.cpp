@@ -15,9 +15,10 @@ std::vector<Monitor> read_monitors(const cfg::CaseFile& c, const std::vector<con
     const std::string& type = mon.spec.type;
     if (type == "leak_rate" || (type == "point" && mon.spec.quantity != "displacement" &&
                                 mon.spec.quantity != "velocity" && mon.spec.quantity != "position"))
-      c.fail(m, "monitor '" + mon.spec.name + "': body '" + mon.spec.body + "' is a solid; " +
-                    (type == "leak_rate" ? std::string("leak rates") : "quantity '" + mon.spec.quantity + "'") +
-                    " exist only for poro layers",
+      c.fail(m,
+             "monitor '" + mon.spec.name + "': body '" + mon.spec.body + "' is a solid; " +
+                 (type == "leak_rate" ? std::string("leak rates") : "quantity '" + mon.spec.quantity + "'") +
+                 " exist only for poro layers",
              "solids monitor displacement, velocity or position");
     const Mesh<2>& mesh = fields[size_t(mon.spec.body_index)]->mesh();
     if (type == "point") {

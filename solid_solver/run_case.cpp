@@ -39,8 +39,8 @@ class SolidBodies final : public app::SteppedBodies<SolidField, Monitor> {
  private:
   std::string newton_failure(const SolidField& f, int step, double t, const NewtonReport& rep) const override {
     char head[256];
-    std::snprintf(head, sizeof head, "body '%s': Newton did not converge in step %d (t = %.6g): ",
-                  f.setup().name.c_str(), step, t);
+    std::snprintf(head, sizeof head,
+                  "body '%s': Newton did not converge in step %d (t = %.6g): ", f.setup().name.c_str(), step, t);
     const bool inverted = rep.failure.find("inverted") != std::string::npos;
     return std::string(head) + rep.failure + "\n" + rep.history() + "  hint: " +
            (inverted ? "the load step deforms elements past inversion: reduce time.step (smaller "

@@ -9,8 +9,9 @@ SolidAdapter::SolidAdapter(const app::ParticipantContext& ctx)
     : BodyAdapter(
           ctx,
           [&](const std::vector<app::BodyBinding>& bindings) {
-            return app::as_participant(solid_setup_from_case(ctx.c, coupling::case_body(ctx.c, ctx.name, "solid", "solid body")),
-                                       bindings, ctx.name);
+            return app::as_participant(
+                solid_setup_from_case(ctx.c, coupling::case_body(ctx.c, ctx.name, "solid", "solid body")), bindings,
+                ctx.name);
           },
           [&](const SolidField& f) { return read_monitors(ctx.c, {&f}, true); }) {
   coupling::check_quantities(bindings_, program, {Quantity::displacement, Quantity::force},
@@ -24,9 +25,12 @@ void SolidAdapter::read(const app::BodyBinding& b, std::span<const double> value
 
 std::vector<double> SolidAdapter::write(const app::BodyBinding& b) const {
   switch (b.quantity) {
-    case Quantity::displacement: return field_.interface_displacements(b.boundary);
-    case Quantity::position: return field_.interface_positions(b.boundary);
-    case Quantity::velocity: return field_.interface_velocities(b.boundary);
+    case Quantity::displacement:
+      return field_.interface_displacements(b.boundary);
+    case Quantity::position:
+      return field_.interface_positions(b.boundary);
+    case Quantity::velocity:
+      return field_.interface_velocities(b.boundary);
     default: {
       // The force this body exerts on its neighbour: minus what its supports exert on it.
       std::vector<double> f = field_.interface_reactions(b.boundary);

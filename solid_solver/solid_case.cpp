@@ -1,9 +1,9 @@
 #include "solid_solver/solid_case.hpp"
 
+#include "base/text.hpp"
 #include "config/case_checks.hpp"
 #include "config/case_mesh.hpp"
 #include "config/case_values.hpp"
-#include "base/text.hpp"
 
 namespace asperity::solid {
 using cfg::curve_from_case;
@@ -29,8 +29,7 @@ SolidSetup solid_setup_from_case(const cfg::CaseFile& c, const YAML::Node& body)
            "plane stress does not lock volumetrically: use element: q1");
   s.quadrature = body["quadrature"].as<int>();
 
-  cfg::read_vector_conditions(c, s.mesh, body["boundary_conditions"], "displacement", s.dirichlet,
-                              &s.loads);
+  cfg::read_vector_conditions(c, s.mesh, body["boundary_conditions"], "displacement", s.dirichlet, &s.loads);
   if (body["body_force"]) {
     s.body_force = vector_expression(c, body["body_force"]["value"], kXYT);
     s.body_force_curve = curve_from_case(c, body["body_force"]);
@@ -49,8 +48,9 @@ SolidSetup solid_setup_from_case(const cfg::CaseFile& c, const YAML::Node& body)
   s.bdf2 = body["time_scheme"].as<std::string>() == "bdf2";
   if (s.bdf2 && s.dynamic && time["step_growth"].as<double>() > SolidField::kMaxBdfStepGrowth)
     c.fail(time["step_growth"],
-           "body '" + s.name + "': BDF2 is unstable when every step is more than 1 + sqrt(2) = 2.414 times "
-           "the one before",
+           "body '" + s.name +
+               "': BDF2 is unstable when every step is more than 1 + sqrt(2) = 2.414 times "
+               "the one before",
            "set time.step_growth <= 2.4, or time_scheme: theta for this body");
   if (s.dynamic && !(s.density > 0))
     c.fail(mat, "body '" + s.name + "': a dynamic run needs material.density > 0",

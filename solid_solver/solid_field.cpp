@@ -35,12 +35,8 @@ Nodal gather(const Mesh<2>& m, int c, std::span<const double> v) {
 }  // namespace
 
 SolidField::SolidField(SolidSetup setup)
-    : setup_(std::move(setup)),
-      dofs_(setup_.mesh.n_nodes(), 2),
-      solver_(setup_.linear),
-      log_("solid:" + setup_.name) {
-  model_ = setup_.plane_stress ? make_plane_stress(setup_.material)
-                               : make_plane_strain(setup_.material);
+    : setup_(std::move(setup)), dofs_(setup_.mesh.n_nodes(), 2), solver_(setup_.linear), log_("solid:" + setup_.name) {
+  model_ = setup_.plane_stress ? make_plane_stress(setup_.material) : make_plane_strain(setup_.material);
   if (setup_.dynamic && !(setup_.density > 0))
     throw UserError("body '" + setup_.name + "': a dynamic run needs material.density > 0");
   precompute_geometry();
@@ -122,21 +118,22 @@ void SolidField::setup_constraints() {
     std::vector<Vec2> normals;
     if (auto it = m.node_sets.find(bc.boundary); it != m.node_sets.end() && !m.has_boundary(bc.boundary))
       nodes = it->second;
-    else
-      nodes = m.boundary_nodes(bc.boundary);
-    if (bc.components == DirichletCondition::Components::normal)
-      normals = m.boundary_node_normals(bc.boundary, nodes);
+    else nodes = m.boundary_nodes(bc.boundary);
+    if (bc.components == DirichletCondition::Components::normal) normals = m.boundary_node_normals(bc.boundary, nodes);
     for (size_t j = 0; j < nodes.size(); ++j) {
       int n = nodes[j];
       const Vec2& X = m.nodes[size_t(n)];
       using C = DirichletCondition::Components;
       switch (bc.components) {
         case C::all:
-          for (int i = 0; i < 2; ++i)
-            constraint_refs_.push_back({int(k), n, dofs_.constrain_component(n, i), i, X});
+          for (int i = 0; i < 2; ++i) constraint_refs_.push_back({int(k), n, dofs_.constrain_component(n, i), i, X});
           break;
-        case C::x: constraint_refs_.push_back({int(k), n, dofs_.constrain_component(n, 0), 0, X}); break;
-        case C::y: constraint_refs_.push_back({int(k), n, dofs_.constrain_component(n, 1), 1, X}); break;
+        case C::x:
+          constraint_refs_.push_back({int(k), n, dofs_.constrain_component(n, 0), 0, X});
+          break;
+        case C::y:
+          constraint_refs_.push_back({int(k), n, dofs_.constrain_component(n, 1), 1, X});
+          break;
         case C::normal:
           constraint_refs_.push_back({int(k), n, dofs_.constrain_direction(n, normals[j]), -1, X});
           break;
@@ -147,8 +144,7 @@ void SolidField::setup_constraints() {
     auto nodes = m.boundary_nodes(b);
     external_values_[b].assign(2 * nodes.size(), 0.0);
     for (size_t j = 0; j < nodes.size(); ++j)
-      for (int i = 0; i < 2; ++i)
-        external_refs_.push_back({b, int(2 * j) + i, dofs_.constrain_component(nodes[j], i)});
+      for (int i = 0; i < 2; ++i) external_refs_.push_back({b, int(2 * j) + i, dofs_.constrain_component(nodes[j], i)});
   }
   dofs_.finalize();
 }
@@ -210,8 +206,7 @@ void SolidField::update_velocity() {
     return;
   }
   const double th = setup_.theta;
-  for (size_t i = 0; i < u_.size(); ++i)
-    v_[i] = (u_[i] - u_old_[i]) / (th * dt_) - (1 - th) / th * v_old_[i];
+  for (size_t i = 0; i < u_.size(); ++i) v_[i] = (u_[i] - u_old_[i]) / (th * dt_) - (1 - th) / th * v_old_[i];
 }
 
 void SolidField::begin_step(double t_new) {
@@ -277,7 +272,8 @@ Vec2 SolidField::body_force_at(int cell, int q, const Vec2& X, double t) const {
 void SolidField::add_external_loads(double t, double weight, std::vector<double>& f) const {
   // Nominal tractions on boundary facets and interface forces.
   add_traction_loads(setup_.mesh, setup_.loads, t, weight, 2, f);
-  for (const auto& [boundary, forces] : interface_forces_) add_nodal_forces(setup_.mesh, boundary, forces, weight, 2, 0, f);
+  for (const auto& [boundary, forces] : interface_forces_)
+    add_nodal_forces(setup_.mesh, boundary, forces, weight, 2, 0, f);
 }
 
 void SolidField::assemble(bool with_jacobian) {
@@ -339,8 +335,7 @@ std::vector<double> SolidField::net_force(double t) const {
   return g;
 }
 
-double SolidField::cell_internal_force(int c, double t, bool with_tangent, LocalVec& R,
-                                       LocalMat& K) const {
+double SolidField::cell_internal_force(int c, double t, bool with_tangent, LocalVec& R, LocalMat& K) const {
   const Mesh<2>& m = setup_.mesh;
   R.setZero();
   if (with_tangent) K.setZero();
@@ -454,8 +449,7 @@ std::vector<OutputField> SolidField::output_fields() const {
     vel.values.insert(vel.values.end(), {v_[size_t(2 * n)], v_[size_t(2 * n + 1)], 0.0});
   }
   // Cell averages of the Cauchy stress, its von Mises value, and J.
-  OutputField stress{"cauchy_stress", C::cell, 9, {}}, mises{"von_mises", C::cell, 1, {}},
-      jac{"J", C::cell, 1, {}};
+  OutputField stress{"cauchy_stress", C::cell, 9, {}}, mises{"von_mises", C::cell, 1, {}}, jac{"J", C::cell, 1, {}};
   Response2 r;
   for (int c = 0; c < m.n_cells(); ++c) {
     const Nodal U = gather(m, c, u_);
@@ -514,18 +508,16 @@ std::vector<double> SolidField::interface_displacements(const std::string& bound
 void SolidField::set_interface_displacements(const std::string& boundary, std::span<const double> values) {
   auto it = external_values_.find(boundary);
   if (it == external_values_.end())
-    throw UserError("body '" + setup_.name + "': boundary '" + boundary +
-                    "' does not take coupled displacements");
+    throw UserError("body '" + setup_.name + "': boundary '" + boundary + "' does not take coupled displacements");
   if (values.size() != it->second.size())
-    throw UserError("interface displacements on '" + boundary + "': expected " +
-                    std::to_string(it->second.size()) + " values, got " + std::to_string(values.size()));
+    throw UserError("interface displacements on '" + boundary + "': expected " + std::to_string(it->second.size()) +
+                    " values, got " + std::to_string(values.size()));
   it->second.assign(values.begin(), values.end());
 }
 
 std::vector<double> SolidField::interface_reactions(const std::string& boundary) const {
   std::vector<double> g = net_force(t_new_), out;
-  for (int n : setup_.mesh.boundary_nodes(boundary))
-    out.insert(out.end(), {g[size_t(2 * n)], g[size_t(2 * n + 1)]});
+  for (int n : setup_.mesh.boundary_nodes(boundary)) out.insert(out.end(), {g[size_t(2 * n)], g[size_t(2 * n + 1)]});
   return out;
 }
 

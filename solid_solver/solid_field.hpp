@@ -22,8 +22,8 @@
 #include "fem/assembler.hpp"
 #include "fem/conditions.hpp"
 #include "fem/dof_map.hpp"
-#include "fem/interface_mesh.hpp"
 #include "fem/expression.hpp"
+#include "fem/interface_mesh.hpp"
 #include "fem/linear_solver.hpp"
 #include "fem/mesh.hpp"
 #include "fem/newton.hpp"
@@ -51,7 +51,7 @@ struct SolidSetup {
   std::vector<LoadCondition> loads;
   std::optional<VectorExpression> body_force;  // force per reference volume, (x, y, t)
   TimeCurve body_force_curve;
-  std::optional<VectorExpression> manufactured;  // exact displacement, (x, y)
+  std::optional<VectorExpression> manufactured;             // exact displacement, (x, y)
   VectorExpression initial_displacement, initial_velocity;  // (x, y)
   // Boundaries whose displacement comes from coupling (all components, set_interface_displacements).
   std::vector<std::string> coupled_dirichlet;
@@ -61,7 +61,6 @@ struct SolidSetup {
   NewtonOptions newton;
   LinearSolverOptions linear;
 };
-
 
 struct ErrorNorms {
   double l2 = 0, h1 = 0;  // ||u_h - u||_L2 and |u_h - u|_H1
@@ -151,8 +150,7 @@ class SolidField final : public NonlinearProblem {
   Vec2 body_force_at(int cell, int q, const Vec2& X, double t) const;
   // Internal minus volume force of one cell at the current state (and its tangent); returns the
   // cell's strain energy. Throws InvertedElementError naming the cell.
-  double cell_internal_force(int cell, double t, bool with_tangent,
-                             Eigen::Matrix<double, 8, 1>& R,
+  double cell_internal_force(int cell, double t, bool with_tangent, Eigen::Matrix<double, 8, 1>& R,
                              Eigen::Matrix<double, 8, 8, Eigen::RowMajor>& K) const;
   void add_external_loads(double t, double weight, std::vector<double>& f) const;
   void precompute_geometry();
@@ -181,7 +179,7 @@ class SolidField final : public NonlinearProblem {
   int nq_ = 0;
   std::vector<Eigen::Matrix<double, 2, 4>> dN_;  // [cell * nq + q]
   std::vector<double> JxW_;
-  std::vector<Eigen::Matrix<double, 4, 1>> N_;   // [q]
+  std::vector<Eigen::Matrix<double, 4, 1>> N_;    // [q]
   std::vector<Eigen::Matrix<double, 2, 4>> dN0_;  // [cell], centre (F-bar)
   std::vector<Vec2> manufactured_force_;          // [cell * nq + q]
   std::map<std::string, std::vector<double>> interface_forces_;
@@ -189,13 +187,13 @@ class SolidField final : public NonlinearProblem {
   double t_ = 0, t_new_ = 0, dt_ = 0;
   std::vector<double> u_, v_;                  // current state (the trial state during a step)
   std::vector<double> u_old_, v_old_, g_old_;  // accepted state at t_ (g = net force)
-  double t_before_ = 0;                         // BDF2: the accepted state before that
+  double t_before_ = 0;                        // BDF2: the accepted state before that
   std::vector<double> u_before_, v_before_;
   struct BdfCoefficients {
     double a0, a1, a2;
   };
   BdfCoefficients bdf_coefficients() const;
-  bool jacobian_assembled_ = false;            // the matrix holds a tangent (the pattern is fixed)
+  bool jacobian_assembled_ = false;  // the matrix holds a tangent (the pattern is fixed)
   // The last converged solve of a step from iterate_from_ to iterate_to_: the next solve of the
   // same step (a coupling iteration) starts from it.
   std::vector<double> u_iterate_;

@@ -69,7 +69,8 @@ void SolidField::load_state(const StateFile& s) {
   if (same && s.has("mesh.nodes")) {
     const std::vector<Vec2> xy = s.points<Vec2>("mesh.nodes");
     if (xy.size() != m.nodes.size())
-      s.damaged("mesh.nodes", "holds " + std::to_string(xy.size()) + " points for " + std::to_string(int(nodes)) + " nodes");
+      s.damaged("mesh.nodes",
+                "holds " + std::to_string(xy.size()) + " points for " + std::to_string(int(nodes)) + " nodes");
     for (size_t n = 0; same && n < xy.size(); ++n)
       same = (xy[n] - m.nodes[n]).norm() <= 1e-12 * (1 + m.nodes[n].norm());
   }
@@ -94,8 +95,8 @@ void SolidField::load_state(const StateFile& s) {
   if (setup_.bdf2 && s.has("u.before")) {
     for (const char* name : {"u.before", "v.before"})
       if (s.get(name).size() != u_old_.size())
-        s.damaged(name, "holds " + std::to_string(s.get(name).size()) + " values, expected " +
-                            std::to_string(u_old_.size()));
+        s.damaged(name,
+                  "holds " + std::to_string(s.get(name).size()) + " values, expected " + std::to_string(u_old_.size()));
     c.t_before = s.scalar("t.before");
     c.u_before = s.get("u.before");
     c.v_before = s.get("v.before");
@@ -163,8 +164,8 @@ void SolidField::move_state_from(const StateFile& s) {
     const Segments from = segments_of(node_tuples<2>(s, "interface." + boundary + ".facets", old.nodes.size()));
     const std::vector<double>& force = s.get(name);
     if (force.size() != 2 * from.nodes.size())
-      s.damaged(name, "holds " + std::to_string(force.size()) + " values for the " +
-                          std::to_string(from.nodes.size()) + " nodes of the interface's facets");
+      s.damaged(name, "holds " + std::to_string(force.size()) + " values for the " + std::to_string(from.nodes.size()) +
+                          " nodes of the interface's facets");
     BoundaryLoad load;
     for (size_t k = 0; k < from.nodes.size(); ++k) {
       load.nodes.push_back(old.nodes[size_t(from.nodes[k])]);

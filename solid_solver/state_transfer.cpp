@@ -124,8 +124,8 @@ std::vector<double> interpolate_nodal(const QuadMesh& from, std::span<const doub
                                       const std::vector<Vec2>& points, double max_gap) {
   if (from.cells.empty() || values.size() != from.nodes.size() * size_t(comps))
     throw UserError("the old mesh has " + std::to_string(from.cells.size()) + " cells and " +
-                    std::to_string(from.nodes.size()) + " nodes but " + std::to_string(values.size()) +
-                    " values for " + std::to_string(comps) + " components per node");
+                    std::to_string(from.nodes.size()) + " nodes but " + std::to_string(values.size()) + " values for " +
+                    std::to_string(comps) + " components per node");
   const CellBins bins(from);
   std::vector<double> out(points.size() * size_t(comps), 0.0);
   for (size_t k = 0; k < points.size(); ++k) {
@@ -176,8 +176,10 @@ std::vector<Vec2> transfer_boundary_forces(const BoundaryLoad& from, const std::
     }
     if (!(best <= max_gap)) {
       char buf[240];
-      std::snprintf(buf, sizeof buf, "the new boundary node (%.6g, %.6g) is %.3g from the old boundary of that name "
-                    "(at most %.3g)", to_nodes[j].x(), to_nodes[j].y(), best, max_gap);
+      std::snprintf(buf, sizeof buf,
+                    "the new boundary node (%.6g, %.6g) is %.3g from the old boundary of that name "
+                    "(at most %.3g)",
+                    to_nodes[j].x(), to_nodes[j].y(), best, max_gap);
       throw UserError(std::string(buf) + "; the new mesh must put the boundary where the old one had it");
     }
     out[j] = t * w_new[j];

@@ -14,8 +14,8 @@ namespace asperity::solid {
 using Vec2 = Eigen::Vector2d;
 
 struct QuadMesh {
-  std::vector<Vec2> nodes;                  // reference coordinates
-  std::vector<std::array<int, 4>> cells;    // Q1 cells, counter-clockwise
+  std::vector<Vec2> nodes;                // reference coordinates
+  std::vector<std::array<int, 4>> cells;  // Q1 cells, counter-clockwise
 };
 
 // The Q1 field `values` (`comps` per node of `from`) at `points`: in the cell that contains the
@@ -25,9 +25,9 @@ std::vector<double> interpolate_nodal(const QuadMesh& from, std::span<const doub
                                       const std::vector<Vec2>& points, double max_gap);
 
 struct BoundaryLoad {
-  std::vector<Vec2> nodes;                  // boundary nodes (reference coordinates)
-  std::vector<std::array<int, 2>> facets;   // segments, indices into nodes
-  std::vector<Vec2> force;                  // nodal force per node
+  std::vector<Vec2> nodes;                 // boundary nodes (reference coordinates)
+  std::vector<std::array<int, 2>> facets;  // segments, indices into nodes
+  std::vector<Vec2> force;                 // nodal force per node
 };
 
 // The nodal forces `from` on the boundary discretised by `to_nodes` / `to_facets`: the traction

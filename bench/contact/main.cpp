@@ -11,8 +11,9 @@ using namespace asperity::contact;
 using Clock = std::chrono::steady_clock;
 
 int main() {
-  std::printf("dual mortar coupling of two wavy surfaces (slave n segments, master 1.3 n; gap and\n"
-              "waviness below a segment length, search distance 2 segment lengths)\n");
+  std::printf(
+      "dual mortar coupling of two wavy surfaces (slave n segments, master 1.3 n; gap and\n"
+      "waviness below a segment length, search distance 2 segment lengths)\n");
   std::printf("%10s %14s %14s %14s %12s\n", "segments", "search ms", "mortar ms", "us/segment", "M entries");
   for (int n : {100, 1000, 10000, 100000}) {
     Surface slave, master;

@@ -8,8 +8,8 @@
 #include <filesystem>
 #include <string>
 
-#include "config/case_schema.hpp"
 #include "base/log.hpp"
+#include "config/case_schema.hpp"
 #include "fluid_solver/run_case.hpp"
 
 using namespace asperity;

@@ -8,8 +8,8 @@
 #include <filesystem>
 #include <string>
 
-#include "config/case_schema.hpp"
 #include "base/log.hpp"
+#include "config/case_schema.hpp"
 #include "fem/structured_mesh.hpp"
 #include "poro_solver/poro_field.hpp"
 #include "poro_solver/run_case.hpp"
@@ -61,10 +61,11 @@ int main(int argc, char** argv) {
                 f.n_free_dofs());
     std::printf("  Jacobian + residual (AD, Dual<20>): %.4f s = %.0f cells/s\n", tj, cells / tj);
     std::printf("  residual only:                      %.4f s = %.0f cells/s\n", tr, cells / tr);
-    std::printf("  first step from rest: %d Newton iterations, %.3f s: assembly %.3f s (%.0f %%), "
-                "MUMPS %.3f s (%.0f %%), other %.3f s\n",
-                rep.iterations, solve_total, rep.assemble_s, 100 * rep.assemble_s / solve_total, rep.solve_s,
-                100 * rep.solve_s / solve_total, solve_total - rep.assemble_s - rep.solve_s);
+    std::printf(
+        "  first step from rest: %d Newton iterations, %.3f s: assembly %.3f s (%.0f %%), "
+        "MUMPS %.3f s (%.0f %%), other %.3f s\n",
+        rep.iterations, solve_total, rep.assemble_s, 100 * rep.assemble_s / solve_total, rep.solve_s,
+        100 * rep.solve_s / solve_total, solve_total - rep.assemble_s - rep.solve_s);
   }
   std::fflush(stdout);
   std::printf("\nfull layer_squeeze curves (13 stress levels, 15 ... 195 kPa), %s\n", case_path.c_str());

@@ -11,9 +11,7 @@ using namespace asperity;
 using namespace asperity::solid;
 using Clock = std::chrono::steady_clock;
 
-static double since(Clock::time_point t) {
-  return std::chrono::duration<double>(Clock::now() - t).count();
-}
+static double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 int main(int argc, char** argv) {
   const int n = argc > 1 ? std::atoi(argv[1]) : 256;
@@ -36,7 +34,10 @@ int main(int argc, char** argv) {
     pull.value = {Expression::constant(1e4), Expression::constant(2e4)};
     s.dirichlet = {clamp};
     s.loads = {pull};
-    const char* name = variant == 0 ? "q1 static" : variant == 1 ? "q1 dynamic (mass)" : variant == 2 ? "fbar static" : "q1 plane stress";
+    const char* name = variant == 0   ? "q1 static"
+                       : variant == 1 ? "q1 dynamic (mass)"
+                       : variant == 2 ? "fbar static"
+                                      : "q1 plane stress";
     SolidField f(std::move(s));
     f.initialize(0);
     f.solve_step(1.0);  // a deformed state
@@ -60,9 +61,8 @@ int main(int argc, char** argv) {
       std::printf("\nNewton solve of one load step (%d unknowns, direct MUMPS LU): %d iterations, %.3f s\n",
                   f.n_free_dofs(), rep.iterations, total);
       std::printf("  per iteration: assembly %.3f s (%.0f%%), linear solve %.3f s (%.0f%%), other %.3f s (%.0f%%)\n\n",
-                  rep.assemble_s / rep.iterations, 100 * rep.assemble_s / total,
-                  rep.solve_s / rep.iterations, 100 * rep.solve_s / total,
-                  (total - rep.assemble_s - rep.solve_s) / rep.iterations,
+                  rep.assemble_s / rep.iterations, 100 * rep.assemble_s / total, rep.solve_s / rep.iterations,
+                  100 * rep.solve_s / total, (total - rep.assemble_s - rep.solve_s) / rep.iterations,
                   100 * (total - rep.assemble_s - rep.solve_s) / total);
     }
   }

@@ -22,24 +22,29 @@ std::string interface_side(const cfg::CaseFile& c, const std::string& interface,
   throw UserError("no interface named '" + interface + "'");
 }
 
-std::vector<BodyBinding> body_bindings(const cfg::CaseFile& c, const CouplingConfig& config,
-                                       const std::string& body) {
+std::vector<BodyBinding> body_bindings(const cfg::CaseFile& c, const CouplingConfig& config, const std::string& body) {
   std::vector<BodyBinding> out;
   for (const auto& d : config.data) {
     const bool reads = std::count(d.readers.begin(), d.readers.end(), body) > 0;
     if (!reads && d.writer != body) continue;
     const auto& mc = config.mesh_config(d.mesh);
     if (mc.interface.empty())
-      throw UserError("coupling mesh '" + d.mesh + "' names no interface: a body participant needs "
+      throw UserError("coupling mesh '" + d.mesh +
+                      "' names no interface: a body participant needs "
                       "'interface:' to know which of its boundaries it is");
-    out.push_back({d.name, d.mesh, interface_side(c, mc.interface, body), quantity_from_string(d.meaning(), d.name),
-                   d.components, reads, {}});
+    out.push_back({d.name,
+                   d.mesh,
+                   interface_side(c, mc.interface, body),
+                   quantity_from_string(d.meaning(), d.name),
+                   d.components,
+                   reads,
+                   {}});
   }
   return out;
 }
 
-void set_owned_meshes(Participant& p, const cfg::CaseFile& c, const CouplingConfig& config,
-                      const std::string& body, const Mesh<2>& mesh) {
+void set_owned_meshes(Participant& p, const cfg::CaseFile& c, const CouplingConfig& config, const std::string& body,
+                      const Mesh<2>& mesh) {
   for (const auto& mc : config.meshes) {
     if (mc.owner != body) continue;
     InterfaceMesh im = interface_mesh(mesh, interface_side(c, mc.interface, body));
@@ -56,9 +61,9 @@ void match_nodes(std::vector<BodyBinding>& bindings, const Participant& p, const
     const auto& im = p.mesh(b.mesh);
     auto nodes = mesh.boundary_nodes(b.boundary);
     if (im.n_nodes() != int(nodes.size()))
-      throw UserError("interface mesh '" + b.mesh + "' has " + std::to_string(im.n_nodes()) +
-                      " nodes, boundary '" + b.boundary + "' of '" + body + "' has " +
-                      std::to_string(nodes.size()) + ": non-matching interfaces need a mapping, "
+      throw UserError("interface mesh '" + b.mesh + "' has " + std::to_string(im.n_nodes()) + " nodes, boundary '" +
+                      b.boundary + "' of '" + body + "' has " + std::to_string(nodes.size()) +
+                      ": non-matching interfaces need a mapping, "
                       "which does not exist yet");
     b.to_mesh.clear();
     for (int n : nodes) {
@@ -87,8 +92,11 @@ std::vector<double> read_binding(const Participant& p, const BodyBinding& b) {
 void write_binding(Participant& p, const BodyBinding& b, const std::vector<double>& mine) {
   const size_t nc = size_t(b.components);
   if (mine.size() != nc * b.to_mesh.size())
-    throw UserError("data '" + b.data + "' has " + std::to_string(b.components) + " components per node, "
-                    "but '" + std::string(to_string(b.quantity)) + "' has " + std::to_string(mine.size() / std::max<size_t>(1, b.to_mesh.size())));
+    throw UserError("data '" + b.data + "' has " + std::to_string(b.components) +
+                    " components per node, "
+                    "but '" +
+                    std::string(to_string(b.quantity)) + "' has " +
+                    std::to_string(mine.size() / std::max<size_t>(1, b.to_mesh.size())));
   std::vector<double> mesh_values(mine.size());
   for (size_t j = 0; j < b.to_mesh.size(); ++j)
     for (size_t i = 0; i < nc; ++i) mesh_values[nc * size_t(b.to_mesh[j]) + i] = mine[nc * j + i];

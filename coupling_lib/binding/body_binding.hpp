@@ -25,16 +25,14 @@ struct BodyBinding {
 
 // The case's body `name` of type `type` (solid, fluid, poro); throws a UserError naming the
 // bodies of that type otherwise. `what` names the kind in the message ("solid body").
-YAML::Node case_body(const cfg::CaseFile& c, const std::string& name, const std::string& type,
-                     const std::string& what);
+YAML::Node case_body(const cfg::CaseFile& c, const std::string& name, const std::string& type, const std::string& what);
 // This body's side of a case interface: its boundary name.
 std::string interface_side(const cfg::CaseFile& c, const std::string& interface, const std::string& body);
 // The data sets `body` reads or writes, with the boundary each lives on.
-std::vector<BodyBinding> body_bindings(const cfg::CaseFile& c, const CouplingConfig& config,
-                                       const std::string& body);
+std::vector<BodyBinding> body_bindings(const cfg::CaseFile& c, const CouplingConfig& config, const std::string& body);
 // Defines the coupling meshes `body` owns (before Participant::initialize).
-void set_owned_meshes(Participant& p, const cfg::CaseFile& c, const CouplingConfig& config,
-                      const std::string& body, const Mesh<2>& mesh);
+void set_owned_meshes(Participant& p, const cfg::CaseFile& c, const CouplingConfig& config, const std::string& body,
+                      const Mesh<2>& mesh);
 // Maps boundary nodes to interface-mesh nodes for the bindings whose mesh `p` knows (own meshes
 // before initialize, all after); throws for non-matching meshes.
 void match_nodes(std::vector<BodyBinding>& bindings, const Participant& p, const Mesh<2>& mesh,

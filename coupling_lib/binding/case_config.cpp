@@ -29,8 +29,11 @@ CouplingConfig coupling_config_from_case(const cfg::CaseFile& c) {
     k.meshes.push_back({m["name"].as<std::string>(), m["owner"].as<std::string>(), m["dim"].as<int>(),
                         m["interface"] ? m["interface"].as<std::string>() : ""});
   for (const auto& d : n["data"]) {
-    DataConfig dc{d["name"].as<std::string>(), d["mesh"].as<std::string>(), d["components"].as<int>(),
-                  d["from"].as<std::string>(), {}};
+    DataConfig dc{d["name"].as<std::string>(),
+                  d["mesh"].as<std::string>(),
+                  d["components"].as<int>(),
+                  d["from"].as<std::string>(),
+                  {}};
     for (const auto& r : d["to"]) dc.readers.push_back(r.as<std::string>());
     if (d["quantity"]) dc.quantity = d["quantity"].as<std::string>();
     k.data.push_back(dc);
@@ -44,16 +47,18 @@ CouplingConfig coupling_config_from_case(const cfg::CaseFile& c) {
   const YAML::Node a = n["acceleration"];
   std::string type = a["type"].as<std::string>();
   using K = AccelerationConfig::Kind;
-  k.acceleration.kind = type == "none" ? K::none : type == "constant" ? K::constant
-                        : type == "aitken" ? K::aitken : K::iqn_ils;
+  k.acceleration.kind = type == "none"       ? K::none
+                        : type == "constant" ? K::constant
+                        : type == "aitken"   ? K::aitken
+                                             : K::iqn_ils;
   k.acceleration.initial_relaxation = a["initial_relaxation"].as<double>();
   k.acceleration.reuse = a["reuse"].as<int>();
   k.acceleration.filter = a["filter"].as<double>();
   k.acceleration.max_columns = a["max_columns"].as<int>();
   k.acceleration.drop_reused_above = a["drop_reused_above"].as<double>();
   for (const auto& d : a["data"]) k.acceleration.data.push_back(d.as<std::string>());
-  k.acceleration.scaling = a["scaling"].as<std::string>() == "none" ? AccelerationConfig::Scaling::none
-                                                                     : AccelerationConfig::Scaling::value;
+  k.acceleration.scaling =
+      a["scaling"].as<std::string>() == "none" ? AccelerationConfig::Scaling::none : AccelerationConfig::Scaling::value;
   k.acceleration.on_topology_change = a["on_topology_change"].as<std::string>() == "drop_all"
                                           ? AccelerationConfig::TopologyChange::drop_all
                                           : AccelerationConfig::TopologyChange::drop_spanning;
@@ -65,10 +70,12 @@ CouplingConfig coupling_config_from_case(const cfg::CaseFile& c) {
   for (size_t i = 0; i < k.meshes.size(); ++i) {
     if (k.meshes[i].interface.empty()) continue;
     bool found = false;
-    for (const auto& in : c.root()["interfaces"]) found = found || in["name"].as<std::string>() == k.meshes[i].interface;
+    for (const auto& in : c.root()["interfaces"])
+      found = found || in["name"].as<std::string>() == k.meshes[i].interface;
     if (!found)
-      c.fail(n["meshes"][i]["interface"], "coupling mesh '" + k.meshes[i].name + "' names interface '" +
-                                              k.meshes[i].interface + "', which the case does not define",
+      c.fail(n["meshes"][i]["interface"],
+             "coupling mesh '" + k.meshes[i].name + "' names interface '" + k.meshes[i].interface +
+                 "', which the case does not define",
              "define it under 'interfaces:'");
   }
   return k;

@@ -20,13 +20,13 @@ std::string progress_line(const IterationEvent& e) {
     solves += b;
   }
   std::string line(1024 + res.size() + solves.size(), '\0');
-  const int len = std::snprintf(line.data(), line.size(),
-                                "{\"kind\": \"%s\", \"window\": %d, \"iteration\": %d, \"t\": %.9g, "
-                                "\"end\": %.9g, \"converged\": %s, \"residuals\": {%s}, \"solve_s\": {%s}, "
-                                "\"acceleration_s\": %.6f, \"wall_s\": %.6f}",
-                                e.window_done ? "window" : "iteration", e.window, e.iteration, e.t, e.end,
-                                e.converged ? "true" : "false", res.c_str(), solves.c_str(), e.acceleration_s,
-                                e.wall_s);
+  const int len =
+      std::snprintf(line.data(), line.size(),
+                    "{\"kind\": \"%s\", \"window\": %d, \"iteration\": %d, \"t\": %.9g, "
+                    "\"end\": %.9g, \"converged\": %s, \"residuals\": {%s}, \"solve_s\": {%s}, "
+                    "\"acceleration_s\": %.6f, \"wall_s\": %.6f}",
+                    e.window_done ? "window" : "iteration", e.window, e.iteration, e.t, e.end,
+                    e.converged ? "true" : "false", res.c_str(), solves.c_str(), e.acceleration_s, e.wall_s);
   line.resize(size_t(std::max(0, len)));
   return line;
 }

@@ -100,9 +100,12 @@ Eigen::VectorXd IqnIls::next(const Eigen::VectorXd& x, const Eigen::VectorXd& h)
 std::unique_ptr<Accelerator> make_accelerator(const AccelerationConfig& c) {
   using K = AccelerationConfig::Kind;
   switch (c.kind) {
-    case K::none: return std::make_unique<ConstantRelaxation>(1.0);
-    case K::constant: return std::make_unique<ConstantRelaxation>(c.initial_relaxation);
-    case K::aitken: return std::make_unique<Aitken>(c.initial_relaxation);
+    case K::none:
+      return std::make_unique<ConstantRelaxation>(1.0);
+    case K::constant:
+      return std::make_unique<ConstantRelaxation>(c.initial_relaxation);
+    case K::aitken:
+      return std::make_unique<Aitken>(c.initial_relaxation);
     case K::iqn_ils:
       return std::make_unique<IqnIls>(c.initial_relaxation, c.reuse, c.filter, c.max_columns, c.drop_reused_above);
   }

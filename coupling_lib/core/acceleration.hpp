@@ -37,9 +37,7 @@ class ConstantRelaxation final : public Accelerator {
  public:
   explicit ConstantRelaxation(double omega) : omega_(omega) {}
   void start_window(int) override {}
-  Eigen::VectorXd next(const Eigen::VectorXd& x, const Eigen::VectorXd& h) override {
-    return x + omega_ * (h - x);
-  }
+  Eigen::VectorXd next(const Eigen::VectorXd& x, const Eigen::VectorXd& h) override { return x + omega_ * (h - x); }
 
  private:
   double omega_;
@@ -72,7 +70,10 @@ class Aitken final : public Accelerator {
 class IqnIls final : public Accelerator {
  public:
   IqnIls(double omega0, int reuse, double filter, int max_columns, double drop_reused_above = 0)
-      : omega0_(omega0), reuse_(reuse), filter_(filter), max_columns_(max_columns),
+      : omega0_(omega0),
+        reuse_(reuse),
+        filter_(filter),
+        max_columns_(max_columns),
         drop_reused_above_(drop_reused_above) {}
   void start_window(int window) override;
   Eigen::VectorXd next(const Eigen::VectorXd& x, const Eigen::VectorXd& h) override;

@@ -5,9 +5,9 @@
 #include <chrono>
 #include <thread>
 
+#include "base/text.hpp"
 #include "coupling_lib/core/codec.hpp"
 #include "coupling_lib/core/errors.hpp"
-#include "base/text.hpp"
 
 namespace asperity::coupling {
 
@@ -25,9 +25,7 @@ Channel::~Channel() {
   if (!closed_) close(true, "participant '" + self_ + "' stopped without finalize()");
 }
 
-void Channel::announce() {
-  discovery_->announce({self_, transport_->endpoint(), this_host(), (long long)getpid()});
-}
+void Channel::announce() { discovery_->announce({self_, transport_->endpoint(), this_host(), (long long)getpid()}); }
 
 void Channel::connect(const std::vector<std::string>& peers) {
   auto t0 = Clock::now();
@@ -44,8 +42,7 @@ void Channel::connect(const std::vector<std::string>& peers) {
       double waited = std::chrono::duration<double>(Clock::now() - t0).count();
       if (waited > options_.discovery_timeout_s)
         throw PeerLostError(p, "participant '" + p + "' did not appear within " +
-                                   std::to_string(int(options_.discovery_timeout_s)) +
-                                   " s (run '" + options_.run_id +
+                                   std::to_string(int(options_.discovery_timeout_s)) + " s (run '" + options_.run_id +
                                    "'): is it running, with the same run id and DDS configuration?");
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
@@ -79,11 +76,10 @@ wire::Envelope Channel::receive(const std::string& peer, const std::string& wait
       wire::Envelope m = std::move(q.front());
       q.pop_front();
       if (m.has_goodbye())
-        throw PeerLostError(peer, m.goodbye().error()
-                                      ? "participant '" + peer + "' stopped with an error: " +
-                                            m.goodbye().reason()
-                                      : "participant '" + peer + "' finished while '" + self_ +
-                                            "' waited for " + waiting_for);
+        throw PeerLostError(
+            peer, m.goodbye().error()
+                      ? "participant '" + peer + "' stopped with an error: " + m.goodbye().reason()
+                      : "participant '" + peer + "' finished while '" + self_ + "' waited for " + waiting_for);
       return m;
     }
     if (poll_once(100)) {
@@ -96,15 +92,13 @@ wire::Envelope Channel::receive(const std::string& peer, const std::string& wait
       }
       if (!queues_[peer].empty()) continue;
       const PeerInfo& i = info_[peer];
-      throw PeerLostError(peer, "lost participant '" + peer + "' (pid " + std::to_string(i.pid) +
-                                    " on " + i.host + "): its process exited or crashed while '" +
-                                    self_ + "' waited for " + waiting_for);
+      throw PeerLostError(peer, "lost participant '" + peer + "' (pid " + std::to_string(i.pid) + " on " + i.host +
+                                    "): its process exited or crashed while '" + self_ + "' waited for " + waiting_for);
     }
     double silent = std::chrono::duration<double>(Clock::now() - last_heard).count();
     if (silent > options_.peer_timeout_s)
       throw PeerLostError(peer, "participant '" + peer + "' stopped answering: nothing for " +
-                                    std::to_string(int(silent)) + " s while '" + self_ +
-                                    "' waited for " + waiting_for +
+                                    std::to_string(int(silent)) + " s while '" + self_ + "' waited for " + waiting_for +
                                     " (coupling.peer_timeout)");
   }
 }

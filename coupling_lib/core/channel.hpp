@@ -8,10 +8,10 @@
 #include <set>
 #include <string>
 
+#include "base/log.hpp"
 #include "coupling.pb.h"
 #include "coupling_lib/core/discovery.hpp"
 #include "coupling_lib/core/transport.hpp"
-#include "base/log.hpp"
 
 namespace asperity::coupling {
 

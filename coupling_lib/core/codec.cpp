@@ -24,39 +24,36 @@ void check_mesh(const wire::Mesh& mesh, const std::string& from) {
   for (unsigned s : mesh.segments())
     if (s >= n) bad("segment refers to node " + std::to_string(s) + " of " + std::to_string(n));
 }
-void check_fields(const google::protobuf::RepeatedPtrField<wire::DataField>& fields,
-                  const std::string& from) {
+void check_fields(const google::protobuf::RepeatedPtrField<wire::DataField>& fields, const std::string& from) {
   for (const auto& f : fields) {
     if (f.name().empty()) throw ProtocolError("a data field from '" + from + "' has no name");
     if (f.values().size() % sizeof(double) != 0)
-      throw ProtocolError("data '" + f.name() + "' from '" + from + "' has " +
-                          std::to_string(f.values().size()) + " bytes, not a whole number of doubles");
+      throw ProtocolError("data '" + f.name() + "' from '" + from + "' has " + std::to_string(f.values().size()) +
+                          " bytes, not a whole number of doubles");
   }
 }
 }  // namespace
 
-wire::Envelope decode(const std::string& bytes, const std::string& transport_sender,
-                      const std::string& run_id, std::size_t max_bytes) {
+wire::Envelope decode(const std::string& bytes, const std::string& transport_sender, const std::string& run_id,
+                      std::size_t max_bytes) {
   const std::string from = transport_sender.empty() ? "an unknown peer" : transport_sender;
   if (bytes.size() > max_bytes)
     throw ProtocolError("message of " + std::to_string(bytes.size()) + " bytes from " + from +
                         " exceeds the limit of " + std::to_string(max_bytes) + " bytes");
   wire::Envelope m;
   if (!m.ParseFromString(bytes))
-    throw ProtocolError("malformed or truncated message (" + std::to_string(bytes.size()) +
-                        " bytes) from " + from);
+    throw ProtocolError("malformed or truncated message (" + std::to_string(bytes.size()) + " bytes) from " + from);
   if (m.protocol_version() != kProtocolVersion)
-    throw ProtocolError("message from " + from + " speaks protocol version " +
-                        std::to_string(m.protocol_version()) + ", this participant version " +
-                        std::to_string(kProtocolVersion) + ": build all participants from the "
+    throw ProtocolError("message from " + from + " speaks protocol version " + std::to_string(m.protocol_version()) +
+                        ", this participant version " + std::to_string(kProtocolVersion) +
+                        ": build all participants from the "
                         "same asperity version");
   if (m.run_id() != run_id)
-    throw ProtocolError("message from " + from + " belongs to run '" + m.run_id() +
-                        "', not to this run '" + run_id + "'");
+    throw ProtocolError("message from " + from + " belongs to run '" + m.run_id() + "', not to this run '" + run_id +
+                        "'");
   if (m.sender().empty()) throw ProtocolError("message from " + from + " names no sender");
   if (!transport_sender.empty() && m.sender() != transport_sender)
-    throw ProtocolError("message claims to be from '" + m.sender() + "' but came from '" +
-                        transport_sender + "'");
+    throw ProtocolError("message claims to be from '" + m.sender() + "' but came from '" + transport_sender + "'");
   switch (m.body_case()) {
     case wire::Envelope::kHello:
       for (const auto& mesh : m.hello().meshes()) check_mesh(mesh, m.sender());
@@ -75,7 +72,8 @@ wire::Envelope decode(const std::string& bytes, const std::string& transport_sen
     case wire::Envelope::kStatus:
       check_fields(m.status().fields(), m.sender());
       break;
-    case wire::Envelope::kGoodbye: break;
+    case wire::Envelope::kGoodbye:
+      break;
     case wire::Envelope::BODY_NOT_SET:
       throw ProtocolError("message from '" + m.sender() + "' has no body");
   }
@@ -97,9 +95,8 @@ void copy_values(const wire::DataField& f, double* out) {
 
 void check_field_size(const wire::DataField& f, std::size_t expected, const std::string& from) {
   if (value_count(f) != expected)
-    throw ProtocolError("data '" + f.name() + "' from '" + from + "' has " +
-                        std::to_string(value_count(f)) + " values, expected " +
-                        std::to_string(expected));
+    throw ProtocolError("data '" + f.name() + "' from '" + from + "' has " + std::to_string(value_count(f)) +
+                        " values, expected " + std::to_string(expected));
 }
 
 }  // namespace asperity::coupling

@@ -16,8 +16,7 @@ constexpr std::size_t kDefaultMaxMessageBytes = std::size_t(1) << 30;
 std::string encode(wire::Envelope& message);  // fills in the protocol version
 
 // `transport_sender` is the identity the transport saw (empty if unknown).
-wire::Envelope decode(const std::string& bytes, const std::string& transport_sender,
-                      const std::string& run_id,
+wire::Envelope decode(const std::string& bytes, const std::string& transport_sender, const std::string& run_id,
                       std::size_t max_bytes = kDefaultMaxMessageBytes);
 
 // Raw double payload of a data field.

@@ -4,29 +4,33 @@
 #include <set>
 #include <sstream>
 
-#include "coupling_lib/core/errors.hpp"
 #include "base/text.hpp"
+#include "coupling_lib/core/errors.hpp"
 
 namespace asperity::coupling {
 
 const char* to_string(SchemeKind k) {
   switch (k) {
-    case SchemeKind::serial_explicit: return "serial-explicit";
-    case SchemeKind::parallel_explicit: return "parallel-explicit";
-    case SchemeKind::serial_implicit: return "serial-implicit";
-    case SchemeKind::parallel_implicit: return "parallel-implicit";
+    case SchemeKind::serial_explicit:
+      return "serial-explicit";
+    case SchemeKind::parallel_explicit:
+      return "parallel-explicit";
+    case SchemeKind::serial_implicit:
+      return "serial-implicit";
+    case SchemeKind::parallel_implicit:
+      return "parallel-implicit";
   }
   return "?";
 }
 
 SchemeKind scheme_from_string(const std::string& s) {
-  for (SchemeKind k : {SchemeKind::serial_explicit, SchemeKind::parallel_explicit,
-                       SchemeKind::serial_implicit, SchemeKind::parallel_implicit})
+  for (SchemeKind k : {SchemeKind::serial_explicit, SchemeKind::parallel_explicit, SchemeKind::serial_implicit,
+                       SchemeKind::parallel_implicit})
     if (s == to_string(k)) return k;
   if (s == "multi") return SchemeKind::parallel_implicit;
-  throw CouplingError("unknown coupling scheme '" + s + "'" +
-                      did_you_mean(s, {"serial-explicit", "parallel-explicit", "serial-implicit",
-                                       "parallel-implicit", "multi"}));
+  throw CouplingError(
+      "unknown coupling scheme '" + s + "'" +
+      did_you_mean(s, {"serial-explicit", "parallel-explicit", "serial-implicit", "parallel-implicit", "multi"}));
 }
 
 const std::string& CouplingConfig::controller_name() const {
@@ -42,8 +46,8 @@ const DataConfig& CouplingConfig::data_config(const std::string& name) const {
     if (d.name == name) return d;
   std::vector<std::string> names;
   for (const auto& d : data) names.push_back(d.name);
-  throw CouplingError("no coupling data named '" + name + "'" + did_you_mean(name, names) +
-                      " (data: " + join(names) + ")");
+  throw CouplingError("no coupling data named '" + name + "'" + did_you_mean(name, names) + " (data: " + join(names) +
+                      ")");
 }
 
 const MeshConfig& CouplingConfig::mesh_config(const std::string& name) const {
@@ -51,8 +55,8 @@ const MeshConfig& CouplingConfig::mesh_config(const std::string& name) const {
     if (m.name == name) return m;
   std::vector<std::string> names;
   for (const auto& m : meshes) names.push_back(m.name);
-  throw CouplingError("no coupling mesh named '" + name + "'" + did_you_mean(name, names) +
-                      " (meshes: " + join(names) + ")");
+  throw CouplingError("no coupling mesh named '" + name + "'" + did_you_mean(name, names) + " (meshes: " + join(names) +
+                      ")");
 }
 
 void CouplingConfig::validate() const {
@@ -67,7 +71,8 @@ void CouplingConfig::validate() const {
   };
   if (serial()) {
     if (participants.size() != 2)
-      fail(std::string(to_string(scheme)) + " couples exactly two participants; use "
+      fail(std::string(to_string(scheme)) +
+           " couples exactly two participants; use "
            "parallel-implicit (multi) for more");
     if (first.empty()) fail("a serial scheme needs 'first' (the participant that solves first)");
     known(first, "first");
@@ -77,9 +82,9 @@ void CouplingConfig::validate() const {
   if (!(window_size > 0)) fail("window size must be > 0");
   if (!(end_time > 0)) fail("end time must be > 0");
   if (!(start_time >= 0 && start_time < end_time))
-    fail("the start time (" + std::to_string(start_time) + ") must lie in [0, end time = " + std::to_string(end_time) + ")");
-  if (min_iterations < 1 || max_iterations < min_iterations)
-    fail("need 1 <= min_iterations <= max_iterations");
+    fail("the start time (" + std::to_string(start_time) + ") must lie in [0, end time = " + std::to_string(end_time) +
+         ")");
+  if (min_iterations < 1 || max_iterations < min_iterations) fail("need 1 <= min_iterations <= max_iterations");
   std::set<std::string> mesh_names, data_names;
   for (const auto& m : meshes) {
     if (!mesh_names.insert(m.name).second) fail("mesh '" + m.name + "' is defined twice");
@@ -93,7 +98,8 @@ void CouplingConfig::validate() const {
     if (d.readers.empty()) fail("data '" + d.name + "' has no reader");
     for (const auto& r : d.readers) known(r, "reader of data '" + d.name + "'");
     if (d.readers.size() == 1 && d.readers[0] == d.writer && !implicit())
-      fail("data '" + d.name + "' is read only by its writer, which means something only in implicit "
+      fail("data '" + d.name +
+           "' is read only by its writer, which means something only in implicit "
            "schemes (the writer gets the accelerated value back)");
     if (d.components < 1) fail("data '" + d.name + "' needs at least one component");
   }
@@ -102,21 +108,19 @@ void CouplingConfig::validate() const {
     if (!m.relative && !m.absolute)
       fail("convergence measure of '" + m.data + "' needs a relative or absolute tolerance");
   }
-  if (implicit() && convergence.empty())
-    fail("an implicit scheme needs convergence measures");
+  if (implicit() && convergence.empty()) fail("an implicit scheme needs convergence measures");
   for (const auto& d : acceleration.data) data_config(d);
   if (serial())
     for (const auto& d : acceleration.data)
       if (data_config(d).writer == first)
-        fail("serial schemes accelerate data the first participant reads; '" + d +
-             "' is written by it");
+        fail("serial schemes accelerate data the first participant reads; '" + d + "' is written by it");
 }
 
 std::uint64_t CouplingConfig::digest() const {
   // FNV-1a over a canonical text of everything that must agree between participants.
   std::ostringstream s;
-  s << to_string(scheme) << '|' << first << '|' << controller_name() << '|' << window_size << '|'
-    << start_time << '|' << end_time << '|' << min_iterations << '|' << max_iterations << '|' << extrapolation << '|';
+  s << to_string(scheme) << '|' << first << '|' << controller_name() << '|' << window_size << '|' << start_time << '|'
+    << end_time << '|' << min_iterations << '|' << max_iterations << '|' << extrapolation << '|';
   for (const auto& p : participants) s << p << ',';
   for (const auto& m : meshes) s << m.name << ':' << m.owner << ':' << m.dim << ':' << m.interface << ',';
   for (const auto& d : data) {

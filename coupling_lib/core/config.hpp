@@ -85,12 +85,8 @@ struct CouplingConfig {
   std::vector<MeasureConfig> convergence;
   AccelerationConfig acceleration;
 
-  bool implicit() const {
-    return scheme == SchemeKind::serial_implicit || scheme == SchemeKind::parallel_implicit;
-  }
-  bool serial() const {
-    return scheme == SchemeKind::serial_explicit || scheme == SchemeKind::serial_implicit;
-  }
+  bool implicit() const { return scheme == SchemeKind::serial_implicit || scheme == SchemeKind::parallel_implicit; }
+  bool serial() const { return scheme == SchemeKind::serial_explicit || scheme == SchemeKind::serial_implicit; }
   // The participant that collects all data, decides and accelerates.
   const std::string& controller_name() const;
   const DataConfig& data_config(const std::string& name) const;

@@ -98,8 +98,8 @@ std::string Controller::residual_text(const std::vector<MeasureResult>& m) const
   std::string s;
   for (const auto& r : m) {
     char buf[160];
-    std::snprintf(buf, sizeof buf, "%s%s: |change| = %.3e, |value| = %.3e", s.empty() ? "" : "; ",
-                  r.data.c_str(), r.change, r.norm);
+    std::snprintf(buf, sizeof buf, "%s%s: |change| = %.3e, |value| = %.3e", s.empty() ? "" : "; ", r.data.c_str(),
+                  r.change, r.norm);
     s += buf;
   }
   return s;
@@ -111,9 +111,8 @@ std::string Controller::where() const {
   return w;
 }
 
-Controller::Decision Controller::iterate(const std::map<std::string, Eigen::VectorXd>& outputs,
-                                         bool topology_changed, double cutback_factor,
-                                         const std::string& cutback_reason,
+Controller::Decision Controller::iterate(const std::map<std::string, Eigen::VectorXd>& outputs, bool topology_changed,
+                                         double cutback_factor, const std::string& cutback_reason,
                                          const std::string& unacceptable_reason) {
   records_.back().iterations = iteration_ + 1;
   // A participant that could not solve asks first: its outputs may be anything.
@@ -130,8 +129,7 @@ Controller::Decision Controller::iterate(const std::map<std::string, Eigen::Vect
   if (converged && iteration_ + 1 >= c_.min_iterations) {
     // A participant could iterate on this iterate but not end the window with it.
     if (!unacceptable_reason.empty())
-      return cut_back(where() + ": converged on an iterate that cannot end the window (" + unacceptable_reason +
-                          ")",
+      return cut_back(where() + ": converged on an iterate that cannot end the window (" + unacceptable_reason + ")",
                       0.5);
     finish_window(outputs, true);
     return {Action::window_done, ""};
@@ -229,8 +227,8 @@ void Controller::finish_window(const std::map<std::string, Eigen::VectorXd>& out
 
 Controller::Decision Controller::out_of_iterations(const std::map<std::string, Eigen::VectorXd>& outputs,
                                                    const std::vector<MeasureResult>& measures) {
-  std::string why = where() + ": not converged after max_iterations = " + std::to_string(c_.max_iterations) +
-                    " (" + residual_text(measures) + ")";
+  std::string why = where() + ": not converged after max_iterations = " + std::to_string(c_.max_iterations) + " (" +
+                    residual_text(measures) + ")";
   if (c_.cutback_on_max_iterations && cutbacks_in_window_ < c_.max_cutbacks) return cut_back(why, 0.5);
   if (!c_.allow_unconverged) {
     if (c_.cutback_on_max_iterations)
@@ -253,10 +251,8 @@ Controller::Decision Controller::accelerate(const std::map<std::string, Eigen::V
   for (const auto& d : c_.data) inputs_[d.name] = outputs.at(d.name);
   if (accel_) {
     if (topology_changed) {
-      if (c_.acceleration.on_topology_change == AccelerationConfig::TopologyChange::drop_all)
-        accel_->forget_history();
-      else
-        accel_->break_secant();
+      if (c_.acceleration.on_topology_change == AccelerationConfig::TopologyChange::drop_all) accel_->forget_history();
+      else accel_->break_secant();
     }
     if (iteration_ == 0) update_weights(outputs);
     const Eigen::VectorXd xs = gather(used).cwiseProduct(weights_);

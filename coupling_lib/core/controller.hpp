@@ -31,9 +31,8 @@ class Controller {
              const std::map<std::string, Eigen::VectorXd>& initial);
 
   // One iteration: `outputs` holds every data set as written in this iteration.
-  Decision iterate(const std::map<std::string, Eigen::VectorXd>& outputs, bool topology_changed,
-                   double cutback_factor, const std::string& cutback_reason,
-                   const std::string& unacceptable_reason = "");
+  Decision iterate(const std::map<std::string, Eigen::VectorXd>& outputs, bool topology_changed, double cutback_factor,
+                   const std::string& cutback_reason, const std::string& unacceptable_reason = "");
 
   // The value readers use next (after iterate: for the next iteration or window).
   const Eigen::VectorXd& input(const std::string& data) const { return inputs_.at(data); }

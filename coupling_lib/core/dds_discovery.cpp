@@ -9,9 +9,9 @@
 #include <vector>
 
 #include "announcement.h"
+#include "base/run_context.hpp"
 #include "coupling_lib/core/discovery.hpp"
 #include "coupling_lib/core/errors.hpp"
-#include "base/run_context.hpp"
 
 namespace asperity::coupling {
 
@@ -46,8 +46,8 @@ class DdsDiscovery final : public Discovery {
     if (const auto d = RunContext::get().dds_domain) domain = dds_domainid_t(*d);
     participant_ = dds_create_participant(domain, nullptr, nullptr);
     check(participant_, "creating a participant");
-    topic_ = dds_create_topic(participant_, &asperity_discovery_Announcement_desc,
-                              "asperity_announcement", nullptr, nullptr);
+    topic_ = dds_create_topic(participant_, &asperity_discovery_Announcement_desc, "asperity_announcement", nullptr,
+                              nullptr);
     check(topic_, "creating the announcement topic");
     dds_qos_t* qos = dds_create_qos();
     dds_qset_reliability(qos, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
@@ -119,8 +119,7 @@ class DdsDiscovery final : public Discovery {
         handle_name_[infos[i].instance_handle] = a->name;
       }
       auto h = handle_name_.find(infos[i].instance_handle);
-      if (h != handle_name_.end())
-        peers_[h->second].alive = infos[i].instance_state == DDS_IST_ALIVE;
+      if (h != handle_name_.end()) peers_[h->second].alive = infos[i].instance_state == DDS_IST_ALIVE;
     }
     if (n > 0) dds_return_loan(reader_, samples, n);
   }

@@ -20,8 +20,7 @@ class ProtocolError : public CouplingError {
 // A peer died, stopped answering, or stopped with an error.
 class PeerLostError : public CouplingError {
  public:
-  PeerLostError(std::string peer, const std::string& what)
-      : CouplingError(what), peer_(std::move(peer)) {}
+  PeerLostError(std::string peer, const std::string& what) : CouplingError(what), peer_(std::move(peer)) {}
   const std::string& peer() const { return peer_; }
 
  private:

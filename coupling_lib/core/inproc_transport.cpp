@@ -36,9 +36,7 @@ class InprocTransport final : public Transport {
   InprocTransport(const std::string& name, const std::string& scope)
       : name_(name), scope_(scope), own_(hub().box(scope + "/" + name)) {}
   std::string endpoint() const override { return "inproc://" + name_; }
-  void connect(const std::string& peer, const std::string&) override {
-    peers_[peer] = hub().box(scope_ + "/" + peer);
-  }
+  void connect(const std::string& peer, const std::string&) override { peers_[peer] = hub().box(scope_ + "/" + peer); }
   void send(const std::string& peer, const std::string& bytes) override {
     auto it = peers_.find(peer);
     if (it == peers_.end()) throw CouplingError("no connection to participant '" + peer + "'");
@@ -50,8 +48,7 @@ class InprocTransport final : public Transport {
   }
   bool receive(std::string& sender, std::string& bytes, int timeout_ms) override {
     std::unique_lock<std::mutex> lock(own_->m);
-    if (!own_->cv.wait_for(lock, std::chrono::milliseconds(timeout_ms),
-                           [&] { return !own_->queue.empty(); }))
+    if (!own_->cv.wait_for(lock, std::chrono::milliseconds(timeout_ms), [&] { return !own_->queue.empty(); }))
       return false;
     sender = std::move(own_->queue.front().first);
     bytes = std::move(own_->queue.front().second);

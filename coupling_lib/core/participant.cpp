@@ -7,12 +7,12 @@
 #include <cmath>
 #include <cstdlib>
 
+#include "base/run_context.hpp"
+#include "base/text.hpp"
 #include "coupling_lib/core/channel.hpp"
 #include "coupling_lib/core/codec.hpp"
 #include "coupling_lib/core/controller.hpp"
 #include "coupling_lib/core/errors.hpp"
-#include "base/text.hpp"
-#include "base/run_context.hpp"
 
 namespace asperity::coupling {
 
@@ -30,8 +30,7 @@ MeshView from_wire(const wire::Mesh& w) {
   MeshView m;
   m.dim = int(w.dim());
   m.coords.assign(w.coords().begin(), w.coords().end());
-  for (int i = 0; i + 1 < w.segments_size(); i += 2)
-    m.segments.push_back({int(w.segments(i)), int(w.segments(i + 1))});
+  for (int i = 0; i + 1 < w.segments_size(); i += 2) m.segments.push_back({int(w.segments(i)), int(w.segments(i + 1))});
   return m;
 }
 void add_field(google::protobuf::RepeatedPtrField<wire::DataField>* fields, const std::string& name,
@@ -102,19 +101,23 @@ struct Participant::Impl {
   int window_ = 0, iteration_ = 0;
   mutable ParticipantReport report_;
   double last_advance_end_ = -1;
-  double iteration_solve_s_ = 0;                 // this participant's solver time in this iteration
-  std::map<std::string, double> peer_solve_s_;   // controller: every participant's, this iteration
-  double last_decision_ = -1;                    // controller: when the previous iteration was decided
+  double iteration_solve_s_ = 0;                // this participant's solver time in this iteration
+  std::map<std::string, double> peer_solve_s_;  // controller: every participant's, this iteration
+  double last_decision_ = -1;                   // controller: when the previous iteration was decided
   Logger log_;
 };
 
 namespace {
 wire::Status::Action to_wire(Controller::Action a) {
   switch (a) {
-    case Controller::Action::iterate: return wire::Status::ITERATE;
-    case Controller::Action::window_done: return wire::Status::WINDOW_DONE;
-    case Controller::Action::cutback: return wire::Status::CUTBACK;
-    case Controller::Action::abort: return wire::Status::ABORT;
+    case Controller::Action::iterate:
+      return wire::Status::ITERATE;
+    case Controller::Action::window_done:
+      return wire::Status::WINDOW_DONE;
+    case Controller::Action::cutback:
+      return wire::Status::CUTBACK;
+    case Controller::Action::abort:
+      return wire::Status::ABORT;
   }
   return wire::Status::ABORT;
 }
@@ -123,22 +126,19 @@ wire::Status::Action to_wire(Controller::Action a) {
 std::string run_id_from_environment() {
   const std::string& id = RunContext::get().run_id;
   if (id.empty())
-    throw CouplingError("no run id: set ASPERITY_RUN_ID to the same value for every participant "
-                        "of a run (the orchestrator does this)");
+    throw CouplingError(
+        "no run id: set ASPERITY_RUN_ID to the same value for every participant "
+        "of a run (the orchestrator does this)");
   return id;
 }
 
 Participant::Impl::Impl(std::string name, CouplingConfig config, ParticipantOptions options)
-    : name_(std::move(name)),
-      config_(std::move(config)),
-      options_(std::move(options)),
-      log_("coupling:" + name_) {
+    : name_(std::move(name)), config_(std::move(config)), options_(std::move(options)), log_("coupling:" + name_) {
   config_.validate();
-  if (std::find(config_.participants.begin(), config_.participants.end(), name_) ==
-      config_.participants.end())
+  if (std::find(config_.participants.begin(), config_.participants.end(), name_) == config_.participants.end())
     throw CouplingError("'" + name_ + "' is not a participant of this coupling" +
-                        did_you_mean(name_, config_.participants) +
-                        " (participants: " + join(config_.participants) + ")");
+                        did_you_mean(name_, config_.participants) + " (participants: " + join(config_.participants) +
+                        ")");
   if (options_.run_id.empty()) options_.run_id = run_id_from_environment();
 }
 
@@ -148,7 +148,7 @@ Participant::Impl::~Impl() {
 }
 
 void Participant::Impl::set_mesh(const std::string& mesh, std::span<const double> coords,
-                           std::span<const std::array<int, 2>> segments) {
+                                 std::span<const std::array<int, 2>> segments) {
   const MeshConfig& mc = config_.mesh_config(mesh);
   if (mc.owner != name_)
     throw CouplingError("mesh '" + mesh + "' is owned by '" + mc.owner + "'; '" + name_ +
@@ -163,8 +163,8 @@ void Participant::Impl::set_mesh(const std::string& mesh, std::span<const double
   for (const auto& s : segments) {
     for (int k : s)
       if (k < 0 || k >= m.n_nodes())
-        throw CouplingError("mesh '" + mesh + "': segment refers to node " + std::to_string(k) +
-                            " of " + std::to_string(m.n_nodes()));
+        throw CouplingError("mesh '" + mesh + "': segment refers to node " + std::to_string(k) + " of " +
+                            std::to_string(m.n_nodes()));
     m.segments.push_back(s);
   }
   meshes_[mesh] = std::move(m);
@@ -173,8 +173,7 @@ void Participant::Impl::set_mesh(const std::string& mesh, std::span<const double
 const MeshView& Participant::Impl::mesh(const std::string& name) const {
   auto it = meshes_.find(name);
   if (it == meshes_.end())
-    throw CouplingError("mesh '" + name + "' is not known to '" + name_ +
-                        "' (meshes arrive at initialize())");
+    throw CouplingError("mesh '" + name + "' is not known to '" + name_ + "' (meshes arrive at initialize())");
   return it->second;
 }
 
@@ -188,13 +187,11 @@ std::vector<std::string> Participant::Impl::peers() const {
 
 const DataConfig& Participant::Impl::checked_data(const std::string& mesh, const std::string& data) const {
   const DataConfig& d = config_.data_config(data);
-  if (d.mesh != mesh)
-    throw CouplingError("data '" + data + "' lives on mesh '" + d.mesh + "', not on '" + mesh + "'");
+  if (d.mesh != mesh) throw CouplingError("data '" + data + "' lives on mesh '" + d.mesh + "', not on '" + mesh + "'");
   return d;
 }
 
-void Participant::Impl::write_data(const std::string& mesh, const std::string& data,
-                             std::span<const double> values) {
+void Participant::Impl::write_data(const std::string& mesh, const std::string& data, std::span<const double> values) {
   const DataConfig& d = checked_data(mesh, data);
   if (d.writer != name_)
     throw CouplingError("'" + name_ + "' cannot write data '" + data + "': its writer is '" + d.writer + "'");
@@ -204,15 +201,13 @@ void Participant::Impl::write_data(const std::string& mesh, const std::string& d
                         "' is known (initial data only on meshes this participant owns)");
   const size_t n = size_t(m->second.n_nodes()) * size_t(d.components);
   if (values.size() != n)
-    throw CouplingError("write_data('" + data + "'): " + std::to_string(values.size()) +
-                        " values given, mesh '" + mesh + "' needs " + std::to_string(n) + " (" +
-                        std::to_string(m->second.n_nodes()) + " nodes x " +
-                        std::to_string(d.components) + ")");
+    throw CouplingError("write_data('" + data + "'): " + std::to_string(values.size()) + " values given, mesh '" +
+                        mesh + "' needs " + std::to_string(n) + " (" + std::to_string(m->second.n_nodes()) +
+                        " nodes x " + std::to_string(d.components) + ")");
   written_[data] = Eigen::Map<const Eigen::VectorXd>(values.data(), Eigen::Index(n));
 }
 
-void Participant::Impl::read_data(const std::string& mesh, const std::string& data,
-                            std::span<double> values) const {
+void Participant::Impl::read_data(const std::string& mesh, const std::string& data, std::span<double> values) const {
   const DataConfig& d = checked_data(mesh, data);
   if (std::find(d.readers.begin(), d.readers.end(), name_) == d.readers.end())
     throw CouplingError("'" + name_ + "' does not read data '" + data + "' (readers: " + join(d.readers) + ")");
@@ -243,10 +238,9 @@ void Participant::Impl::initialize() {
   co.run_id = options_.run_id;
   co.peer_timeout_s = config_.peer_timeout_s;
   co.discovery_timeout_s = options_.discovery_timeout_s;
-  auto transport = options_.in_process ? make_inproc_transport(name_, options_.run_id)
-                                       : make_zmq_transport(name_, options_.host);
-  auto discovery = options_.in_process ? make_inproc_discovery(options_.run_id)
-                                       : make_dds_discovery(options_.run_id);
+  auto transport =
+      options_.in_process ? make_inproc_transport(name_, options_.run_id) : make_zmq_transport(name_, options_.host);
+  auto discovery = options_.in_process ? make_inproc_discovery(options_.run_id) : make_dds_discovery(options_.run_id);
   channel_ = std::make_unique<Channel>(name_, co, std::move(transport), std::move(discovery));
   try {
     channel_->announce();
@@ -265,8 +259,8 @@ void Participant::Impl::initialize() {
   last_advance_end_ = now_s();
   std::string peers_text;
   for (const auto& p : peers()) peers_text += (peers_text.empty() ? "" : ", ") + p;
-  log_.info(std::string(to_string(config_.scheme)) + (is_controller() ? " controller" : "") +
-            ", connected to " + peers_text + " (run " + options_.run_id + ")");
+  log_.info(std::string(to_string(config_.scheme)) + (is_controller() ? " controller" : "") + ", connected to " +
+            peers_text + " (run " + options_.run_id + ")");
 }
 
 void Participant::Impl::member_initialize() {
@@ -292,8 +286,8 @@ void Participant::Impl::controller_initialize() {
     wire::Envelope m = channel_->receive(p, "its hello");
     if (!m.has_hello()) throw ProtocolError("expected a hello from '" + p + "'");
     if (m.hello().config_digest() != config_.digest())
-      throw CouplingError("participant '" + p + "' uses a different coupling configuration than '" +
-                          name_ + "': give every participant the same coupling section");
+      throw CouplingError("participant '" + p + "' uses a different coupling configuration than '" + name_ +
+                          "': give every participant the same coupling section");
     for (const auto& mesh : m.hello().meshes()) {
       if (config_.mesh_config(mesh.name()).owner != p)
         throw ProtocolError("'" + p + "' sent mesh '" + mesh.name() + "', which it does not own");
@@ -359,9 +353,9 @@ void Participant::Impl::receive_first_data() {
   if (!m.has_data()) throw ProtocolError("expected data from '" + f + "'");
   const wire::DataExchange& ex = m.data();
   if (int(ex.window()) != window_ || int(ex.iteration()) != iteration_)
-    throw ProtocolError("'" + f + "' sent data of window " + std::to_string(ex.window() + 1) +
-                        " iteration " + std::to_string(ex.iteration() + 1) + ", expected window " +
-                        std::to_string(window_ + 1) + " iteration " + std::to_string(iteration_ + 1));
+    throw ProtocolError("'" + f + "' sent data of window " + std::to_string(ex.window() + 1) + " iteration " +
+                        std::to_string(ex.iteration() + 1) + ", expected window " + std::to_string(window_ + 1) +
+                        " iteration " + std::to_string(iteration_ + 1));
   member_outputs_.clear();
   for (const auto& fld : ex.fields()) {
     const DataConfig& d = config_.data_config(fld.name());
@@ -592,8 +586,8 @@ void Participant::Impl::finalize() {
                 "finished: %d windows, %d coupling iterations (mean %.2f, max %d); %.3f s in the "
                 "solver, %.3f s in coupling",
                 report_.windows, report_.iterations_total,
-                report_.windows ? double(report_.iterations_total) / report_.windows : 0.0,
-                report_.iterations_max, report_.solver_s, report_.coupling_s);
+                report_.windows ? double(report_.iterations_total) / report_.windows : 0.0, report_.iterations_max,
+                report_.solver_s, report_.coupling_s);
   log_.info(buf);
   if (channel_) channel_->close(false, "finished");
 }
@@ -603,7 +597,6 @@ void Participant::Impl::abort(const std::string& reason) {
   finalized_ = true;
   if (channel_) channel_->close(true, name_ + ": " + reason);
 }
-
 
 // The public API forwards to the implementation.
 Participant::Participant(std::string name, CouplingConfig config, ParticipantOptions options)

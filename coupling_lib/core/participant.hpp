@@ -36,8 +36,8 @@
 namespace asperity::coupling {
 
 struct ParticipantOptions {
-  std::string run_id;           // default: $ASPERITY_RUN_ID
-  bool in_process = false;      // in-process transport and discovery (unit tests)
+  std::string run_id;       // default: $ASPERITY_RUN_ID
+  bool in_process = false;  // in-process transport and discovery (unit tests)
   std::string host = "127.0.0.1";
   double discovery_timeout_s = 60;
 };
@@ -51,7 +51,7 @@ struct MeshView {
 
 struct ParticipantReport {
   int windows = 0, iterations_total = 0, iterations_max = 0;
-  std::vector<int> iterations;       // per window
+  std::vector<int> iterations;        // per window
   std::vector<WindowRecord> records;  // controller only: measures, columns, acceleration time
   double coupling_s = 0;              // time inside advance() (exchange + acceleration + waiting)
   double solver_s = 0;                // time between advance() calls
@@ -60,13 +60,13 @@ struct ParticipantReport {
 
 // One coupling iteration as the controller decided it (see Participant::set_iteration_observer).
 struct IterationEvent {
-  bool window_done = false;  // the window converged (or the scheme is explicit)
-  bool converged = false;    // ... without a warning (allow_unconverged windows are not)
+  bool window_done = false;       // the window converged (or the scheme is explicit)
+  bool converged = false;         // ... without a warning (allow_unconverged windows are not)
   int window = 0, iteration = 0;  // 1-based
-  double t = 0, end = 0;  // the window's end when done, else its start; the run's end time
+  double t = 0, end = 0;          // the window's end when done, else its start; the run's end time
   std::vector<std::pair<std::string, double>> residuals;  // per measured data: |change| / |value|
-  std::map<std::string, double> solve_s;  // every participant's solve time in this iteration
-  double acceleration_s = 0, wall_s = 0;   // the acceleration; the wall time since the last decision
+  std::map<std::string, double> solve_s;                  // every participant's solve time in this iteration
+  double acceleration_s = 0, wall_s = 0;                  // the acceleration; the wall time since the last decision
 };
 
 class Participant {

@@ -16,7 +16,11 @@ class QrFactorization {
   // of the existing columns to working precision.
   bool insert_front(const Eigen::VectorXd& v);
   void remove(int j);  // removes column j
-  void clear() { m_ = 0; start_ = int(store_.cols()); R_.resize(0, 0); }
+  void clear() {
+    m_ = 0;
+    start_ = int(store_.cols());
+    R_.resize(0, 0);
+  }
   // argmin_a ||V a - b||
   Eigen::VectorXd solve(const Eigen::VectorXd& b) const;
   auto Q() const { return store_.middleCols(start_, m_); }

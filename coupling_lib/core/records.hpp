@@ -18,8 +18,8 @@ struct WindowRecord {
   int iterations = 0;
   bool converged = false;
   int cutbacks = 0;
-  int backtracks = 0;  // iterates moved back after a participant could not solve them
-  int columns = 0;  // IQN-ILS columns at the end of the window
+  int backtracks = 0;                   // iterates moved back after a participant could not solve them
+  int columns = 0;                      // IQN-ILS columns at the end of the window
   std::vector<MeasureResult> measures;  // of the last iteration
   double acceleration_s = 0;
 };

@@ -19,8 +19,7 @@ class Transport {
 };
 
 // Binds to `host` (default loopback) on a port the system chooses; the identity is `name`.
-std::unique_ptr<Transport> make_zmq_transport(const std::string& name,
-                                              const std::string& host = "127.0.0.1",
+std::unique_ptr<Transport> make_zmq_transport(const std::string& name, const std::string& host = "127.0.0.1",
                                               std::size_t max_message_bytes = std::size_t(1) << 30);
 
 // In-process transport: participants of one process (threads) reach each other by name within

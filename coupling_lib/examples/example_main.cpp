@@ -6,9 +6,9 @@
 #include <fstream>
 #include <iostream>
 
+#include "base/run_context.hpp"
 #include "config/case_schema.hpp"
 #include "coupling_lib/binding/case_config.hpp"
-#include "base/run_context.hpp"
 #include "coupling_lib/binding/progress_observer.hpp"
 
 namespace asperity::coupling::examples {

@@ -11,8 +11,7 @@ using namespace asperity::coupling;
 
 int main(int argc, char** argv) {
   return examples::run_example(
-      argc, argv, "membrane_participant",
-      [](const cfg::CaseFile& c, Participant& p, nlohmann::json& extra) {
+      argc, argv, "membrane_participant", [](const cfg::CaseFile& c, Participant& p, nlohmann::json& extra) {
         const int patches = int(c.parameters().at("patch_count"));
         const int m = int(c.parameters().at("interface_nodes"));
         if (p.name().rfind("patch", 0) != 0)
@@ -26,7 +25,8 @@ int main(int argc, char** argv) {
         Mesh<2> grid = make_structured_quad_mesh(rectangle({x0, 0}, {double(s.nx), double(m - 1)}, s.nx, m - 1));
         std::unique_ptr<XdmfWriter> out;
         if (std::string dir = examples::results_dir(); !dir.empty())
-          out = std::make_unique<XdmfWriter>(dir + "/" + p.name() + ".h5", dir + "/" + p.name() + ".xdmf", grid, p.name());
+          out = std::make_unique<XdmfWriter>(dir + "/" + p.name() + ".h5", dir + "/" + p.name() + ".xdmf", grid,
+                                             p.name());
         auto write = [&](const toy::MembranePatch& patch, double t) {
           if (!out) return;
           OutputField u{"displacement", OutputField::Center::node, 1, {}};
@@ -35,12 +35,12 @@ int main(int argc, char** argv) {
           out->write_step(t, {u});
         };
         toy::PatchResult r = toy::run_membrane_participant(k, chain, p, write);
-        auto exact = toy::monolithic_interfaces(chain, c.root()["coupling"]["end"]
-                                                           ? c.root()["coupling"]["end"].as<double>()
-                                                           : c.root()["time"]["end"].as<double>());
+        auto exact =
+            toy::monolithic_interfaces(chain, c.root()["coupling"]["end"] ? c.root()["coupling"]["end"].as<double>()
+                                                                          : c.root()["time"]["end"].as<double>());
         for (const auto& [i, d] : r.interfaces) {
-          std::vector<double> v(d.data(), d.data() + d.size()), e(exact[size_t(i)].data(),
-                                                                   exact[size_t(i)].data() + d.size());
+          std::vector<double> v(d.data(), d.data() + d.size()),
+              e(exact[size_t(i)].data(), exact[size_t(i)].data() + d.size());
           extra["interface_" + std::to_string(i)] = v;
           extra["monolithic_" + std::to_string(i)] = e;
           extra["rel_error_" + std::to_string(i)] = (d - exact[size_t(i)]).norm() / exact[size_t(i)].norm();

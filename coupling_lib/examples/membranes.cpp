@@ -34,8 +34,8 @@ Eigen::SparseMatrix<double> grid_stiffness(int nx, int m, double ground) {
 }
 
 // Solves K u = f with u prescribed on `fixed` dofs (values in u on entry).
-void solve_constrained(const Eigen::SparseMatrix<double>& K, const Eigen::VectorXd& f,
-                       const std::vector<char>& fixed, Eigen::VectorXd& u) {
+void solve_constrained(const Eigen::SparseMatrix<double>& K, const Eigen::VectorXd& f, const std::vector<char>& fixed,
+                       Eigen::VectorXd& u) {
   const int n = int(K.rows());
   std::vector<int> map(size_t(n), -1);
   int nf = 0;
@@ -43,7 +43,8 @@ void solve_constrained(const Eigen::SparseMatrix<double>& K, const Eigen::Vector
     if (!fixed[size_t(i)]) map[size_t(i)] = nf++;
   std::vector<Eigen::Triplet<double>> t;
   Eigen::VectorXd rhs = Eigen::VectorXd::Zero(nf);
-  for (int i = 0; i < n; ++i) if (map[size_t(i)] >= 0) rhs[map[size_t(i)]] = f[i];
+  for (int i = 0; i < n; ++i)
+    if (map[size_t(i)] >= 0) rhs[map[size_t(i)]] = f[i];
   for (int k = 0; k < K.outerSize(); ++k)
     for (Eigen::SparseMatrix<double>::InnerIterator it(K, k); it; ++it) {
       int r = int(it.row()), c = int(it.col());
@@ -55,7 +56,8 @@ void solve_constrained(const Eigen::SparseMatrix<double>& K, const Eigen::Vector
   Kf.setFromTriplets(t.begin(), t.end());
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(Kf);
   Eigen::VectorXd x = ldlt.solve(rhs);
-  for (int i = 0; i < n; ++i) if (map[size_t(i)] >= 0) u[i] = x[map[size_t(i)]];
+  for (int i = 0; i < n; ++i)
+    if (map[size_t(i)] >= 0) u[i] = x[map[size_t(i)]];
 }
 
 }  // namespace
@@ -135,8 +137,7 @@ CouplingConfig membrane_chain_config(int patches) {
   CouplingConfig c;
   for (int k = 0; k < patches; ++k) c.participants.push_back("patch" + std::to_string(k));
   for (int k = 0; k + 1 < patches; ++k) {
-    std::string g = "gamma" + std::to_string(k), a = c.participants[size_t(k)],
-                b = c.participants[size_t(k) + 1];
+    std::string g = "gamma" + std::to_string(k), a = c.participants[size_t(k)], b = c.participants[size_t(k) + 1];
     c.meshes.push_back({g, a, 2});
     c.data.push_back({"d" + std::to_string(k), g, 1, a, {b}});
     c.data.push_back({"lambda" + std::to_string(k), g, 1, b, {a}});
@@ -176,8 +177,7 @@ PatchResult run_membrane_participant(int k, const std::vector<PatchSpec>& chain,
   while (p.is_coupling_ongoing()) {
     double dt = p.max_time_step_size();
     if (k > 0) p.read_data(left, "d" + std::to_string(k - 1), std::span<double>(d_left.data(), size_t(m)));
-    if (k < last)
-      p.read_data(right, "lambda" + std::to_string(k), std::span<double>(lam_right.data(), size_t(m)));
+    if (k < last) p.read_data(right, "lambda" + std::to_string(k), std::span<double>(lam_right.data(), size_t(m)));
     patch.solve(p.time() + dt, d_left, lam_right);  // static: solved at the window's end time
     if (k < last) {
       Eigen::VectorXd d = patch.right_displacement();

@@ -29,7 +29,7 @@ class MembranePatch {
   Eigen::VectorXd right_displacement() const;  // written when neumann_right
   Eigen::VectorXd left_force() const;          // force this patch exerts on its left neighbour
   const PatchSpec& spec() const { return s_; }
-  Eigen::VectorXd column_coords(int i) const;  // interface mesh coordinates (x, y per node)
+  Eigen::VectorXd column_coords(int i) const;                 // interface mesh coordinates (x, y per node)
   const Eigen::VectorXd& displacement() const { return u_; }  // node i * m + j
 
  private:
@@ -64,8 +64,7 @@ struct PatchResult {
   std::vector<std::pair<int, Eigen::VectorXd>> interfaces;  // (interface index, displacement)
 };
 // `on_window(patch, t)` is called after every converged window (e.g. to write fields).
-PatchResult run_membrane_participant(
-    int k, const std::vector<PatchSpec>& chain, Participant& p,
-    const std::function<void(const MembranePatch&, double)>& on_window = nullptr);
+PatchResult run_membrane_participant(int k, const std::vector<PatchSpec>& chain, Participant& p,
+                                     const std::function<void(const MembranePatch&, double)>& on_window = nullptr);
 
 }  // namespace asperity::coupling::toy

@@ -86,8 +86,7 @@ TEST(CoupledToys, DifferenceToMonolithicShrinksWithTheTolerance) {
   auto chain = default_chain(2, 5);
   double previous = 1;
   for (double tol : {1e-4, 1e-6, 1e-8, 1e-10}) {
-    auto r = run_chain(chain, chain_config(2, SchemeKind::serial_implicit, tol,
-                                           AccelerationConfig::Kind::aitken));
+    auto r = run_chain(chain, chain_config(2, SchemeKind::serial_implicit, tol, AccelerationConfig::Kind::aitken));
     for (const auto& e : r.errors) ASSERT_EQ(e, "");
     double err = interface_error(r, chain);
     EXPECT_LT(err, 100 * tol) << "tol " << tol;
@@ -299,7 +298,8 @@ TEST(CouplingApi, AWindowNotConvergedInMaxIterationsIsCutBackWhenAsked) {
   c.cutback_on_max_iterations = false;
   auto stopped = run_scalar(c, 1.0, jitter);
   EXPECT_NE(stopped.error_a.find("window 1 (t = 0), iteration 8: not converged after max_iterations = 8"),
-            std::string::npos) << stopped.error_a;
+            std::string::npos)
+      << stopped.error_a;
 
   c.cutback_on_max_iterations = true;
   c.max_cutbacks = 0;

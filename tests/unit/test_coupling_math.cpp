@@ -67,9 +67,7 @@ struct LinearMap {
     }
   }
   Eigen::VectorXd operator()(const Eigen::VectorXd& x) const { return A * x + b; }
-  Eigen::VectorXd fixed_point() const {
-    return (Eigen::MatrixXd::Identity(A.rows(), A.cols()) - A).lu().solve(b);
-  }
+  Eigen::VectorXd fixed_point() const { return (Eigen::MatrixXd::Identity(A.rows(), A.cols()) - A).lu().solve(b); }
 };
 }  // namespace
 
@@ -283,10 +281,18 @@ TEST(Codec, SurvivesOneHundredThousandMutatedMessages) {
     for (int e = 0; e < edits && !b.empty(); ++e) {
       size_t at = rng() % b.size();
       switch (rng() % 4) {
-        case 0: b[at] = char(rng()); break;
-        case 1: b.resize(at); break;
-        case 2: b.insert(at, 1, char(rng())); break;
-        case 3: b[at] ^= char(1u << (rng() % 8)); break;
+        case 0:
+          b[at] = char(rng());
+          break;
+        case 1:
+          b.resize(at);
+          break;
+        case 2:
+          b.insert(at, 1, char(rng()));
+          break;
+        case 3:
+          b[at] ^= char(1u << (rng() % 8));
+          break;
       }
     }
     try {

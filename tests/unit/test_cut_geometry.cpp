@@ -49,8 +49,7 @@ std::array<double, 5> fluid_moments(const CutMesh& mesh) {
     else if (cc.kind == CellKind::fluid) {
       const Vec2 lo = g.lower(c), hi = g.upper(c), mid = 0.5 * (lo + hi), half = 0.5 * (hi - lo);
       for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j)
-          add(mid + Vec2(half.x() * gp[i], half.y() * gp[j]), gw[i] * gw[j] * half.prod());
+        for (int j = 0; j < 3; ++j) add(mid + Vec2(half.x() * gp[i], half.y() * gp[j]), gw[i] * gw[j] * half.prod());
     }
   }
   return m;
@@ -145,8 +144,8 @@ TEST(CutGeometry, ClosingGapMakesAnIslandThatIsDropped) {
   CutMesh mesh(uniform_grid(0, 1, 20, 0, 1, 20), CutOptions{3, 1e-12, 0.05, 1e-10});
   auto scene = [](double gap) {
     std::vector<BodyBoundary> b;
-    b.push_back({"wall", {{0.0, 0.0}, {1.0, 0.0}, {1.0, 0.2}, {0.6, 0.2}, {0.6, 0.15}, {0.4, 0.15},
-                          {0.4, 0.2}, {0.0, 0.2}}});
+    b.push_back(
+        {"wall", {{0.0, 0.0}, {1.0, 0.0}, {1.0, 0.2}, {0.6, 0.2}, {0.6, 0.15}, {0.4, 0.15}, {0.4, 0.2}, {0.0, 0.2}}});
     b.push_back({"plate", {{0.3, 0.2 + gap}, {0.7, 0.2 + gap}, {0.7, 0.4}, {0.3, 0.4}}});
     return b;
   };

@@ -23,7 +23,7 @@ TEST(DofMap, ComponentAndNormalConstraints) {
   d.apply_constraints(u);
   EXPECT_DOUBLE_EQ(u[0], 1.5);
   EXPECT_DOUBLE_EQ(u[1], -2.0);
-  EXPECT_NEAR((u[2] + u[3]) / std::sqrt(2.0), 0.5, 1e-14);  // normal part prescribed
+  EXPECT_NEAR((u[2] + u[3]) / std::sqrt(2.0), 0.5, 1e-14);                 // normal part prescribed
   EXPECT_NEAR((u[2] - u[3]) / std::sqrt(2.0), 4 / std::sqrt(2.0), 1e-14);  // tangential kept
   EXPECT_DOUBLE_EQ(u[5], -3.0);
   d.set_value(a, 7.0);

@@ -12,8 +12,7 @@ namespace {
 template <class T>
 T sample(const T& a, const T& b) {
   using std::exp, std::log, std::sqrt, std::sin;
-  return a * b / (1.0 + a * a) - 3.0 / b + sqrt(a + 2.0) * log(b) + exp(-a) * sin(b) + ipow(a - b, 7) -
-         (2.0 - b) / 4.0;
+  return a * b / (1.0 + a * a) - 3.0 / b + sqrt(a + 2.0) * log(b) + exp(-a) * sin(b) + ipow(a - b, 7) - (2.0 - b) / 4.0;
 }
 }  // namespace
 

@@ -50,9 +50,10 @@ TEST(Expression, ErrorsNameTheColumnAndSuggest) {
 
 // Jet derivatives against central differences of the double evaluation.
 TEST(Expression, JetDerivativesMatchFiniteDifferences) {
-  auto e = Expression::parse("sin(x*y)*exp(0.3*x) + x^3/(1 + y^2) + sqrt(2 + x) * log(3 + y) "
-                             "+ tanh(x - y) + pow(1.5 + x, y) + atan2(y, 2 + x)",
-                             {"x", "y"});
+  auto e = Expression::parse(
+      "sin(x*y)*exp(0.3*x) + x^3/(1 + y^2) + sqrt(2 + x) * log(3 + y) "
+      "+ tanh(x - y) + pow(1.5 + x, y) + atan2(y, 2 + x)",
+      {"x", "y"});
   const double x = 0.37, y = -0.21, h = 1e-4;
   Jet<2> v[2] = {Jet<2>::variable(x, 0), Jet<2>::variable(y, 1)};
   Jet<2> j = e.evaluate<Jet<2>>(std::span<const Jet<2>>(v, 2));

@@ -45,9 +45,8 @@ FluidSetup channel(EmbeddedBody body) {
   s.grid = grid(20);
   s.flow = {1.0, 0.05};
   s.steady = true;
-  s.sides.push_back({"left", SideCondition::Type::velocity, [](const Vec2& x, double) {
-                       return Vec2(4 * x.y() * (1 - x.y()), 0);
-                     }});
+  s.sides.push_back(
+      {"left", SideCondition::Type::velocity, [](const Vec2& x, double) { return Vec2(4 * x.y() * (1 - x.y()), 0); }});
   s.sides.push_back({"right", SideCondition::Type::do_nothing, {}});
   for (const char* w : {"bottom", "top"})
     s.sides.push_back({w, SideCondition::Type::velocity, [](const Vec2&, double) { return Vec2(0, 0); }});
@@ -114,7 +113,9 @@ void expect_tangent_matches(const FluidField& f, bool face, int index) {
   FluidField& g = const_cast<FluidField&>(f);
   const auto& faces = f.cut_mesh().faces();
   std::vector<int> nodes;
-  auto cell_nodes = [&](int c) { for (int a : f.setup().grid.cell_nodes(c)) nodes.push_back(a); };
+  auto cell_nodes = [&](int c) {
+    for (int a : f.setup().grid.cell_nodes(c)) nodes.push_back(a);
+  };
   if (face) cell_nodes(faces[size_t(index)].first), cell_nodes(faces[size_t(index)].second);
   else cell_nodes(index);
   double scale = 0;
@@ -123,9 +124,11 @@ void expect_tangent_matches(const FluidField& f, bool face, int index) {
     double& xj = g.state()[size_t(3 * nodes[size_t(j / 3)] + j % 3)];
     const double h = 1e-6 * std::max(1.0, std::abs(xj)), x0 = xj;
     xj = x0 + h;
-    if (face) f.face_residual(index, Rp, nullptr); else f.cell_residual(index, Rp, nullptr);
+    if (face) f.face_residual(index, Rp, nullptr);
+    else f.cell_residual(index, Rp, nullptr);
     xj = x0 - h;
-    if (face) f.face_residual(index, Rm, nullptr); else f.cell_residual(index, Rm, nullptr);
+    if (face) f.face_residual(index, Rm, nullptr);
+    else f.cell_residual(index, Rm, nullptr);
     xj = x0;
     for (int i = 0; i < n; ++i) {
       // Duplicated nodes of a face patch: perturbing the shared unknown moves both copies, so
@@ -191,11 +194,14 @@ TEST(FluidMMS, SymmetricNitscheHasAnExactTangentAndConverges) {
     ASSERT_GE(cut_cell, 0);
     expect_tangent_matches(f, false, cut_cell);
   }
-  expect_mms_rates("symmetric", [](int n) {
-    FluidSetup s = mms_setup(n, true);
-    s.stabilisation.nitsche_adjoint = -1;
-    return s;
-  }, false);
+  expect_mms_rates(
+      "symmetric",
+      [](int n) {
+        FluidSetup s = mms_setup(n, true);
+        s.stabilisation.nitsche_adjoint = -1;
+        return s;
+      },
+      false);
 }
 
 TEST(FluidForces, NodalForcesSumToTheBodyForce) {
@@ -228,7 +234,8 @@ TEST(FluidTime, DecayingVortexConvergesAtSecondOrderWithBdf2) {
     s.flow = {rho, mu};
     s.steady = false;
     s.bdf2 = true;
-    for (const char* side : {"left", "right", "bottom", "top"}) s.sides.push_back({side, SideCondition::Type::velocity, u});
+    for (const char* side : {"left", "right", "bottom", "top"})
+      s.sides.push_back({side, SideCondition::Type::velocity, u});
     auto ex = std::make_shared<ExactFlow>();  // the solution at T, for the error; no forcing
     ex->u = [=](const Vec2& x) { return Vec2(u(x, T)); };
     ex->grad_u = [=](const Vec2& x) {
@@ -256,8 +263,9 @@ TEST(FluidTime, DecayingVortexConvergesAtSecondOrderWithBdf2) {
     return std::sqrt(d);
   };
   const double r1 = std::log2(diff(0, 1) / diff(1, 2)), r2 = std::log2(diff(1, 2) / diff(2, 3));
-  std::printf("decaying vortex, BDF2: vel_l2 against exact %.3e %.3e %.3e %.3e; temporal self-convergence rates %.2f %.2f\n",
-              err[0], err[1], err[2], err[3], r1, r2);
+  std::printf(
+      "decaying vortex, BDF2: vel_l2 against exact %.3e %.3e %.3e %.3e; temporal self-convergence rates %.2f %.2f\n",
+      err[0], err[1], err[2], err[3], r1, r2);
   EXPECT_GT(r1, 1.8);
   EXPECT_GT(r2, 1.8);
 }
@@ -468,10 +476,12 @@ TEST(FluidRestart, TheSameGridResumesTheRunExactly) {
       c.load_state(damaged);
       ADD_FAILURE() << "a damaged boundary was loaded";
     } catch (const UserError& e) {
-      EXPECT_NE(std::string(e.what()).find(drop == 1 ? "entry 'body.block.velocities' holds 7 values, not a multiple of 2"
-                                                     : "entry 'body.block.vertices' holds 4 vertices of the body, with 3 "
-                                                       "velocities"),
-                std::string::npos) << e.what();
+      EXPECT_NE(
+          std::string(e.what()).find(drop == 1 ? "entry 'body.block.velocities' holds 7 values, not a multiple of 2"
+                                               : "entry 'body.block.vertices' holds 4 vertices of the body, with 3 "
+                                                 "velocities"),
+          std::string::npos)
+          << e.what();
     }
   }
 }

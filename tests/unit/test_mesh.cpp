@@ -40,8 +40,7 @@ TEST(Q1, PartitionOfUnityAndGradients) {
 
 TEST(StructuredMesh, AreaBoundariesAndGrading) {
   StructuredQuadSpec s;
-  s.corners = {Eigen::Vector2d(0, 0), Eigen::Vector2d(48, 44), Eigen::Vector2d(48, 60),
-               Eigen::Vector2d(0, 44)};
+  s.corners = {Eigen::Vector2d(0, 0), Eigen::Vector2d(48, 44), Eigen::Vector2d(48, 60), Eigen::Vector2d(0, 44)};
   s.nx = 5;
   s.ny = 3;
   s.grading_x = 4;

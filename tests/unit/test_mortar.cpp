@@ -32,15 +32,16 @@ Surface upper_bottom(int n, std::function<double(double)> y, double x0 = 0, doub
 
 TEST(Mortar, FlatNonMatchingSurfacesAreExact) {
   const double g0 = 0.01;
-  Surface slave = lower_top(7, 0.0), master = upper_bottom(5, [&](double) { return g0; }, -0.1, 1.1);
+  Surface slave = lower_top(7, 0.0), master = upper_bottom(
+                                         5, [&](double) { return g0; }, -0.1, 1.1);
   MortarCoupling mc = mortar_coupling(slave, master, 0.1);
   double length = 0;
   for (size_t j = 0; j < slave.x.size(); ++j) {
     EXPECT_NEAR((mc.normal[j] - Vec2(0, 1)).norm(), 0, 1e-14);
     double msum = 0;
     for (const auto& [k, m] : mc.M[j]) msum += m;
-    EXPECT_NEAR(msum, mc.D[j], 1e-13) << "node " << j;   // master partition of unity
-    EXPECT_NEAR(mc.gap[j], g0 * mc.D[j], 1e-15);          // weighted gap of a uniform gap
+    EXPECT_NEAR(msum, mc.D[j], 1e-13) << "node " << j;  // master partition of unity
+    EXPECT_NEAR(mc.gap[j], g0 * mc.D[j], 1e-15);        // weighted gap of a uniform gap
     length += mc.D[j];
   }
   EXPECT_NEAR(length, 1.0, 1e-14);
@@ -87,7 +88,8 @@ TEST(Mortar, CurvedMasterGapConvergesToTheExactIntegral) {
 TEST(Mortar, ComplementarityActivatesPenetrationAndReleasesSeparation) {
   Surface slave = lower_top(4, 0.0);
   // Master dips below the slave in the middle: penetration there, a gap at the ends.
-  Surface master = upper_bottom(8, [](double x) { return 0.02 * (x - 0.5) * (x - 0.5) * 16 - 0.01; }, -0.1, 1.1);
+  Surface master = upper_bottom(
+      8, [](double x) { return 0.02 * (x - 0.5) * (x - 0.5) * 16 - 0.01; }, -0.1, 1.1);
   MortarCoupling mc = mortar_coupling(slave, master, 0.2);
   std::vector<double> lambda(slave.x.size(), 0.0), fn(slave.x.size(), 0.0);
   std::vector<char> active;
@@ -108,7 +110,7 @@ TEST(Mortar, ComplementarityActivatesPenetrationAndReleasesSeparation) {
   }
   EXPECT_DOUBLE_EQ(complementarity(0.3, 0.3, 0.5, 100.0), 0.0);  // separated, lambda = f_n
   EXPECT_DOUBLE_EQ(complementarity(0.8, 0.3, 0.0, 100.0), 0.0);  // closed, any lambda >= f_n
-  EXPECT_GT(complementarity(0.8, 0.3, 0.5, 100.0), 0.0);          // open but pressed: violated
+  EXPECT_GT(complementarity(0.8, 0.3, 0.5, 100.0), 0.0);         // open but pressed: violated
 }
 
 TEST(SegmentTree, FindsTheSameSegmentsAsBruteForce) {
@@ -151,7 +153,8 @@ TEST(Mortar, SelfIntersectionIsFound) {
 TEST(Mortar, TinySegmentsStillProject) {
   // 1e4 segments of length 1e-4 at coordinates of order 1: the projection must converge despite
   // round-off (a fixed absolute tolerance once made most of them fail).
-  Surface slave = lower_top(10000, 0.0), master = upper_bottom(13000, [](double) { return 3e-5; }, -0.01, 1.01);
+  Surface slave = lower_top(10000, 0.0), master = upper_bottom(
+                                             13000, [](double) { return 3e-5; }, -0.01, 1.01);
   MortarCoupling mc = mortar_coupling(slave, master, 2e-4);
   double length = 0;
   for (size_t j = 0; j < mc.D.size(); ++j) {

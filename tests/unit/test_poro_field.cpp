@@ -196,7 +196,8 @@ TEST(PoroCoupling, InterfaceForcesOnTheSkeletonActLikeTheEquivalentTraction) {
   InterfaceMesh im = b.interface_mesh("top");
   std::vector<double> forces(2 * im.nodes.size(), 0.0);
   for (const auto& s : im.segments) {
-    double len = (b.mesh().nodes[size_t(im.nodes[size_t(s[0])])] - b.mesh().nodes[size_t(im.nodes[size_t(s[1])])]).norm();
+    double len =
+        (b.mesh().nodes[size_t(im.nodes[size_t(s[0])])] - b.mesh().nodes[size_t(im.nodes[size_t(s[1])])]).norm();
     for (int end : s) {
       forces[size_t(2 * end + 1)] += -2e4 * len / 2;
     }

@@ -81,11 +81,13 @@ TEST(PoroMaterial, StressIsTheEnergyDerivativeAtFixedSolidVolume) {
         double* ep = i == 0 ? (j == 0 ? &Cp.a : &Cp.b) : (j == 0 ? &Cp.c : &Cp.d);
         double* em = i == 0 ? (j == 0 ? &Cm.a : &Cm.b) : (j == 0 ? &Cm.c : &Cm.d);
         // symmetric perturbation of C_ij and C_ji
-        *ep += h; *em -= h;
+        *ep += h;
+        *em -= h;
         if (i != j) {
           double* fp = i == 0 ? &Cp.c : &Cp.b;
           double* fm = i == 0 ? &Cm.c : &Cm.b;
-          *fp += h; *fm -= h;
+          *fp += h;
+          *fm -= h;
         }
         dpsi[i][j] = (psi(Cp) - psi(Cm)) / (2 * h) / (i == j ? 1 : 2);
       }

@@ -39,20 +39,18 @@ std::string error_of(const std::string& text, std::vector<std::string> overrides
 TEST(CaseFile, ValidCaseGetsDefaultsAndParameters) {
   auto c = cfg::CaseFile::load(write_case("good.yaml", kGood), {}, cfg::case_schema());
   const YAML::Node b = c.root()["bodies"][0];
-  EXPECT_DOUBLE_EQ(b["material"]["E"].as<double>(), 400.0);  // expression of parameters
+  EXPECT_DOUBLE_EQ(b["material"]["E"].as<double>(), 400.0);      // expression of parameters
   EXPECT_EQ(b["kinematics"].as<std::string>(), "plane_strain");  // default filled in
   EXPECT_EQ(c.root()["time"]["newton"]["max_iterations"].as<int>(), 25);
   EXPECT_NE(c.resolved_yaml().find("plane_strain"), std::string::npos);
 }
 
 TEST(CaseFile, OverridesAddressListItemsByName) {
-  auto c = cfg::CaseFile::load(write_case("good.yaml", kGood),
-                               {"bodies.block.material.nu=0.25", "time.step=0.5"},
+  auto c = cfg::CaseFile::load(write_case("good.yaml", kGood), {"bodies.block.material.nu=0.25", "time.step=0.5"},
                                cfg::case_schema());
   EXPECT_DOUBLE_EQ(c.root()["bodies"][0]["material"]["nu"].as<double>(), 0.25);
   EXPECT_DOUBLE_EQ(c.root()["time"]["step"].as<double>(), 0.5);
-  EXPECT_NE(error_of(kGood, {"bodies.blok.material.nu=0.2"}).find("did you mean 'block'"),
-            std::string::npos);
+  EXPECT_NE(error_of(kGood, {"bodies.blok.material.nu=0.2"}).find("did you mean 'block'"), std::string::npos);
   EXPECT_NE(error_of(kGood, {"nonsense"}).find("expected key.path=value"), std::string::npos);
 }
 

@@ -78,8 +78,8 @@ TEST(SolidInterface, NodalForcesActLikeTheEquivalentTraction) {
   InterfaceMesh im = b.interface_mesh("right");
   std::vector<double> forces(2 * im.nodes.size(), 0.0);
   for (const auto& s : im.segments) {
-    double len = (b.mesh().nodes[size_t(im.nodes[size_t(s[0])])] -
-                  b.mesh().nodes[size_t(im.nodes[size_t(s[1])])]).norm();
+    double len =
+        (b.mesh().nodes[size_t(im.nodes[size_t(s[0])])] - b.mesh().nodes[size_t(im.nodes[size_t(s[1])])]).norm();
     for (int end : s) {
       forces[size_t(2 * end)] += 2.0 * len / 2;
       forces[size_t(2 * end + 1)] += -1.0 * len / 2;
@@ -169,7 +169,8 @@ TEST(SolidRestart, AStateMovesOntoAFinerMeshWithItsInterfaceLoad) {
     std::sort(sorted.begin(), sorted.end());
     for (size_t k = 0; k < nodes.size(); ++k) {
       const size_t j = size_t(std::lower_bound(sorted.begin(), sorted.end(), y[k]) - sorted.begin());
-      const double below = j > 0 ? sorted[j] - sorted[j - 1] : 0, above = j + 1 < sorted.size() ? sorted[j + 1] - sorted[j] : 0;
+      const double below = j > 0 ? sorted[j] - sorted[j - 1] : 0,
+                   above = j + 1 < sorted.size() ? sorted[j + 1] - sorted[j] : 0;
       forces[2 * k] = tau * 0.5 * (below + above);
     }
     f.set_interface_forces("right", forces);
@@ -198,7 +199,8 @@ TEST(SolidRestart, AStateMovesOntoAFinerMeshWithItsInterfaceLoad) {
   EXPECT_DOUBLE_EQ(c.time(), 0.03);
   EXPECT_NEAR((tip(c) - tip(a)).norm(), 0.0, 1e-14);
   // A node between two coarse ones takes their mean (the coarse field is bilinear there).
-  const int mid = c.mesh().nearest_node({0.25, 1}), left = a.mesh().nearest_node({0, 1}), right = a.mesh().nearest_node({0.5, 1});
+  const int mid = c.mesh().nearest_node({0.25, 1}), left = a.mesh().nearest_node({0, 1}),
+            right = a.mesh().nearest_node({0.5, 1});
   for (int i = 0; i < 2; ++i)
     EXPECT_NEAR(c.velocity()[size_t(2 * mid + i)],
                 0.5 * (a.velocity()[size_t(2 * left + i)] + a.velocity()[size_t(2 * right + i)]), 1e-14);
@@ -226,8 +228,10 @@ TEST(SolidRestart, AStateMovesOntoAFinerMeshWithItsInterfaceLoad) {
     e.load_state(old);
     FAIL() << "a state without its mesh was moved";
   } catch (const UserError& err) {
-    EXPECT_NE(std::string(err.what()).find("mesh of 27 nodes, this one has 85, and it has no mesh to move the state from"),
-              std::string::npos) << err.what();
+    EXPECT_NE(
+        std::string(err.what()).find("mesh of 27 nodes, this one has 85, and it has no mesh to move the state from"),
+        std::string::npos)
+        << err.what();
   }
 }
 
@@ -267,7 +271,8 @@ TEST(SolidRestart, ADamagedOrMismatchedStateIsRefusedSayingWhy) {
   EXPECT_NE(out_of_range.find("NAME.previous.state"), std::string::npos) << out_of_range;
   std::vector<double> odd = good.get("mesh.nodes");
   odd.pop_back();
-  EXPECT_NE(changed("mesh.nodes", odd).find("entry 'mesh.nodes' holds 53 values, not a multiple of 2"), std::string::npos)
+  EXPECT_NE(changed("mesh.nodes", odd).find("entry 'mesh.nodes' holds 53 values, not a multiple of 2"),
+            std::string::npos)
       << changed("mesh.nodes", odd);
   std::vector<double> u = good.get("u");
   u.resize(u.size() - 2);
@@ -275,7 +280,8 @@ TEST(SolidRestart, ADamagedOrMismatchedStateIsRefusedSayingWhy) {
   std::vector<double> facets = good.get("interface.right.facets");
   facets[0] = -1;
   EXPECT_NE(changed("interface.right.facets", facets).find("entry 'interface.right.facets' refers to node -1"),
-            std::string::npos) << changed("interface.right.facets", facets);
+            std::string::npos)
+      << changed("interface.right.facets", facets);
   // The interface load under another boundary name: lost on the new mesh, or put on the wrong end.
   for (const auto& [to, message] : std::vector<std::pair<std::string, std::string>>{
            {"gone", "the state holds the interface forces on boundary 'gone', which this mesh does not have"},
@@ -336,7 +342,8 @@ TEST(StateTransfer, BilinearFieldsAndBoundaryForcesGoOverAndAMissedBodyIsReporte
   } catch (const UserError& e) {
     EXPECT_NE(std::string(e.what()).find("is 1 from the old mesh (at most 0.1, half a cell); the new mesh must cover "
                                          "the same body"),
-              std::string::npos) << e.what();
+              std::string::npos)
+        << e.what();
   }
   // Forces on the segment y = 0 (three nodes) onto five nodes: their sum is kept, and a traction
   // varying linearly along it arrives as that traction's lumped forces.
@@ -356,7 +363,8 @@ TEST(StateTransfer, BilinearFieldsAndBoundaryForcesGoOverAndAMissedBodyIsReporte
     FAIL() << "a boundary 1 away from the old one took its forces";
   } catch (const UserError& e) {
     EXPECT_NE(std::string(e.what()).find("the new boundary node (0, 1) is 1 from the old boundary of that name"),
-              std::string::npos) << e.what();
+              std::string::npos)
+        << e.what();
   }
 }
 
@@ -396,7 +404,7 @@ TEST(SolidTime, Bdf2ConvergesAtSecondOrderAlsoWhenTheStepChanges) {
   // bending period down). Backward Euler shows that the measure tells first from second order.
   // (measured 2.03 and 2.16; the trapezoidal rule 2.00 and 1.84; backward Euler 0.93)
   EXPECT_NEAR(observed_order(true, 1, false), 2.0, 0.1);
-  EXPECT_NEAR(observed_order(true, 1, true), 2.0, 0.25);  // the step ratios 1/2 and 2 move it
+  EXPECT_NEAR(observed_order(true, 1, true), 2.0, 0.25);     // the step ratios 1/2 and 2 move it
   EXPECT_NEAR(observed_order(false, 0.5, true), 2.0, 0.25);  // the trapezoidal rule
   EXPECT_NEAR(observed_order(false, 1.0, false), 1.0, 0.1);  // backward Euler
 }

@@ -23,11 +23,10 @@ struct MaterialCase {
   // is amplified 5000-fold by J^(-2 beta), which sets a noise floor near 5e-7 at h = 1e-6.
   double element_tol;
 };
-const MaterialCase kMaterials[] = {
-    {"neo_hookean", "neo_hookean", 0.3, 1.0, 1e-7},
-    {"neo_hookean_nu0", "neo_hookean", 0.0, 1.0, 1e-7},
-    {"neo_hookean_nearly_incompressible", "neo_hookean", 0.4999, 0.01, 2e-6},
-    {"saint_venant_kirchhoff", "saint_venant_kirchhoff", 0.3, 1.0, 1e-7}};
+const MaterialCase kMaterials[] = {{"neo_hookean", "neo_hookean", 0.3, 1.0, 1e-7},
+                                   {"neo_hookean_nu0", "neo_hookean", 0.0, 1.0, 1e-7},
+                                   {"neo_hookean_nearly_incompressible", "neo_hookean", 0.4999, 0.01, 2e-6},
+                                   {"saint_venant_kirchhoff", "saint_venant_kirchhoff", 0.3, 1.0, 1e-7}};
 
 Mat3 sample_F3() {
   Mat3 F;
@@ -93,8 +92,7 @@ TEST_P(MaterialFD, PlaneModelsTangents) {
         EXPECT_NEAR((rp.psi - rm.psi) / (2 * h), r.P(k, L), 1e-6 * scale);
         for (int i = 0; i < 2; ++i)
           for (int J = 0; J < 2; ++J)
-            EXPECT_NEAR((rp.P(i, J) - rm.P(i, J)) / (2 * h), r.A(2 * i + J, 2 * k + L),
-                        2e-6 * scale)
+            EXPECT_NEAR((rp.P(i, J) - rm.P(i, J)) / (2 * h), r.A(2 * i + J, 2 * k + L), 2e-6 * scale)
                 << GetParam().name << (stress ? " plane stress" : " plane strain");
       }
   }
@@ -222,27 +220,24 @@ TEST_P(ElementFD, ResidualIsEnergyGradientAndTangentIsResidualDerivative) {
       double ep2 = perturbed(b, k, 2 * h, Rp2), em2 = perturbed(b, k, -2 * h, Rm2);
       EXPECT_NEAR((8 * (ep - em) - (ep2 - em2)) / (12 * h), R[2 * b + k], mc.element_tol * scale);
       for (int i = 0; i < 8; ++i)
-        EXPECT_NEAR((8 * (Rp[i] - Rm[i]) - (Rp2[i] - Rm2[i])) / (12 * h), K(i, 2 * b + k),
-                    mc.element_tol * scale)
+        EXPECT_NEAR((8 * (Rp[i] - Rm[i]) - (Rp2[i] - Rm2[i])) / (12 * h), K(i, 2 * b + k), mc.element_tol * scale)
             << mc.name << (fbar ? " fbar" : " q1") << " K(" << i << "," << 2 * b + k << ")";
     }
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Q1, ElementFD,
-    testing::Combine(testing::ValuesIn(kMaterials), testing::Bool(), testing::Values(false)),
-    [](const auto& info) {
-      return std::string(std::get<0>(info.param).name) +
-             (std::get<1>(info.param) ? "_plane_stress" : "_plane_strain");
-    });
-INSTANTIATE_TEST_SUITE_P(
-    Fbar, ElementFD,
-    testing::Combine(testing::ValuesIn(kMaterials), testing::Values(false), testing::Values(true)),
-    [](const auto& info) {
-      return std::string(std::get<0>(info.param).name) +
-             (std::get<1>(info.param) ? "_plane_stress" : "_plane_strain") +
-             (std::get<2>(info.param) ? "_fbar" : "_q1");
-    });
+INSTANTIATE_TEST_SUITE_P(Q1, ElementFD,
+                         testing::Combine(testing::ValuesIn(kMaterials), testing::Bool(), testing::Values(false)),
+                         [](const auto& info) {
+                           return std::string(std::get<0>(info.param).name) +
+                                  (std::get<1>(info.param) ? "_plane_stress" : "_plane_strain");
+                         });
+INSTANTIATE_TEST_SUITE_P(Fbar, ElementFD,
+                         testing::Combine(testing::ValuesIn(kMaterials), testing::Values(false), testing::Values(true)),
+                         [](const auto& info) {
+                           return std::string(std::get<0>(info.param).name) +
+                                  (std::get<1>(info.param) ? "_plane_stress" : "_plane_strain") +
+                                  (std::get<2>(info.param) ? "_fbar" : "_q1");
+                         });
 
 // The assembled Jacobian of the whole field (free unknowns, constraints, inertia, loads) against
 // central differences of the assembled residual: static, one-step-theta, and BDF2 in a step
@@ -256,8 +251,7 @@ TEST_P(FieldJacobianFD, AssembledJacobianMatchesResidualDifferences) {
   SolidSetup s;
   // Slanted bottom: its normal constraint mixes the x and y components (the general T path).
   StructuredQuadSpec spec;
-  spec.corners = {Eigen::Vector2d(0, 0), Eigen::Vector2d(2, 0.5), Eigen::Vector2d(2, 1.5),
-                  Eigen::Vector2d(0, 1)};
+  spec.corners = {Eigen::Vector2d(0, 0), Eigen::Vector2d(2, 0.5), Eigen::Vector2d(2, 1.5), Eigen::Vector2d(0, 1)};
   spec.nx = 3;
   spec.ny = 2;
   s.mesh = make_structured_quad_mesh(spec);
@@ -321,8 +315,7 @@ TEST_P(FieldJacobianFD, AssembledJacobianMatchesResidualDifferences) {
       PetscScalar v = 0;
       PetscInt col = j;
       MatGetValues(f.jacobian(), 1, &i, 1, &col, &v);
-      EXPECT_NEAR((Rp[size_t(i)] - Rm[size_t(i)]) / (2 * h), v, 1e-6 * scale)
-          << "J(" << i << "," << j << ")";
+      EXPECT_NEAR((Rp[size_t(i)] - Rm[size_t(i)]) / (2 * h), v, 1e-6 * scale) << "J(" << i << "," << j << ")";
     }
   }
 }
@@ -332,6 +325,8 @@ INSTANTIATE_TEST_SUITE_P(Modes, FieldJacobianFD,
                                           testing::Bool()),
                          [](const auto& info) {
                            const TimeMode m = std::get<0>(info.param);
-                           return std::string(m == TimeMode::static_ ? "static" : m == TimeMode::theta ? "dynamic" : "bdf2") +
+                           return std::string(m == TimeMode::static_ ? "static"
+                                              : m == TimeMode::theta ? "dynamic"
+                                                                     : "bdf2") +
                                   (std::get<1>(info.param) ? "_fbar" : "_q1");
                          });

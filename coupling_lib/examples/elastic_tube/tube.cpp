@@ -31,8 +31,7 @@ void TubeFluid::restore(const State& s) {
   p_out_old_ = p_out_ = s.p_out;
 }
 
-Eigen::VectorXd TubeFluid::residual(const Eigen::VectorXd& z, double t_new, double dt,
-                                    const Eigen::VectorXd& A) const {
+Eigen::VectorXd TubeFluid::residual(const Eigen::VectorXd& z, double t_new, double dt, const Eigen::VectorXd& A) const {
   // z = (u_0..u_{N-1}, p_0..p_{N-1})
   const int n = n_;
   const double dx = par_.length / n, rho = par_.rho, c = std::sqrt(par_.c2());

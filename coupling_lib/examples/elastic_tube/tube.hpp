@@ -44,8 +44,7 @@ class TubeFluid {
   void restore(const State& s);
 
  private:
-  Eigen::VectorXd residual(const Eigen::VectorXd& z, double t_new, double dt,
-                           const Eigen::VectorXd& A) const;
+  Eigen::VectorXd residual(const Eigen::VectorXd& z, double t_new, double dt, const Eigen::VectorXd& A) const;
   TubeParameters par_;
   int n_;
   Eigen::VectorXd u_, p_, u_old_, p_old_, A_old_;

@@ -10,8 +10,8 @@
 
 #include "config/case_schema.hpp"
 #include "coupling_lib/binding/case_config.hpp"
-#include "coupling_lib/core/participant.hpp"
 #include "coupling_lib/binding/progress_observer.hpp"
+#include "coupling_lib/core/participant.hpp"
 
 using namespace asperity;
 
