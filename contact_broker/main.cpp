@@ -4,10 +4,8 @@
 #include "contact_broker/broker_adapter.hpp"
 
 int main(int argc, char** argv) {
-  asperity::app::SolverProgram p;
-  p.name = "contact_broker";
-  p.tag = "contact";
-  p.what = "the contact interfaces";
-  p.participant = asperity::app::run_participant<asperity::contact::BrokerAdapter>;
-  return asperity::app::program_main(argc, argv, p);
+  using namespace asperity;
+  return app::program_main(
+      argc, argv,
+      {"contact_broker", "contact", "the contact interfaces", {}, app::run_participant<contact::BrokerAdapter>});
 }

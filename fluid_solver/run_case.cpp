@@ -135,13 +135,8 @@ app::RunResult simulate_case(const cfg::CaseFile& c, const RunDirectory& dir, co
 }
 
 int fluid_main(int argc, char** argv) {
-  app::SolverProgram p;
-  p.name = "fluid_solver";
-  p.tag = "fluid";
-  p.what = "the fluid";
-  p.simulate = simulate_case;
-  p.participant = app::run_participant<FluidAdapter>;
-  return app::program_main(argc, argv, p);
+  return app::program_main(argc, argv,
+                           {"fluid_solver", "fluid", "the fluid", simulate_case, app::run_participant<FluidAdapter>});
 }
 
 }  // namespace asperity::fluid

@@ -5,6 +5,7 @@
 #include <map>
 
 #include "fem/boundary_loads.hpp"
+#include "fem/boundary_values.hpp"
 #include "fem/dual.hpp"
 #include "fem/q1.hpp"
 #include "poro_solver/manufactured.hpp"
@@ -726,19 +727,11 @@ void PoroField::set_contact_flags(const std::string& boundary, std::span<const d
 }
 
 void PoroField::set_interface_displacements(const std::string& boundary, std::span<const double> values) {
-  auto it = external_values_.find(boundary);
-  if (it == external_values_.end())
-    throw UserError("layer '" + setup_.name + "': boundary '" + boundary + "' does not take coupled displacements");
-  if (values.size() != it->second.size())
-    throw UserError("interface displacements on '" + boundary + "': expected " + std::to_string(it->second.size()) +
-                    " values, got " + std::to_string(values.size()));
-  it->second.assign(values.begin(), values.end());
+  set_coupled_values(external_values_, "layer '" + setup_.name + "'", boundary, values);
 }
 
 std::vector<double> PoroField::interface_reactions(const std::string& boundary) const {
-  std::vector<double> G = G_global(t_new_), out;
-  for (int n : setup_.mesh.boundary_nodes(boundary)) out.insert(out.end(), {G[size_t(5 * n)], G[size_t(5 * n + 1)]});
-  return out;
+  return boundary_vectors(setup_.mesh, boundary, G_global(t_new_), 5);
 }
 
 template void PoroField::cell_parts<double>(int, const double*, double, double*, double*) const;

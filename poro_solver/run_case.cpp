@@ -87,13 +87,8 @@ app::RunResult simulate_case(const cfg::CaseFile& c, const RunDirectory& dir, co
 }
 
 int poro_main(int argc, char** argv) {
-  app::SolverProgram p;
-  p.name = "poro_solver";
-  p.tag = "poro";
-  p.what = "the poro layers";
-  p.simulate = simulate_case;
-  p.participant = app::run_participant<PoroAdapter>;
-  return app::program_main(argc, argv, p);
+  return app::program_main(
+      argc, argv, {"poro_solver", "poro", "the poro layers", simulate_case, app::run_participant<PoroAdapter>});
 }
 
 }  // namespace asperity::poro

@@ -58,13 +58,8 @@ app::RunResult simulate_case(const cfg::CaseFile& c, const RunDirectory& dir, co
 }
 
 int solid_main(int argc, char** argv) {
-  app::SolverProgram p;
-  p.name = "solid_solver";
-  p.tag = "solid";
-  p.what = "the solid bodies";
-  p.simulate = simulate_case;
-  p.participant = app::run_participant<SolidAdapter>;
-  return app::program_main(argc, argv, p);
+  return app::program_main(
+      argc, argv, {"solid_solver", "solid", "the solid bodies", simulate_case, app::run_participant<SolidAdapter>});
 }
 
 }  // namespace asperity::solid

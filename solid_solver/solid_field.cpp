@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "fem/boundary_loads.hpp"
+#include "fem/boundary_values.hpp"
 #include "fem/jet.hpp"
 #include "fem/q1.hpp"
 #include "solid_solver/kernels.hpp"
@@ -488,46 +489,26 @@ void SolidField::set_interface_forces(const std::string& boundary, std::span<con
 }
 
 std::vector<double> SolidField::interface_positions(const std::string& boundary) const {
-  std::vector<double> out;
-  for (int n : setup_.mesh.boundary_nodes(boundary)) {
-    Vec2 x = setup_.mesh.nodes[size_t(n)] + nodal_displacement(n);
-    out.insert(out.end(), {x.x(), x.y()});
-  }
-  return out;
+  std::vector<double> x = u_;
+  for (int n = 0; n < setup_.mesh.n_nodes(); ++n)
+    for (int i = 0; i < 2; ++i) x[size_t(2 * n + i)] += setup_.mesh.nodes[size_t(n)][i];
+  return boundary_vectors(setup_.mesh, boundary, x, 2);
 }
 
 std::vector<double> SolidField::interface_displacements(const std::string& boundary) const {
-  std::vector<double> out;
-  for (int n : setup_.mesh.boundary_nodes(boundary)) {
-    Vec2 d = nodal_displacement(n);
-    out.insert(out.end(), {d.x(), d.y()});
-  }
-  return out;
+  return boundary_vectors(setup_.mesh, boundary, u_, 2);
 }
 
 void SolidField::set_interface_displacements(const std::string& boundary, std::span<const double> values) {
-  auto it = external_values_.find(boundary);
-  if (it == external_values_.end())
-    throw UserError("body '" + setup_.name + "': boundary '" + boundary + "' does not take coupled displacements");
-  if (values.size() != it->second.size())
-    throw UserError("interface displacements on '" + boundary + "': expected " + std::to_string(it->second.size()) +
-                    " values, got " + std::to_string(values.size()));
-  it->second.assign(values.begin(), values.end());
+  set_coupled_values(external_values_, "body '" + setup_.name + "'", boundary, values);
 }
 
 std::vector<double> SolidField::interface_reactions(const std::string& boundary) const {
-  std::vector<double> g = net_force(t_new_), out;
-  for (int n : setup_.mesh.boundary_nodes(boundary)) out.insert(out.end(), {g[size_t(2 * n)], g[size_t(2 * n + 1)]});
-  return out;
+  return boundary_vectors(setup_.mesh, boundary, net_force(t_new_), 2);
 }
 
 std::vector<double> SolidField::interface_velocities(const std::string& boundary) const {
-  std::vector<double> out;
-  for (int n : setup_.mesh.boundary_nodes(boundary)) {
-    Vec2 v = nodal_velocity(n);
-    out.insert(out.end(), {v.x(), v.y()});
-  }
-  return out;
+  return boundary_vectors(setup_.mesh, boundary, v_, 2);
 }
 
 }  // namespace asperity::solid

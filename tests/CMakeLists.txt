@@ -57,3 +57,5 @@ add_test(NAME coupling_installed_package_builds_an_external_participant
 add_test(NAME coupling_python_participant_equals_cpp
   COMMAND ${ASPERITY_PYTHON} ${ASP_TOOLS}/check_swapped_solid.py $<TARGET_FILE:orchestrator>
           ${ASP_CASES}/coupling/elastic_tube.yaml ${ASP_RUNS}/python_participant tube_solid.py)
+add_test(NAME layers_link_what_they_promise
+  COMMAND ${ASPERITY_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/install/check_layers.py ${CMAKE_BINARY_DIR})

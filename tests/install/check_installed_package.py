@@ -6,8 +6,8 @@
 Installs BUILD_DIR into WORK_DIR/prefix (cmake --install), configures and builds
 tests/install/external against it with find_package(asperity_coupling), runs its two
 participants coupled (two springs in series: the joint's displacement F / (k1 + k2) = 2, the
-force 6) and checks what the installed library links: none of fem/, config/, PETSc, HDF5,
-yaml-cpp; its headers include no protobuf, ZeroMQ, DDS or Eigen header.
+force 6) and checks that the installed headers include no protobuf, ZeroMQ, DDS or Eigen header
+(what the library links: check_layers.py).
 """
 import json
 import os
@@ -33,7 +33,7 @@ def main():
     shutil.rmtree(work, ignore_errors=True)
     prefix = os.path.join(work, "prefix")
     run(["cmake", "--install", build, "--prefix", prefix])
-    lib = os.path.join(prefix, "lib", "libasperity_coupling.so")
+    expect_lib = os.path.exists(os.path.join(prefix, "lib", "libasperity_coupling.so"))
     fails = []
 
     def expect(ok, what):
@@ -41,12 +41,7 @@ def main():
         if not ok:
             fails.append(what)
 
-    needed = run(["ldd", lib])
-    for banned in ["petsc", "hdf5", "yaml-cpp", "mpi"]:
-        expect(banned not in needed, f"libasperity_coupling.so does not link {banned}")
-    symbols = run(["nm", "-DC", "--defined-only", lib])
-    for banned in ["asperity::cfg::", "asperity::DofMap", "asperity::Mesh<", "asperity::Expression"]:
-        expect(banned not in symbols, f"libasperity_coupling.so defines nothing of {banned}")
+    expect(expect_lib, "lib/libasperity_coupling.so installed")
     headers = []
     for root, _, files in os.walk(os.path.join(prefix, "include")):
         headers += [os.path.join(root, f) for f in files]

@@ -1,4 +1,4 @@
-#include "contact_broker/monolithic.hpp"
+#include "verification/contact_monolithic.hpp"
 
 #include <chrono>
 #include <cmath>

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "contact_broker/monolithic.hpp"
+#include "verification/contact_monolithic.hpp"
 
 int main(int argc, char** argv) {
   std::string case_path, out;

@@ -1,0 +1,5 @@
+# verification: in-process monolithic references of coupled scenes. They solve the same discrete
+# equations as the partitioned runs, from the same physics libraries (no coupling library, no
+# ZeroMQ, DDS or Protobuf), so that a partitioned result can be checked against them.
+add_executable(contact_monolithic contact_monolithic_main.cpp contact_monolithic.cpp)
+target_link_libraries(contact_monolithic PRIVATE asperity_mortar asperity_solid asperity::json)
