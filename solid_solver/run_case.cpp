@@ -42,10 +42,16 @@ class SolidBodies final : public app::SteppedBodies<SolidField, Monitor> {
     std::snprintf(head, sizeof head,
                   "body '%s': Newton did not converge in step %d (t = %.6g): ", f.setup().name.c_str(), step, t);
     const bool inverted = rep.failure.find("inverted") != std::string::npos;
+    // The watchdog's full steps ran into a wall and backtracking did no better either
+    // (SolidField::solve_step tried both).
+    const bool both_searches = rep.failure.find("also with line_search: residual") != std::string::npos;
     return std::string(head) + rep.failure + "\n" + rep.history() + "  hint: " +
-           (inverted ? "the load step deforms elements past inversion: reduce time.step (smaller "
-                       "increments), refine the mesh, or check the loads and their units"
-                     : "reduce time.step, raise time.newton.max_iterations, or check the loads");
+           (both_searches ? "neither line search finds its way to the solution from this start: reduce time.step "
+                            "(the predictor then starts each step closer), and for a nearly incompressible "
+                            "material use element: fbar"
+            : inverted     ? "the load step deforms elements past inversion: reduce time.step (smaller "
+                             "increments), refine the mesh, or check the loads and their units"
+                           : "reduce time.step, raise time.newton.max_iterations, or check the loads");
   }
 };
 

@@ -221,9 +221,94 @@ void SolidField::begin_step(double t_new) {
   timings_ = {};
 }
 
+// Newton from the accepted state with the new prescribed values alone moves the constrained nodes
+// and nothing else: the cells along them are distorted by the whole increment (a block rotated by
+// 15 degrees in a step inverts the cells next to its boundary, and at nu = 0.4999 the J^(-2 beta)
+// term, beta = 2500, puts the residual near 1e50). Instead, as BACI's "TangDis" predictor: at the
+// accepted state, the linearised response to the increment of the prescribed values,
+//   u = u_old + dg + T ds,  K_ff ds = -(R_f(u_old) + (K dg)_f).
+// An affine increment (a rigid rotation of the boundary) is in the Q1 space and has a constant
+// tangent's exact response: the prediction is the rotated state. A prediction the linearisation
+// cannot reach (an inadmissible state) falls back to the old start.
+void SolidField::predict() {
+  if (iterate_from_ == t_ && iterate_to_ == t_new_) return;  // a coupling iteration: its last iterate
+  std::vector<double> jump(u_.size());
+  bool moved = false;
+  for (size_t i = 0; i < u_.size(); ++i) {
+    jump[i] = u_[i] - u_old_[i];
+    if (jump[i] != 0) moved = true;
+  }
+  if (!moved) return;
+  const std::vector<double> jumped = u_;
+  auto fall_back = [&] {
+    u_ = jumped;
+    update_velocity();
+  };
+  const auto t0 = std::chrono::steady_clock::now();
+  u_ = u_old_;
+  update_velocity();
+  lift_ = std::move(jump);
+  try {
+    assemble(true);
+  } catch (const LocalStateError&) {
+    lift_.clear();
+    return fall_back();
+  }
+  lift_.clear();
+  const auto r = assembler_->residual();
+  std::vector<double> rhs(r.size()), delta(r.size());
+  for (size_t i = 0; i < r.size(); ++i) rhs[i] = -r[i];
+  const auto t1 = std::chrono::steady_clock::now();
+  solver_.solve(assembler_->matrix(), rhs, delta);
+  u_ = jumped;
+  dofs_.add_free(u_, delta, 1);
+  update_velocity();
+  try {
+    assemble(false);
+  } catch (const LocalStateError&) {
+    fall_back();
+  }
+  const auto t2 = std::chrono::steady_clock::now();
+  predictor_s_ = {std::chrono::duration<double>(t1 - t0).count(), std::chrono::duration<double>(t2 - t1).count()};
+}
+
+namespace {
+// The largest residual of a solve over its first: the watchdog's full steps ran into a wall
+// (the J^(-2 beta) term of a nearly incompressible material) when it is this large; a slender
+// body's legitimate rise is ~1e4 (CSM1: 0.4 -> 5200, docs/solid.md).
+double residual_rise(const NewtonReport& rep) {
+  double peak = 0;
+  for (double r : rep.residuals)
+    if (std::isfinite(r)) peak = std::max(peak, r);
+  return rep.residuals.empty() || !(rep.residuals.front() > 0) ? 0.0 : peak / rep.residuals.front();
+}
+}  // namespace
+
 NewtonReport SolidField::solve_step(double t_new) {
   begin_step(t_new);
+  predict();
+  const std::vector<double> start = u_;
   NewtonReport rep = solve_newton(*this, solver_, setup_.newton, log_);
+  if (!rep.converged && setup_.newton.line_search == LineSearch::watchdog && residual_rise(rep) > 1e6) {
+    // The same solve backtracking on the residual instead.
+    const double rise = residual_rise(rep);
+    u_ = start;
+    update_velocity();
+    NewtonOptions backtracking = setup_.newton;
+    backtracking.line_search = LineSearch::residual;
+    NewtonReport again = solve_newton(*this, solver_, backtracking, log_);
+    char why[200];
+    std::snprintf(why, sizeof why, " (after the watchdog line search, whose full steps raised the residual %.3g-fold, "
+                  "also with line_search: residual)", rise);
+    if (!again.converged) again.failure += why;
+    again.iterations += rep.iterations;
+    again.assemble_s += rep.assemble_s;
+    again.solve_s += rep.solve_s;
+    rep = std::move(again);
+  }
+  rep.assemble_s += predictor_s_.assemble_s;
+  rep.solve_s += predictor_s_.solve_s;
+  predictor_s_ = {};
   iterate_from_ = iterate_to_ = -1;
   if (rep.converged) u_iterate_ = u_, iterate_from_ = t_, iterate_to_ = t_new;
   timings_.assemble_s = rep.assemble_s;
@@ -307,6 +392,12 @@ void SolidField::assemble(bool with_jacobian) {
         kernels::inertia(N_[size_t(q)], setup_.density * JxW_[size_t(c * nq_ + q)], dV, mass_factor, Re, K);
     Re += th * Ri;
     if (with_jacobian) Ke += th * Ki;
+    if (!lift_.empty()) {  // the predictor: the tangent's response to the prescribed increment
+      LocalVec g;
+      const Nodal G = gather(m, c, lift_);
+      for (int k = 0; k < 4; ++k) g[2 * k] = G(0, k), g[2 * k + 1] = G(1, k);
+      Re += Ke * g;
+    }
     assembler_->add_cell(c, with_jacobian ? Ke.data() : nullptr, Re.data());
   }
   // Boundary loads at t_new (theta-weighted) and the old net force (1 - theta weighted).

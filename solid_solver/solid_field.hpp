@@ -154,6 +154,8 @@ class SolidField final : public NonlinearProblem {
                              Eigen::Matrix<double, 8, 8, Eigen::RowMajor>& K) const;
   void add_external_loads(double t, double weight, std::vector<double>& f) const;
   void precompute_geometry();
+  // The tangent predictor of a step whose prescribed displacements change (docs/solid.md).
+  void predict();
   void move_state_from(const StateFile& s);  // load_state onto another mesh
 
   SolidSetup setup_;
@@ -197,8 +199,12 @@ class SolidField final : public NonlinearProblem {
   // The last converged solve of a step from iterate_from_ to iterate_to_: the next solve of the
   // same step (a coupling iteration) starts from it.
   std::vector<double> u_iterate_;
+  // During the predictor's assembly: the increment of the prescribed displacements, whose
+  // linearised response K * lift joins the residual.
+  std::vector<double> lift_;
   double iterate_from_ = -1, iterate_to_ = -1;
   StepTimings timings_;
+  StepTimings predictor_s_;  // the predictor's assembly and solve in the current step
 };
 
 }  // namespace asperity::solid

@@ -29,6 +29,14 @@ asperity_case_test(solid_turek_hron_csm3 solid_solver verify/turek_hron_csm3.yam
   --expect "abs((uy_A_max + uy_A_min) / 2 / -63.607e-3 - 1) <= 0.02"
   --expect "abs((ux_A_max - ux_A_min) / 2 / 14.305e-3 - 1) <= 0.02")
 
+# Rigid rotation by 180 degrees in 12 steps, nu 0.49 ... 0.4999, plain Q1 and F-bar, and in one
+# step: the tangent predictor starts every step from the rotated state (issue 21: the start with
+# only the boundary moved failed from nu = 0.495 on).
+asperity_case_test(solid_rigid_rotation solid_solver verify/rigid_rotation.yaml
+  --expect "max(v for k, v in m.items() if k.endswith('l2_error')) <= 1e-12"
+  --expect "len([k for k in m if k.endswith('l2_error')]) == 9"
+  --expect "max(v for k, v in m.items() if k.endswith('step_cutbacks')) == 0")
+
 # Bad input: each ends with a clear message and a non-zero exit, never a crash.
 set(bad ${ASP_CASES}/bad)
 asperity_failure_test(solid_bad_unknown_key 2 "unknown_key.yaml:[0-9]+:[0-9]+: error: unknown key 'densty'.*did you mean 'density'"
@@ -39,6 +47,8 @@ asperity_failure_test(solid_bad_nu_half 2 "nu_half.yaml:[0-9]+:[0-9]+: error: .*
   $<TARGET_FILE:solid_solver> ${bad}/nu_half.yaml --out ${ASP_RUNS}/bad_nu_half)
 asperity_failure_test(solid_bad_missing_mesh 2 "missing_mesh.yaml:[0-9]+:[0-9]+: error: mesh file '.*no_such_mesh.msh' not found.*relative to the folder of the case"
   $<TARGET_FILE:solid_solver> ${bad}/missing_mesh.yaml --out ${ASP_RUNS}/bad_missing_mesh)
+asperity_failure_test(solid_bad_nearly_incompressible_step 1 "after the watchdog line search, whose full steps raised the residual .*-fold, also with line_search: residual.*hint: neither line search .*element: fbar"
+  $<TARGET_FILE:solid_solver> ${bad}/nearly_incompressible_press.yaml --out ${ASP_RUNS}/solid_bad_incompressible)
 asperity_failure_test(solid_bad_inverted_element 1 "Newton did not converge in step 1.*element [0-9]+ is inverted \\(J = .*hint: .*reduce time.step"
   $<TARGET_FILE:solid_solver> ${bad}/inverted_element.yaml --out ${ASP_RUNS}/bad_inverted)
 asperity_failure_test(solid_bad_boundary_name 2 "boundary_name.yaml:[0-9]+:[0-9]+: error: the mesh has no boundary named 'rigth'. did you mean 'right'"

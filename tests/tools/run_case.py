@@ -3,7 +3,8 @@
 
   run_case.py --solver BIN --case CASE.yaml --out DIR [--set k=v]... [--expect "EXPR"]...
 
-Each --expect is a Python expression over the metric names of summary.json (e.g.
+Each --expect is a Python expression over the metric names of summary.json (and m, the dict of
+them all; e.g.
 "l2_rate >= 1.9"); abs, min, max are available. Every XDMF file in DIR/results is checked against
 its HDF5 file: each dataset it names must exist with the shape it states.
 """
@@ -91,7 +92,7 @@ def main():
     print("metrics:")
     for k in sorted(metrics):
         print(f"  {k} = {metrics[k]}")
-    env = {"abs": abs, "min": min, "max": max, "math": math}
+    env = {"abs": abs, "min": min, "max": max, "math": math, "m": metrics}  # m: all metrics, for expressions over many
     for e in a.expect:
         try:
             ok = eval(e, env, dict(metrics))
