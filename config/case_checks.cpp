@@ -45,6 +45,53 @@ YAML::Node require_body(const CaseFile& c, const YAML::Node& node, const std::st
 
 namespace {
 
+std::string body_type(const CaseFile& c, const std::string& name) {
+  for (const YAML::Node& b : c.root()["bodies"])
+    if (b["name"].as<std::string>() == name) return b["type"].as<std::string>();
+  return "";
+}
+
+// An fsi or fpi interface: [fluid.NAME, body.boundary] with the body a solid (fsi) or a poro
+// layer (fpi), and a boundary that lies in the fluid's box (else the fluid never meets it).
+void check_wetted_interface(const CaseFile& c, const YAML::Node& in, const std::map<std::string, Mesh<2>>& meshes) {
+  const std::string type = in["type"].as<std::string>();
+  if (type != "fsi" && type != "fpi") return;
+  const std::string name = in["name"].as<std::string>();
+  const std::string fluid_side = in["between"][0].as<std::string>(), other = in["between"][1].as<std::string>();
+  const std::string fluid = fluid_side.substr(0, fluid_side.find('.')), body = other.substr(0, other.find('.'));
+  if (body_type(c, fluid) != "fluid")
+    c.fail(in["between"][0], "interface '" + name + "' (" + type + ") must name the fluid first: [fluid.NAME, " +
+                                 (type == "fsi" ? "solid" : "layer") + ".boundary]; '" + fluid + "' is a " +
+                                 body_type(c, fluid) + " body");
+  const std::string want = type == "fsi" ? "solid" : "poro";
+  if (body_type(c, body) != want)
+    c.fail(in["between"][1], "interface '" + name + "' is of type " + type + ", which couples the fluid with a " +
+                                 (type == "fsi" ? "solid" : "poro layer") + "; '" + body + "' is a " +
+                                 body_type(c, body) + " body",
+           type == "fsi" ? "a poro layer's boundary wetted by the fluid is an fpi interface"
+                         : "a solid's boundary wetted by the fluid is an fsi interface");
+  if (!meshes.count(body)) return;
+  const Mesh<2>& mesh = meshes.at(body);
+  const std::string boundary = other.substr(other.find('.') + 1);
+  if (!mesh.has_boundary(boundary)) return;  // reported above
+  Eigen::Vector2d lo(1e300, 1e300), hi(-1e300, -1e300);
+  for (int n : mesh.boundary_nodes(boundary)) lo = lo.cwiseMin(mesh.nodes[size_t(n)]), hi = hi.cwiseMax(mesh.nodes[size_t(n)]);
+  for (const YAML::Node& b : c.root()["bodies"]) {
+    if (b["name"].as<std::string>() != fluid) continue;
+    const Eigen::Vector2d o(c.number(b["grid"]["origin"][0]), c.number(b["grid"]["origin"][1]));
+    const Eigen::Vector2d sz(c.number(b["grid"]["size"][0]), c.number(b["grid"]["size"][1]));
+    const double tol = 1e-9 * sz.norm();
+    if ((hi.array() < o.array() - tol).any() || (lo.array() > (o + sz).array() + tol).any())
+      c.fail(in["between"][1],
+             "interface '" + name + "': boundary '" + boundary + "' of '" + body + "' (spanning [" +
+                 std::to_string(lo.x()) + ", " + std::to_string(hi.x()) + "] x [" + std::to_string(lo.y()) + ", " +
+                 std::to_string(hi.y()) + "]) lies outside the fluid's grid (" + std::to_string(o.x()) + " ... " +
+                 std::to_string(o.x() + sz.x()) + " x " + std::to_string(o.y()) + " ... " +
+                 std::to_string(o.y() + sz.y()) + "): the fluid never meets it",
+             "move the grid over the body, or name the boundary the fluid wets");
+  }
+}
+
 void check_body(const CaseFile& c, const YAML::Node& body, std::map<std::string, Mesh<2>>& meshes) {
   const std::string name = body["name"].as<std::string>();
   if (body["type"].as<std::string>() == "fluid") {
@@ -136,6 +183,7 @@ void check_scene_without_variants(const CaseFile& c) {
                "its boundaries: " + mesh.boundary_names());
     }
   }
+  for (const YAML::Node& i : root["interfaces"]) check_wetted_interface(c, i, meshes);
   if (root["participants"].size() > 0) {
     std::vector<std::string> coupled;
     if (root["coupling"])

@@ -7,7 +7,54 @@
 
 namespace asperity::cfg {
 
+namespace {
+
+// The named parts of boundaries the case defines (mesh.boundaries): facets whose midpoint lies in
+// a box, with a tolerance of 1e-9 of the mesh's extent for midpoints on the box's edges.
+void add_named_parts(const CaseFile& c, const YAML::Node& node, Mesh<2>& m) {
+  if (!node["boundaries"] || node["boundaries"].size() == 0) return;
+  Eigen::Vector2d lo = m.nodes.front(), hi = lo;
+  for (const auto& x : m.nodes) lo = lo.cwiseMin(x), hi = hi.cwiseMax(x);
+  const double tol = 1e-9 * (hi - lo).norm();
+  for (const YAML::Node& part : node["boundaries"]) {
+    const std::string name = part["name"].as<std::string>();
+    if (m.has_boundary(name))
+      c.fail(part["name"], "the mesh already has a boundary '" + name + "'", "give the part another name");
+    const Eigen::Vector2d a(c.number(part["from"][0]), c.number(part["from"][1]));
+    const Eigen::Vector2d b(c.number(part["to"][0]), c.number(part["to"][1]));
+    const Eigen::Vector2d bl = a.cwiseMin(b), tr = a.cwiseMax(b);
+    std::vector<Mesh<2>::Facet> facets;
+    for (const YAML::Node& of : part["of"]) {
+      const std::string parent = of.as<std::string>();
+      if (!m.has_boundary(parent))
+        c.fail(of, "the mesh has no boundary '" + parent + "'", "its boundaries: " + m.boundary_names());
+      for (const auto& f : m.boundary(parent)) {
+        const auto n = m.facet_nodes(f);
+        const Eigen::Vector2d mid = 0.5 * (m.nodes[size_t(n[0])] + m.nodes[size_t(n[1])]);
+        if ((mid.array() >= bl.array() - tol).all() && (mid.array() <= tr.array() + tol).all()) facets.push_back(f);
+      }
+    }
+    if (facets.empty())
+      c.fail(part, "boundary part '" + name + "' holds no facet: no facet midpoint of its boundaries lies in the box",
+             "check from/to against the mesh (it spans [" + std::to_string(lo.x()) + ", " + std::to_string(hi.x()) +
+                 "] x [" + std::to_string(lo.y()) + ", " + std::to_string(hi.y()) + "])");
+    m.boundaries[name] = std::move(facets);
+  }
+}
+
+Mesh<2> base_mesh(const CaseFile& c, const YAML::Node& node);
+
+}  // namespace
+
 Mesh<2> mesh_from_case(const CaseFile& c, const YAML::Node& node) {
+  Mesh<2> m = base_mesh(c, node);
+  add_named_parts(c, node, m);
+  return m;
+}
+
+namespace {
+
+Mesh<2> base_mesh(const CaseFile& c, const YAML::Node& node) {
   if (node["file"]) {
     std::string path = c.resolve_path(node["file"].as<std::string>());
     if (!std::filesystem::exists(path))
@@ -35,5 +82,7 @@ Mesh<2> mesh_from_case(const CaseFile& c, const YAML::Node& node) {
     c.fail(node, e.what());
   }
 }
+
+}  // namespace
 
 }  // namespace asperity::cfg

@@ -87,7 +87,15 @@ SchemaPtr mesh_schema() {
                             "a generated quadrilateral: corners counter-clockwise from the logical bottom-left"),
                    optional("cells", vec2(range(integer(), 1, 100000)), "cells [nx, ny] of a generated mesh"),
                    with_default("grading", vec2(positive("")), "[1, 1]",
-                                "ratio of last to first cell size along x and y (generated meshes)")},
+                                "ratio of last to first cell size along x and y (generated meshes)"),
+                   with_default("boundaries",
+                                list(object({required("name", string(), "the new boundary's name"),
+                                             required("of", list(string(), 1), "boundaries it is part of"),
+                                             required("from", vec2(number("m")), "a corner of the box [x, y]"),
+                                             required("to", vec2(number("m")), "the opposite corner [x, y]")},
+                                            "The facets of `of` whose midpoints lie in the box from-to (its "
+                                            "edges included): a part of a boundary with a name of its own.")),
+                                "[]", "named parts of boundaries (an interface on part of a side)")},
                   "The body's mesh: a file or a generated structured mesh (boundaries bottom, right, top, "
                   "left, and outline = all four; corner points bottom_left, bottom_right, top_right, top_left).");
   s->one_of = {"file", "rectangle", "quadrilateral"};
@@ -255,18 +263,26 @@ SchemaPtr body_schema() {
 SchemaPtr interface_schema() {
   return object(
       {required("name", string(), "interface name"),
-       required("type", choice({"contact", "tied", "fsi"}),
+       required("type", choice({"contact", "tied", "fsi", "fpi"}),
                 "contact: frictionless contact resolved by the contact broker; tied: matching "
                 "nodes glued (poro layer on its solid); fsi: a solid boundary wetted by the fluid "
                 "(between: [fluid.NAME, solid.boundary]; NAME becomes an embedded body of the fluid "
-                "driven by the solid)"),
+                "driven by the solid); fpi: a poro layer's boundary wetted by the fluid "
+                "(between: [fluid.NAME, layer.boundary]; eq:w_fpi with Beavers-Joseph)"),
        required("between", list(string(), 2, 2),
                 "the two sides as body.boundary (e.g. [layer.top, stamp.bottom]); for contact the "
                 "first is the slave side, where the Lagrange multiplier lives"),
        optional("c_n", positive("Pa/m"),
                 "contact: complementarity constant of eq:w_KKT (default: the smaller Young's "
                 "modulus of the two bodies over the mean slave segment length)"),
-       with_default("search_distance", positive("m"), "0.1", "contact: surfaces farther apart are not paired")},
+       with_default("search_distance", positive("m"), "0.1", "contact: surfaces farther apart are not paired"),
+       with_default("alpha_bj", positive(""), "1",
+                    "fpi: the Beavers-Joseph constant of eq: bjcoeff, kappa = sqrt(K) / (alpha_bj mu) with K "
+                    "the layer's current material permeability"),
+       with_default("saffman", boolean(), "false",
+                    "fpi: drop the seepage from the tangential condition eq:fpi_bj (Saffman 1971)"),
+       optional("nitsche_tangential", positive(""),
+                "fpi: 1/gamma_t of the Beavers-Joseph terms (default: the fluid's stabilisation.nitsche)")},
       "An interface between two bodies of the scene.");
 }
 

@@ -31,7 +31,9 @@ SchemaPtr side_condition_schema() {
                           "do_nothing: mu grad(u) n - p n = 0 (the usual outflow condition)"),
                  with_default("components", choice({"all", "normal", "tangential"}), "all",
                               "velocity sides: prescribe all components, only u.n (normal: with zero value a "
-                              "slip wall) or only the tangential one (the normal traction is then free)"),
+                              "slip wall) or only the tangential one (the normal traction is then free); "
+                              "traction sides: normal = only the traction's normal part is prescribed and "
+                              "the tangential velocity is zero (an inlet or outlet of fully developed flow)"),
                  optional("value", vec2(expression(kXYT, "m/s or Pa")),
                           "[vx, vy] or [tx, ty]; expressions of x, y, t (not for do_nothing; default: zero)"),
                  optional("curve", string(), "time curve multiplying the value")},

@@ -61,15 +61,18 @@ void CutTopology::constrain_sides(const std::vector<char>& active_node) {
   };
   for (size_t s = 0; s < setup_.sides.size(); ++s) {
     const SideCondition& sc = setup_.sides[s];
-    if (sc.type != SideCondition::Type::velocity) continue;
+    const bool traction_normal =
+        sc.type == SideCondition::Type::traction && sc.components == SideCondition::Components::normal;
+    if (sc.type != SideCondition::Type::velocity && !traction_normal) continue;
     const int side = side_index(sc.side);
     const int normal_k = side < 2 ? 0 : 1;  // the box is axis-aligned
     for (int n : side_nodes(side))
       if (active_node[size_t(n)])
         for (int k = 0; k < 2; ++k) {
-          if (sc.components == SideCondition::Components::normal && k != normal_k) continue;
-          if (sc.components == SideCondition::Components::tangential && k == normal_k) continue;
-          constraints_.push_back({int(s), n, k, dofs_->constrain_component(n, k, 0)});
+          if (sc.components == SideCondition::Components::normal && k != normal_k && !traction_normal) continue;
+          if ((sc.components == SideCondition::Components::tangential || traction_normal) && k == normal_k) continue;
+          // a traction side's tangential velocity is zero (side -1 - s: no value of its own)
+          constraints_.push_back({traction_normal ? -2 - int(s) : int(s), n, k, dofs_->constrain_component(n, k, 0)});
         }
   }
 }

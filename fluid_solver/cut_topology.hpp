@@ -17,7 +17,7 @@ namespace asperity::fluid {
 class CutTopology {
  public:
   struct ConstraintRef {
-    int side, node, component, id;  // side -1: a pinned pressure
+    int side, node, component, id;  // side -1: a pinned pressure; <= -2: a zero tangential velocity
   };
 
   CutTopology(const FluidSetup& setup, const cut::CutMesh& cut) : setup_(setup), cut_(cut) {}

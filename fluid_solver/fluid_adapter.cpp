@@ -51,7 +51,9 @@ FluidAdapter::FluidAdapter(const app::ParticipantContext& ctx)
       bindings_(coupling::body_bindings(ctx.c, ctx.config, ctx.name)),
       setup_(fluid_setup_from_case(ctx.c, coupling::case_body(ctx.c, ctx.name, "fluid", "fluid body"))),
       step_(ctx.c.root()["time"]["step"].as<double>()) {
-  coupling::check_quantities(bindings_, program, {Quantity::displacement, Quantity::velocity}, {Quantity::force});
+  coupling::check_quantities(bindings_, program,
+                             {Quantity::displacement, Quantity::velocity, Quantity::seepage, Quantity::permeability},
+                             {Quantity::force, Quantity::fluid_force});
   for (size_t b = 0; b < setup_.bodies.size(); ++b) body_of_[setup_.bodies[b].name] = int(b);
   for (const app::BodyBinding& b : bindings_) {
     auto it = body_of_.find(b.boundary);
@@ -80,6 +82,8 @@ void FluidAdapter::connect(app::Participant& p) {
     for (int k : d.loop) d.reference.push_back({m.coords[size_t(2 * k)], m.coords[size_t(2 * k + 1)]});
     d.displacement.assign(d.loop.size(), Vec2::Zero());
     d.velocity.assign(d.loop.size(), Vec2::Zero());
+    d.seepage.assign(d.loop.size(), Vec2::Zero());
+    d.permeability.assign(d.loop.size(), 0.0);
   }
   field_ = std::make_unique<FluidField>(std::move(setup_));
   field_->retain_cells_within_step(true);
@@ -97,21 +101,29 @@ void FluidAdapter::drive(int body) {
   std::vector<Vec2> x(d.loop.size());
   for (size_t k = 0; k < x.size(); ++k) x[k] = d.reference[k] + d.displacement[k];
   field_->drive_body(body, x, d.velocity);
+  if (field_->setup().bodies[size_t(body)].porous) field_->drive_porous(body, d.seepage, d.permeability);
 }
 
 void FluidAdapter::read(const app::BodyBinding& b, std::span<const double> values) {
   const int body = body_of_.at(b.boundary);
   Driven& d = driven_.at(body);
-  std::vector<Vec2>& target = b.quantity == Quantity::displacement ? d.displacement : d.velocity;
-  for (size_t k = 0; k < d.loop.size(); ++k)
-    target[k] = {values[size_t(2 * d.loop[k])], values[size_t(2 * d.loop[k] + 1)]};
+  if (b.quantity == Quantity::permeability) {
+    for (size_t k = 0; k < d.loop.size(); ++k) d.permeability[k] = values[size_t(d.loop[k])];
+  } else {
+    std::vector<Vec2>& target = b.quantity == Quantity::displacement ? d.displacement
+                                : b.quantity == Quantity::velocity   ? d.velocity
+                                                                     : d.seepage;
+    for (size_t k = 0; k < d.loop.size(); ++k)
+      target[k] = {values[size_t(2 * d.loop[k])], values[size_t(2 * d.loop[k] + 1)]};
+  }
   drive(body);
 }
 
 std::vector<double> FluidAdapter::write(const app::BodyBinding& b) const {
   const int body = body_of_.at(b.boundary);
   const Driven& d = driven_.at(body);
-  const std::vector<Vec2> F = field_->body_nodal_forces(body);
+  const std::vector<Vec2> F =
+      b.quantity == Quantity::fluid_force ? field_->body_nodal_fluid_forces(body) : field_->body_nodal_forces(body);
   std::vector<double> v(2 * d.loop.size(), 0.0);
   for (size_t k = 0; k < d.loop.size(); ++k) {
     v[size_t(2 * d.loop[k])] = F[k].x();
@@ -139,6 +151,12 @@ void FluidAdapter::on_iteration(int w, int i) {
 }
 
 void FluidAdapter::report(nlohmann::json& extra) const {
+  if (field_->setup().exact) {  // a manufactured coupled run: its errors (tests/tools/check_fpi_mms.py)
+    const FlowErrors e = field_->errors();
+    extra["vel_l2_error"] = e.vel_l2;
+    extra["vel_h1_error"] = e.vel_h1;
+    extra["p_l2_error"] = e.p_l2;
+  }
   extra["cut_cells"] = field_->cut_mesh().statistics().cut;
   extra["exposed_nodes"] = field_->exposed_nodes();
   extra["topology_changes"] = topology_changes_;

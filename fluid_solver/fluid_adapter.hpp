@@ -1,8 +1,9 @@
 #pragma once
 // fluid_solver as a coupling participant (app::CoupledField). It receives the wetted boundaries of
-// the solids (their interface meshes, displacements and velocities), cuts its grid with them,
-// imposes their velocity by Nitsche and returns the consistent nodal forces. It owns no coupling
-// mesh: the field is built once the peers' meshes are known (connect).
+// the solids and poro layers (their interface meshes, displacements and velocities; a layer's
+// seepage and permeability too), cuts its grid with them, imposes eq:w_fsi or eq:w_fpi by Nitsche
+// and returns the consistent nodal forces (a layer's on its skeleton and on its fluid phase). It
+// owns no coupling mesh: the field is built once the peers' meshes are known (connect).
 #include <map>
 #include <memory>
 
@@ -53,6 +54,8 @@ class FluidAdapter {
   struct Driven {
     std::vector<int> loop;
     std::vector<Vec2> reference, displacement, velocity;
+    std::vector<Vec2> seepage;          // a poro layer's (fpi)
+    std::vector<double> permeability;
   };
   void drive(int body);
 

@@ -132,8 +132,8 @@ FluidSetup fluid_setup_from_case(const cfg::CaseFile& c, const YAML::Node& body)
                                    : SideCondition::Type::do_nothing;
     if (type == "do_nothing" && bc["value"]) c.fail(bc["value"], "a do_nothing side takes no value", "remove 'value'");
     const std::string comps = bc["components"].as<std::string>();
-    if (comps != "all" && type != "velocity")
-      c.fail(bc["components"], "'components: " + comps + "' applies to velocity sides only");
+    if (comps != "all" && type != "velocity" && !(type == "traction" && comps == "normal"))
+      c.fail(bc["components"], "'components: " + comps + "' applies to velocity sides (and normal to traction sides)");
     sc.components = comps == "normal"       ? SideCondition::Components::normal
                     : comps == "tangential" ? SideCondition::Components::tangential
                                             : SideCondition::Components::all;
@@ -194,9 +194,11 @@ FluidSetup fluid_setup_from_case(const cfg::CaseFile& c, const YAML::Node& body)
     }
     s.bodies.push_back(std::move(b));
   }
-  // Solid boundaries wetted by this fluid (fsi interfaces): embedded bodies driven by the solid.
+  // Solid boundaries wetted by this fluid (fsi interfaces): embedded bodies driven by the solid;
+  // poro layers' boundaries (fpi): driven by the layer, with eq:w_fpi.
   for (const YAML::Node& in : c.root()["interfaces"]) {
-    if (in["type"].as<std::string>() != "fsi") continue;
+    const std::string type = in["type"].as<std::string>();
+    if (type != "fsi" && type != "fpi") continue;
     for (const YAML::Node& side : in["between"]) {
       const std::string sd = side.as<std::string>();
       if (sd.substr(0, sd.find('.')) != s.name) continue;
@@ -204,8 +206,15 @@ FluidSetup fluid_setup_from_case(const cfg::CaseFile& c, const YAML::Node& body)
       b.name = sd.substr(sd.find('.') + 1);
       for (const EmbeddedBody& o : s.bodies)
         if (o.name == b.name)
-          c.fail(side, "the fluid already has an embedded body '" + b.name + "'", "name the fsi side differently");
-      b.driven = true;  // vertices and velocities come from the solid
+          c.fail(side, "the fluid already has an embedded body '" + b.name + "'", "name the interface side differently");
+      b.driven = true;  // vertices and velocities come from the solid or the layer
+      if (type == "fpi") {
+        EmbeddedBody::Porous pb;
+        pb.alpha_bj = in["alpha_bj"].as<double>();
+        pb.saffman = in["saffman"].as<bool>();
+        pb.nitsche_tangential = in["nitsche_tangential"] ? in["nitsche_tangential"].as<double>() : s.stabilisation.nitsche;
+        b.porous = pb;
+      }
       s.bodies.push_back(std::move(b));
     }
   }

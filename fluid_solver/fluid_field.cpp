@@ -161,7 +161,7 @@ void FluidField::set_dirichlet_values(double t) {
     const Vec2 x = g.node_point(c.node);
     double v = 0;
     if (c.side >= 0) v = setup_.sides[size_t(c.side)].value(x, t)[c.component];
-    else if (setup_.exact) v = setup_.exact->p(x);  // pinned pressure
+    else if (c.side == -1 && setup_.exact) v = setup_.exact->p(x);  // pinned pressure
     topo_.dofs().set_value(c.id, v);
   }
   topo_.dofs().apply_constraints(x_);
@@ -189,6 +189,33 @@ Vec2 FluidField::boundary_velocity(const cut::InterfacePiece& piece, const Vec2&
     return (1 - s) * b.driven_velocities[k] + s * b.driven_velocities[k1];
   }
   return b.velocity_at(x, t_new_);
+}
+
+kernels::PorousData FluidField::porous_data(const cut::InterfacePiece& piece, const Vec2& x) const {
+  const EmbeddedBody& b = setup_.bodies[size_t(piece.body)];
+  const EmbeddedBody::Porous& pb = *b.porous;
+  const size_t k = size_t(piece.segment), k1 = (k + 1) % b.vertices.size();
+  const double s = segment_parameter(b.vertices[k], b.vertices[k1], x);
+  kernels::PorousData d;
+  // The skeleton's velocity as the layer sent it (also in manufactured runs: the layer solves its
+  // side of the interface).
+  if (!b.driven_velocities.empty()) d.vs = (1 - s) * b.driven_velocities[k] + s * b.driven_velocities[k1];
+  if (!pb.seepage.empty()) d.seepage = (1 - s) * pb.seepage[k] + s * pb.seepage[k1];
+  const double K = pb.permeability.empty() ? 0.0 : (1 - s) * pb.permeability[k] + s * pb.permeability[k1];
+  d.kappa = std::sqrt(std::max(K, 0.0)) / (pb.alpha_bj * setup_.flow.mu);
+  d.saffman = pb.saffman;
+  d.nitsche_tangential = pb.nitsche_tangential;
+  return d;
+}
+
+void FluidField::drive_porous(int b, std::vector<Vec2> seepage, std::vector<double> permeability) {
+  EmbeddedBody& body = setup_.bodies[size_t(b)];
+  if (!body.porous) throw UserError("body '" + body.name + "' is not a poro layer's boundary (an fpi interface)");
+  if (seepage.size() != body.vertices.size() || permeability.size() != body.vertices.size())
+    throw UserError("poro boundary '" + body.name + "': seepage and permeability need one value per vertex (" +
+                    std::to_string(body.vertices.size()) + ")");
+  body.porous->seepage = std::move(seepage);
+  body.porous->permeability = std::move(permeability);
 }
 
 void FluidField::drive_body(int b, std::vector<Vec2> vertices, std::vector<Vec2> velocities) {
@@ -234,6 +261,11 @@ void FluidField::cell_terms(int c, const T* x, T* R) const {
       const double L = piece.length();
       for (double s : gauss_points(2).x) {
         const Vec2 p = piece.a + 0.5 * (1 + s) * (piece.b - piece.a);
+        if (setup_.bodies[size_t(piece.body)].porous) {
+          kernels::fpi_point(setup_.flow, setup_.stabilisation, sp, x, shape(c, p), piece.normal,
+                             porous_data(piece, p), h, 0.5 * L, R);
+          continue;
+        }
         const Vec2 gv = boundary_velocity(piece, p);
         const double gd[2] = {gv.x(), gv.y()};
         kernels::nitsche_point(setup_.flow, setup_.stabilisation, sp, x, shape(c, p), piece.normal, gd, h, 0.5 * L, R);
@@ -264,7 +296,8 @@ void FluidField::cell_terms(int c, const T* x, T* R) const {
       }
       double t[2] = {0, 0};
       if (sc.type == SideCondition::Type::traction) {
-        const Vec2 tv = sc.value(p, t_new_);
+        Vec2 tv = sc.value(p, t_new_);
+        if (sc.components == SideCondition::Components::normal) tv = tv.dot(n) * n;  // the tangential: u.t = 0
         t[0] = tv.x(), t[1] = tv.y();
       }
       kernels::outer_point(setup_.flow, x, shape(c, p), n, t, sc.type == SideCondition::Type::do_nothing, 0.5 * L, R);

@@ -53,7 +53,12 @@ class FluidField final : public NonlinearProblem {
   Vec2 body_force(int b) const;
   // The same traction as consistent nodal forces on the body's boundary vertices (linear hat
   // functions along each boundary segment): what a coupled solid receives. Sums to body_force.
-  std::vector<Vec2> body_nodal_forces(int b) const;
+  // A poro layer's: on its skeleton (the whole mixture), and on its fluid phase (eq:w_fpi).
+  std::vector<Vec2> body_nodal_forces(int b) const { return nodal_forces(b, false); }
+  std::vector<Vec2> body_nodal_fluid_forces(int b) const { return nodal_forces(b, true); }
+  // A poro layer's boundary (an fpi body): per vertex its seepage phi (v - v_s) and material
+  // permeability at the new time (the velocities of drive_body are the skeleton's).
+  void drive_porous(int b, std::vector<Vec2> seepage, std::vector<double> permeability);
   FlowErrors errors() const;  // against setup.exact
   std::vector<OutputField> output_fields() const;
   double geometry_s() const { return geometry_s_; }
@@ -111,9 +116,12 @@ class FluidField final : public NonlinearProblem {
   BoxShape shape(int c, const Vec2& p) const;      // Q1 shape of c's (host's) polynomial at p
   kernels::StepParameters step_parameters() const;
   Vec2 boundary_velocity(const cut::InterfacePiece& piece, const Vec2& x) const;
-  // Calls visit(piece, point, traction times weight) at every Nitsche point on body b: the
-  // quadrature of body_force and body_nodal_forces.
-  using TractionVisitor = std::function<void(const cut::InterfacePiece&, const Vec2&, const Vec2&)>;
+  kernels::PorousData porous_data(const cut::InterfacePiece& piece, const Vec2& x) const;
+  std::vector<Vec2> nodal_forces(int b, bool fluid_phase) const;
+  // Calls visit(piece, point, traction, fluid-phase traction; both times the weight) at every
+  // Nitsche point on body b: the quadrature of body_force and the nodal forces.
+  using TractionVisitor =
+      std::function<void(const cut::InterfacePiece&, const Vec2&, const Vec2&, const Vec2&)>;
   void visit_traction_points(int b, const TractionVisitor& visit) const;
 
   FluidSetup setup_;

@@ -27,6 +27,7 @@ double FluidField::pressure(const Vec2& p) const {
 
 void FluidField::visit_traction_points(int b, const TractionVisitor& visit) const {
   const cut::BackgroundGrid& g = setup_.grid;
+  const bool porous = setup_.bodies[size_t(b)].porous.has_value();
   for (int c = 0; c < g.n_cells(); ++c) {
     const cut::CellCut& cc = cut_.cell(c);
     if (cc.kind != cut::CellKind::cut) continue;
@@ -35,12 +36,19 @@ void FluidField::visit_traction_points(int b, const TractionVisitor& visit) cons
       if (piece.body != b) continue;
       for (double s : gauss_points(2).x) {
         const Vec2 p = piece.a + 0.5 * (1 + s) * (piece.b - piece.a);
+        const double w = 0.5 * piece.length();
+        if (porous) {
+          const kernels::PorousTraction t = kernels::porous_traction(
+              setup_.flow, setup_.stabilisation, step_parameters(), x.data(), shape(c, p), piece.normal,
+              porous_data(piece, p), g.h(c));
+          visit(piece, p, w * t.skeleton, w * t.fluid);
+          continue;
+        }
         const Vec2 gv = boundary_velocity(piece, p);
         const double gd[2] = {gv.x(), gv.y()};
-        visit(piece, p,
-              0.5 * piece.length() *
-                  kernels::body_traction(setup_.flow, setup_.stabilisation, step_parameters(), x.data(), shape(c, p),
-                                         piece.normal, gd, g.h(c)));
+        const Vec2 t = kernels::body_traction(setup_.flow, setup_.stabilisation, step_parameters(), x.data(),
+                                              shape(c, p), piece.normal, gd, g.h(c));
+        visit(piece, p, w * t, Vec2::Zero());
       }
     }
   }
@@ -48,19 +56,20 @@ void FluidField::visit_traction_points(int b, const TractionVisitor& visit) cons
 
 Vec2 FluidField::body_force(int b) const {
   Vec2 F = Vec2::Zero();
-  visit_traction_points(b, [&](const cut::InterfacePiece&, const Vec2&, const Vec2& t) { F += t; });
+  visit_traction_points(b, [&](const cut::InterfacePiece&, const Vec2&, const Vec2& t, const Vec2&) { F += t; });
   return F;
 }
 
-std::vector<Vec2> FluidField::body_nodal_forces(int b) const {
+std::vector<Vec2> FluidField::nodal_forces(int b, bool fluid_phase) const {
   const std::vector<Vec2>& V = cut_body_vertices_[size_t(b)];
   const size_t nv = setup_.bodies[size_t(b)].vertices.size();
   std::vector<Vec2> F(nv, Vec2::Zero());
-  visit_traction_points(b, [&](const cut::InterfacePiece& piece, const Vec2& p, const Vec2& t) {
+  visit_traction_points(b, [&](const cut::InterfacePiece& piece, const Vec2& p, const Vec2& t, const Vec2& tf) {
     // Position on the body segment, from the point itself (robust to the piece's direction).
     const double along = segment_parameter(V[size_t(piece.segment)], V[(size_t(piece.segment) + 1) % nv], p);
-    F[size_t(piece.segment)] += (1 - along) * t;
-    F[(size_t(piece.segment) + 1) % nv] += along * t;
+    const Vec2& f = fluid_phase ? tf : t;
+    F[size_t(piece.segment)] += (1 - along) * f;
+    F[(size_t(piece.segment) + 1) % nv] += along * f;
   });
   return F;
 }

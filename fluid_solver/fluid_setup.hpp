@@ -4,6 +4,7 @@
 // manufactured runs, and the time scheme and solver options.
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -43,6 +44,17 @@ struct EmbeddedBody {
   // outside each step; they replace the motion above. Velocities interpolate along segments.
   bool driven = false;
   std::vector<Vec2> driven_velocities, accepted_vertices;
+  // A driven poro layer (an fpi interface): the fluid imposes eq:w_fpi, with driven_velocities
+  // the skeleton's velocity and, per vertex, the seepage phi (v - v_s) and the material
+  // permeability K (Beavers-Joseph: kappa = sqrt(K) / (alpha_bj mu), eq: bjcoeff in 2D).
+  struct Porous {
+    double alpha_bj = 1;
+    bool saffman = false;  // drop the seepage from the tangential condition (Saffman 1971)
+    double nitsche_tangential = 10;  // 1/gamma_t
+    std::vector<Vec2> seepage;
+    std::vector<double> permeability;
+  };
+  std::optional<Porous> porous;
   std::vector<Vec2> vertices_at(double t) const;
   Vec2 velocity_at(const Vec2& x, double t) const;
 };

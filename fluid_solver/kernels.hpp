@@ -167,6 +167,94 @@ void nitsche_point(const Flow& fl, const Stabilisation& st, const StepParameters
   }
 }
 
+// The poro layer's data at an fpi point: the skeleton velocity v_s, the seepage phi (v - v_s), the
+// Beavers-Joseph coefficient kappa, and the tangential reference (v_s + seepage, or v_s alone
+// under the Saffman simplification).
+struct PorousData {
+  Vec2 vs = Vec2::Zero(), seepage = Vec2::Zero();
+  double kappa = 0;
+  bool saffman = false;
+  double nitsche_tangential = 10;  // 1/gamma_t
+};
+
+// The two conditions of eq:w_fpi at a point, and their Nitsche weights: the normal mismatch
+// r_n = (u - v_s - seepage) . n (eq:fpi_massb), the Beavers-Joseph mismatch
+// r_t = (u - w_t) . t + kappa (sigma n) . t (eq:fpi_bj), the normal penalty phi/(gamma_n h) and
+// the tangential factors gamma_t h / (kappa mu + gamma_t h) (adjoint) and mu / (kappa mu +
+// gamma_t h) (penalty).
+template <class T>
+struct FpiTerms {
+  T sn[2], rn, rt, pen_n;
+  double t[2], adj_t, pen_t;
+};
+
+template <class T>
+FpiTerms<T> fpi_terms(const Flow& fl, const Stabilisation& st, const StepParameters& sp, const Fields<T>& F,
+                      const Vec2& n, const PorousData& pd, double h) {
+  FpiTerms<T> e;
+  for (int i = 0; i < 2; ++i) {
+    e.sn[i] = -F.p * n[i];
+    for (int j = 0; j < 2; ++j) e.sn[i] += fl.mu * (F.g[i][j] + F.g[j][i]) * n[j];
+  }
+  e.t[0] = -n.y(), e.t[1] = n.x();
+  const Vec2 wn = pd.vs + pd.seepage, wt = pd.saffman ? pd.vs : wn;
+  e.rn = (F.u[0] - wn.x()) * n.x() + (F.u[1] - wn.y()) * n.y();
+  e.rt = (F.u[0] - wt.x()) * e.t[0] + (F.u[1] - wt.y()) * e.t[1] + pd.kappa * (e.sn[0] * e.t[0] + e.sn[1] * e.t[1]);
+  const double sigma = sp.sigma(fl.rho);
+  const T phi = fl.mu + fl.rho * speed(F.u) * (h / 6) + sigma * h * h / 12;
+  e.pen_n = phi * (st.nitsche / h);
+  const double gamma_t_h = h / pd.nitsche_tangential;
+  e.adj_t = gamma_t_h / (pd.kappa * fl.mu + gamma_t_h);
+  e.pen_t = fl.mu / (pd.kappa * fl.mu + gamma_t_h);
+  return e;
+}
+
+// Nitsche terms of eq:w_fpi (the fluid's test functions) at one point of a poro layer's boundary,
+// n out of the fluid:
+//   -<v, sigma n> + <2 mu eps(v) n, r_n n> + pen_n <v, r_n n> - <q, r_n>
+//   + adj_t <2 mu eps(v) n, r_t t> + pen_t <v, r_t t>.
+// kappa -> 0 gives the no-slip Nitsche terms of eq:w_fsi (with mu / (gamma_t h) tangentially);
+// kappa -> infinity a free-slip wall.
+template <class T>
+void fpi_point(const Flow& fl, const Stabilisation& st, const StepParameters& sp, const T* x, const BoxShape& s,
+               const Vec2& n, const PorousData& pd, double h, double w, T* R) {
+  const Fields<T> F = fields(x, s);
+  const FpiTerms<T> e = fpi_terms(fl, st, sp, F, n, pd, h);
+  for (int a = 0; a < 4; ++a) {
+    const double dNn = s.dN[a][0] * n.x() + s.dN[a][1] * n.y();
+    const double dNt = s.dN[a][0] * e.t[0] + s.dN[a][1] * e.t[1];
+    for (int k = 0; k < 2; ++k) {
+      // (2 mu eps(N e_k) n) . m = mu (m_k dN/dn + n_k grad N . m) for m = n and m = t
+      const double eps_nn = 2 * fl.mu * n[k] * dNn;
+      const double eps_nt = fl.mu * (e.t[k] * dNn + n[k] * dNt);
+      R[3 * a + k] += w * (-s.N[a] * e.sn[k] + st.nitsche_adjoint * (eps_nn * e.rn + e.adj_t * eps_nt * e.rt) +
+                           e.pen_n * s.N[a] * n[k] * e.rn + e.pen_t * s.N[a] * e.t[k] * e.rt);
+    }
+    R[3 * a + 2] -= (w * s.N[a]) * e.rn;
+  }
+}
+
+// What the fluid exerts on the poro layer at an fpi point (per unit length), the poro test
+// functions' share of eq:w_fpi: on the skeleton (the whole mixture) -sigma n + pen_n r_n n +
+// pen_t r_t t, on the fluid phase (its pressure condition eq:fpi_dyneqp) -(n . sigma n) n +
+// pen_n r_n n.
+struct PorousTraction {
+  Vec2 skeleton, fluid;
+};
+inline PorousTraction porous_traction(const Flow& fl, const Stabilisation& st, const StepParameters& sp,
+                                      const double* x, const BoxShape& s, const Vec2& n, const PorousData& pd,
+                                      double h) {
+  const Fields<double> F = fields(x, s);
+  const FpiTerms<double> e = fpi_terms(fl, st, sp, F, n, pd, h);
+  const double snn = e.sn[0] * n.x() + e.sn[1] * n.y();
+  PorousTraction out;
+  for (int i = 0; i < 2; ++i) {
+    out.skeleton[i] = -e.sn[i] + e.pen_n * e.rn * n[i] + e.pen_t * e.rt * e.t[i];
+    out.fluid[i] = (-snn + e.pen_n * e.rn) * n[i];
+  }
+  return out;
+}
+
 // The traction the fluid exerts on the body at a Nitsche point (per unit length): the
 // variationally consistent -sigma n + phi/(gamma h) (u - g) (n out of the fluid).
 inline Vec2 body_traction(const Flow& fl, const Stabilisation& st, const StepParameters& sp, const double* x,

@@ -43,11 +43,13 @@ std::vector<double> PoroAdapter::write(const app::BodyBinding& b) const {
     for (double& v : f) v = -v;
     return f;
   }
+  // The fluid's data along its interface: projected along the boundary (PoroField::boundary_values).
+  if (b.quantity == Quantity::seepage) return field_.boundary_values(b.boundary).seepage;
+  if (b.quantity == Quantity::permeability) return field_.boundary_values(b.boundary).permeability;
   std::vector<double> out;
   const std::vector<int> nodes = field_.mesh().boundary_nodes(b.boundary);
   PoroField::Projected pr;
-  if (b.quantity == Quantity::seepage || b.quantity == Quantity::porosity || b.quantity == Quantity::permeability)
-    pr = field_.projected();
+  if (b.quantity == Quantity::porosity) pr = field_.projected();
   for (int n : nodes) {
     const size_t k = size_t(n);
     switch (b.quantity) {
@@ -81,6 +83,16 @@ std::vector<double> PoroAdapter::write(const app::BodyBinding& b) const {
     }
   }
   return out;
+}
+
+void PoroAdapter::report(nlohmann::json& extra) const {
+  if (!field_.setup().manufactured) return;
+  const PoroErrors e = field_.manufactured_errors();
+  extra["d_l2_error"] = e.d_l2;
+  extra["d_h1_error"] = e.d_h1;
+  extra["v_l2_error"] = e.v_l2;
+  extra["p_l2_error"] = e.p_l2;
+  extra["p_h1_error"] = e.p_h1;
 }
 
 }  // namespace asperity::poro

@@ -18,6 +18,7 @@ class PoroAdapter : public app::BodyAdapter<PoroField, Monitor> {
   explicit PoroAdapter(const app::ParticipantContext& ctx);
   void read(const app::BodyBinding& b, std::span<const double> values);
   std::vector<double> write(const app::BodyBinding& b) const;
+  void report(nlohmann::json& extra) const;  // a manufactured coupled run: its errors
 };
 
 int poro_main(int argc, char** argv);

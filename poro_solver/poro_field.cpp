@@ -4,6 +4,8 @@
 #include <cmath>
 #include <map>
 
+#include <Eigen/Sparse>
+
 #include "fem/boundary_loads.hpp"
 #include "fem/boundary_values.hpp"
 #include "fem/dual.hpp"
@@ -584,6 +586,53 @@ PoroField::Projected PoroField::projected() const {
     out.permeability[n] /= mass[n];
     out.seepage[2 * n] /= mass[n];
     out.seepage[2 * n + 1] /= mass[n];
+  }
+  return out;
+}
+
+PoroField::BoundaryValues PoroField::boundary_values(const std::string& boundary) const {
+  const Mesh<2>& m = setup_.mesh;
+  const std::vector<int> nodes = m.boundary_nodes(boundary);
+  std::map<int, int> index;
+  for (size_t j = 0; j < nodes.size(); ++j) index[nodes[j]] = int(j);
+  const int nb = int(nodes.size());
+  std::vector<Eigen::Triplet<double>> mass;
+  Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(nb, 3);  // seepage x, y, permeability
+  const kernels::StepParameters sp = step_parameters();
+  for (const auto& f : m.boundary(boundary)) {
+    const FacetRef& fr = cells_[size_t(f.cell)].facets[size_t(facet_index_.at({f.cell, f.face}))];
+    const std::vector<double> x = gather_x(f.cell);
+    const auto u = kernels::cell_unknowns(x.data(), cell_old(f.cell), sp);
+    const int A = fr.face, B = (fr.face + 1) % 4;
+    const Vec2 xa = m.nodes[size_t(fr.nodes[0])] + nodal_displacement(fr.nodes[0]);
+    const Vec2 xb = m.nodes[size_t(fr.nodes[1])] + nodal_displacement(fr.nodes[1]);
+    const int ja = index.at(fr.nodes[0]), jb = index.at(fr.nodes[1]);
+    for (int k = 0; k < 2; ++k) {
+      const PointShape& ps = fr.points[size_t(k)];
+      const auto pf = kernels::point_fields(setup_.material, u, ps, f.cell, 100 + k);
+      const double da = 0.5 * ps.w * (xb - xa).norm();  // current length of the point's share
+      const double Na = ps.N[A], Nb = ps.N[B];
+      mass.emplace_back(ja, ja, Na * Na * da);
+      mass.emplace_back(ja, jb, Na * Nb * da);
+      mass.emplace_back(jb, ja, Nb * Na * da);
+      mass.emplace_back(jb, jb, Nb * Nb * da);
+      const double value[3] = {pf.phi * (pf.v.x - pf.vs.x), pf.phi * (pf.v.y - pf.vs.y), pf.K};
+      for (int i = 0; i < 3; ++i) {
+        rhs(ja, i) += Na * value[i] * da;
+        rhs(jb, i) += Nb * value[i] * da;
+      }
+    }
+  }
+  Eigen::SparseMatrix<double> M(nb, nb);
+  M.setFromTriplets(mass.begin(), mass.end());
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(M);
+  if (solver.info() != Eigen::Success)
+    throw SolverError("layer '" + setup_.name + "': the mass matrix of boundary '" + boundary + "' is singular");
+  const Eigen::MatrixXd values = solver.solve(rhs);
+  BoundaryValues out;
+  for (int j = 0; j < nb; ++j) {
+    out.seepage.insert(out.seepage.end(), {values(j, 0), values(j, 1)});
+    out.permeability.push_back(values(j, 2));
   }
   return out;
 }

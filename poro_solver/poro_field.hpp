@@ -104,6 +104,16 @@ class PoroField final : public NonlinearProblem {
     std::vector<double> seepage;                 // 2 per node: phi (v - v_s)
   };
   Projected projected() const;
+  // The same on a boundary, by the L2 projection along it (the boundary's consistent mass matrix)
+  // of the values at the boundary facets' quadrature points, the points the layer's own outflow
+  // term uses: the seepage a fluid receives then carries the layer's outflow exactly in the mean
+  // over every node's patch, and to O(h^2) pointwise (the lumped projection of the volume points
+  // above is one-sided at a boundary node, O(h)). Nodes in mesh.boundary_nodes(b) order.
+  struct BoundaryValues {
+    std::vector<double> seepage;       // 2 per node: phi (v - v_s)
+    std::vector<double> permeability;  // 1 per node: material K
+  };
+  BoundaryValues boundary_values(const std::string& boundary) const;
 
   // Leak rate eq:leakrate through a section (per unit depth, m^2/s).
   double leak_rate(const std::string& section) const;

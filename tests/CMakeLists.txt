@@ -59,3 +59,4 @@ add_test(NAME coupling_python_participant_equals_cpp
           ${ASP_CASES}/coupling/elastic_tube.yaml ${ASP_RUNS}/python_participant tube_solid.py)
 add_test(NAME layers_link_what_they_promise
   COMMAND ${ASPERITY_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/install/check_layers.py ${CMAKE_BINARY_DIR})
+add_subdirectory(fpi)
