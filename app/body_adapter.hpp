@@ -29,7 +29,7 @@ double value_of(const Monitor& m, const Field& f) {
 template <class Setup>
 Setup as_participant(Setup s, const std::vector<BodyBinding>& bindings, const std::string& name) {
   for (const auto& b : bindings)
-    if (b.read && b.quantity == Quantity::displacement) s.coupled_dirichlet.push_back(b.boundary);
+    if (b.read && !b.read_back && b.quantity == Quantity::displacement) s.coupled_dirichlet.push_back(b.boundary);
   s.name = name;
   return s;
 }

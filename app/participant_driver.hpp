@@ -76,9 +76,13 @@ int couple_field(Participant& p, A& a, OnIteration on_iteration, OnWindow on_win
     // A coupling iterate can be far from the solution (an overshooting quasi-Newton step): the
     // window is redone at half size rather than the run lost; the controller stops the run once
     // the window's cut-backs (coupling.max_cutbacks) are used up, with this reason.
-    if (!rep.converged)
+    if (!rep.converged) {
       p.request_window_cutback(0.5, std::string(A::kind) + " '" + p.name() + "' could not solve the step to t = " +
                                         std::to_string(p.time() + dt) + ": " + rep.failure);
+      // The failed state may have no meaning (an inverted element of an overshooting iterate);
+      // the outputs the controller discards come from the window's start instead.
+      a.restore(saved);
+    }
     for (const BodyBinding& b : a.bindings())
       if (!b.read) coupling::write_binding(p, b, a.write(b));
     if (dt >= p.max_time_step_size() * (1 - 1e-10)) on_iteration(p.window(), p.iteration());

@@ -144,6 +144,7 @@ nlohmann::json summary_of(const std::string& program, const RunResult& base,
       {"scheme", "none"}, {"iterations_mean", 1}, {"iterations_max", 1}, {"converged_windows", base.steps}};
   nlohmann::json m = nlohmann::json::object();
   for (const auto& [k, v] : metrics) m[k] = std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+  for (const auto& [k, v] : base.list_metrics) m[k] = v;
   s["metrics"] = m;
   return s;
 }

@@ -9,12 +9,14 @@
 
 #include "app/participant_driver.hpp"
 #include "config/case_file.hpp"
+#include "config/metrics.hpp"
 #include "config/run_dir.hpp"
 
 namespace asperity::app {
 
 struct RunResult {
   std::map<std::string, double> metrics;
+  ListMetrics list_metrics;  // at_times metrics of the run as given
   int steps = 0;
   long dofs = 0;
   int newton_iterations = 0;

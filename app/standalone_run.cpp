@@ -64,7 +64,7 @@ RunResult run_fields(const cfg::CaseFile& c, const RunDirectory& dir, const std:
   res.newton_iterations = stats.newton_iterations;
   std::vector<std::pair<std::string, const TimeSeries*>> named;
   for (size_t m = 0; m < series.size(); ++m) named.emplace_back(monitor_names[m], &series[m]);
-  derive_case_metrics(c, named, res.metrics);
+  derive_case_metrics(c, named, res.metrics, &res.list_metrics);
   fields.finish(res.metrics, stats, n_steps);
   res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   return res;

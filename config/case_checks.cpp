@@ -115,6 +115,47 @@ void check_body(const CaseFile& c, const YAML::Node& body, std::map<std::string,
 
 namespace {
 
+// Robin ties (docs/coupling.md): the force of a tie with robin_stiffness is read by solids only
+// (they have the springs); a data set whose writer also reads it back is a solid's displacement on
+// such a tie (the springs' anchor).
+void check_robin_ties(const CaseFile& c) {
+  const YAML::Node& root = c.root();
+  if (!root["coupling"]) return;
+  auto body_type = [&](const std::string& name) {
+    for (const YAML::Node& b : root["bodies"])
+      if (b["name"].as<std::string>() == name) return b["type"].as<std::string>();
+    return std::string();
+  };
+  auto interface_of_mesh = [&](const std::string& mesh) {
+    for (const YAML::Node& m : root["coupling"]["meshes"])
+      if (m["name"].as<std::string>() == mesh && m["interface"]) {
+        for (const YAML::Node& i : root["interfaces"])
+          if (i["name"].as<std::string>() == m["interface"].as<std::string>()) return i;
+      }
+    return YAML::Node();
+  };
+  for (const YAML::Node& d : root["coupling"]["data"]) {
+    const YAML::Node tie = interface_of_mesh(d["mesh"].as<std::string>());
+    const bool robin = tie && tie["robin_stiffness"];
+    const std::string writer = d["from"].as<std::string>(), quantity = d["quantity"] ? d["quantity"].as<std::string>() : "";
+    for (const YAML::Node& to : d["to"]) {
+      const std::string reader = to.as<std::string>();
+      if (robin && quantity == "force" && reader != writer && body_type(reader) != "solid")
+        c.fail(tie["robin_stiffness"],
+               "interface '" + tie["name"].as<std::string>() + "' has robin_stiffness, but its force '" +
+                   d["name"].as<std::string>() + "' is read by '" + reader + "', a " + body_type(reader) +
+                   " body: only a solid has Robin springs",
+               "let the solid side read the force (and write the displacement), or remove robin_stiffness");
+      if (reader == writer && !(robin && quantity == "displacement" && body_type(writer) == "solid"))
+        c.fail(to,
+               "data '" + d["name"].as<std::string>() + "' lists its writer '" + writer +
+                   "' among its readers: reading back its own data is only meant for a solid's displacement "
+                   "on a tie with robin_stiffness (the springs' anchor, docs/coupling.md)",
+               "remove '" + writer + "' from 'to', or give the interface robin_stiffness");
+    }
+  }
+}
+
 void check_scene_without_variants(const CaseFile& c) {
   const YAML::Node root = c.root();
   std::map<std::string, Mesh<2>> meshes;
@@ -145,7 +186,9 @@ void check_scene_without_variants(const CaseFile& c) {
       metric_names.insert(d["name"].as<std::string>());
       continue;
     }
-    if (!metric_names.count(of)) {
+    const bool a_curve = dtype == "at_times" && root["curves"] && root["curves"][of];
+    if (dtype == "at_times" && !d["times"]) c.fail(d, "an at_times metric needs 'times: [t1, t2, ...]'");
+    if (!metric_names.count(of) && !a_curve) {
       std::vector<std::string> names(metric_names.begin(), metric_names.end());
       c.fail(d["of"], "metric '" + d["name"].as<std::string>() + "' is computed from '" + of +
                           "', which is neither a monitor nor an earlier metric" + did_you_mean(of, names));
@@ -184,6 +227,7 @@ void check_scene_without_variants(const CaseFile& c) {
     }
   }
   for (const YAML::Node& i : root["interfaces"]) check_wetted_interface(c, i, meshes);
+  check_robin_ties(c);
   if (root["participants"].size() > 0) {
     std::vector<std::string> coupled;
     if (root["coupling"])

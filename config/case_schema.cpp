@@ -224,6 +224,8 @@ std::vector<Field> poro_body_fields() {
               optional("stress_boundary", string(), "layer_leak: boundary with the squeezing traction"),
               optional("inlet", string(), "layer_leak: boundary with the inlet pressure"),
               optional("outlet", string(), "layer_leak: boundary with the outlet pressure"),
+              optional("length", positive("m"),
+                       "layer_leak: length of the squeezed part between inlet and outlet (default: the mesh's)"),
               required("times", list(nonnegative("s"), 1), "comparison times (make them step times with time.hit)")},
              "An analytic or reduced reference solution the run is compared with; the errors go to "
              "metrics (docs/poro.md lists them).");
@@ -281,6 +283,14 @@ SchemaPtr interface_schema() {
                     "the layer's current material permeability"),
        with_default("saffman", boolean(), "false",
                     "fpi: drop the seepage from the tangential condition eq:fpi_bj (Saffman 1971)"),
+       with_default("beyond_box", boolean(), "false",
+                    "fsi, fpi: the body reaches beyond the fluid's box, which ends at it (a wall); only its "
+                    "part inside the box is wetted (else an outline leaving the box is an error)"),
+       optional("robin_stiffness", positive("Pa/m"),
+                "tied: the side that reads the force adds a spring of this stiffness per area towards "
+                "its last coupling iterate (a Robin condition, zero once the iterates agree): for a "
+                "body held only by the tie (a floating stamp on a layer) and to make the iteration "
+                "contract; about the neighbour's stiffness per area, e.g. E / thickness of a layer"),
        optional("nitsche_tangential", positive(""),
                 "fpi: 1/gamma_t of the Beavers-Joseph terms (default: the fluid's stabilisation.nitsche)")},
       "An interface between two bodies of the scene.");
@@ -321,12 +331,13 @@ SchemaPtr metric_schema() {
   return object(
       {required("name", string(), "metric name in summary.json"),
        required("type",
-                choice({"final", "max", "min", "amplitude", "period", "relative_drift", "relative_error", "at_time",
-                        "max_of", "expression", "roughness", "spread", "median_spread"}),
-                "final/max/min/amplitude of a monitor; period: mean period from upward zero "
+                choice({"final", "max", "min", "max_abs", "amplitude", "period", "relative_drift", "relative_error",
+                        "at_time", "at_times", "max_of", "expression", "roughness", "spread", "median_spread"}),
+                "final/max/min/max_abs (largest |value|)/amplitude of a monitor; period: mean period from upward zero "
                 "crossings about the mean; relative_drift: max |m(t) - m(0)| / |m(0)|; "
                 "relative_error: |value - reference| / |reference| of a metric or monitor; "
-                "at_time: a monitor's value at `time` (linear interpolation); max_of: the largest "
+                "at_time: a monitor's value at `time` (linear interpolation); at_times: a list, a monitor's or a "
+                "case curve's values at `times`; max_of: the largest "
                 "of this run's metrics matching the pattern `of` (a * wildcard); expression: `of` is "
                 "an expression of the metrics defined before it and the parameters; roughness: the "
                 "largest second difference of a monitor over its range (spikes in a smooth history); "
@@ -336,6 +347,7 @@ SchemaPtr metric_schema() {
        required("of", string(), "monitor (or, for relative_error, metric; for spreads a pattern) it is computed from"),
        optional("reference", expression({}), "reference value (relative_error)"),
        optional("time", number("s"), "time of an at_time metric"),
+       optional("times", list(number("s")), "times of an at_times metric"),
        optional("from", number("s"), "monitor metrics: use only the history from this time on")},
       "A derived metric.");
 }
@@ -360,6 +372,24 @@ SchemaPtr output_schema() {
                     "coupled runs: write the restart state every n windows and after the last "
                     "one (0 = only after the last; `orchestrator run --restart-from`)")},
       "Field output (HDF5 + XDMF).");
+}
+
+SchemaPtr plot_schema() {
+  return object(
+      {required("name", string(), "file name of the picture in plots/ (NAME.png, or NAME_tT.png per time)"),
+       required("type", choice({"metrics_xy", "fields"}),
+                "metrics_xy: one list metric over another (e.g. a leak per load level); fields: a body's "
+                "nodal fields on its deformed mesh at given times"),
+       optional("x", string(), "metrics_xy: the list metric on the horizontal axis"),
+       optional("y", string(), "metrics_xy: the list metric on the vertical axis"),
+       optional("xlabel", string(), "axis label (default: the metric's name)"),
+       optional("ylabel", string(), "axis label (default: the metric's name)"),
+       optional("body", string(), "fields: the body"),
+       optional("fields", list(string()), "fields: nodal fields of the body's output (e.g. pressure, porosity)"),
+       optional("times", list(number("s")), "fields: times (the last output at or before each)"),
+       with_default("stretch", positive(""), "1", "fields: vertical stretch of the picture (thin layers)"),
+       with_default("log_y", boolean(), "false", "metrics_xy: logarithmic vertical axis")},
+      "A plot the run's post-processing draws into plots/.");
 }
 
 SchemaPtr coupling_schema() {
@@ -457,6 +487,7 @@ Schema build() {
                    with_default("monitors", list(monitor_schema()), "[]", "monitored time series"),
                    with_default("metrics", list(metric_schema()), "[]", "derived metrics"),
                    with_default("study", study_schema(), "{}", "refinement and variant studies"),
+                   with_default("plots", list(plot_schema()), "[]", "extra plots of the results"),
                    with_default("output", output_schema(), "{}", "field output")},
                   "A case describes one scene. Numbers may be written as expressions of `parameters`; SI "
                   "units throughout; 2D quantities are per unit depth.");

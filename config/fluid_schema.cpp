@@ -52,7 +52,10 @@ SchemaPtr embedded_schema() {
   auto s = object({required("name", string(), "name of the body (forces are reported as <name>_fx, <name>_fy)"),
                    optional("circle", circle, "a circle"),
                    optional("polygon", list(vec2(number("m")), 3), "a closed polygon [[x, y], ...], vertices in order"),
-                   optional("motion", motion, "prescribed rigid motion (default: at rest)")},
+                   optional("motion", motion, "prescribed rigid motion (default: at rest)"),
+                   with_default("beyond_box", boolean(), "false",
+                                "the body reaches beyond the fluid's box (the box ends at it): only its part "
+                                "inside is wetted (else a vertex outside the box is an error)")},
                   "A rigid body embedded in the fluid box: its boundary cuts the background grid.");
   s->one_of = {"circle", "polygon"};
   s->one_of_required = true;

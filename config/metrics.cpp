@@ -2,6 +2,7 @@
 
 #include "base/text.hpp"
 #include "config/case_file.hpp"
+#include "config/case_values.hpp"
 #include "fem/expression.hpp"
 
 #include <algorithm>
@@ -50,8 +51,19 @@ namespace {
 bool glob_match(const std::string& pattern, const std::string& s);
 }  // namespace
 
+namespace {
+// A series' value at t, linearly interpolated between its samples.
+double value_at(const TimeSeries& s, double t) {
+  size_t k = 1;
+  while (k + 1 < s.t.size() && s.t[k] < t) ++k;
+  if (s.t.size() < 2) return s.v[0];
+  const double a = (t - s.t[k - 1]) / (s.t[k] - s.t[k - 1]);
+  return (1 - a) * s.v[k - 1] + a * s.v[k];
+}
+}  // namespace
+
 void derive_case_metrics(const cfg::CaseFile& c, const std::vector<std::pair<std::string, const TimeSeries*>>& series,
-                         std::map<std::string, double>& metrics) {
+                         std::map<std::string, double>& metrics, ListMetrics* lists) {
   std::vector<std::string> names;
   for (const auto& [name, s] : series) {
     metrics[name] = series_final(*s);
@@ -98,6 +110,28 @@ void derive_case_metrics(const cfg::CaseFile& c, const std::vector<std::pair<std
     const TimeSeries* mon = nullptr;
     for (const auto& [n, s] : series)
       if (n == of) mon = s;
+    if (type == "at_times") {  // a list: a monitor's values, or a case curve's, at `times`
+      if (!d["times"] || d["times"].size() == 0) c.fail(d, "an at_times metric needs 'times' (a list)");
+      TimeCurve curve;
+      const bool is_curve = !mon && c.root()["curves"] && c.root()["curves"][of];
+      if (is_curve) {
+        YAML::Node holder;
+        holder["curve"] = of;
+        curve = cfg::curve_from_case(c, holder);
+      } else if (!mon) {
+        c.fail(d["of"], "metric '" + name + "' refers to '" + of + "', which is neither a monitor nor a curve" +
+                            did_you_mean(of, names));
+      }
+      std::vector<double> values;
+      for (const YAML::Node& tn : d["times"]) {
+        const double t = c.number(tn);
+        if (!is_curve && (t < mon->t.front() - 1e-12 || t > mon->t.back() + 1e-12))
+          c.fail(tn, "metric '" + name + "': time " + std::to_string(t) + " is outside the run");
+        values.push_back(is_curve ? curve(t) : value_at(*mon, t));
+      }
+      if (lists) (*lists)[name] = values;
+      continue;
+    }
     if (!mon)
       c.fail(d["of"],
              "metric '" + name + "' refers to monitor '" + of + "', which does not exist" + did_you_mean(of, names),
@@ -116,10 +150,7 @@ void derive_case_metrics(const cfg::CaseFile& c, const std::vector<std::pair<std
       const double t = c.number(d["time"]);
       if (s.t.empty() || t < s.t.front() - 1e-12 || t > s.t.back() + 1e-12)
         c.fail(d["time"], "metric '" + name + "': time " + std::to_string(t) + " is outside the run");
-      size_t k = 1;
-      while (k + 1 < s.t.size() && s.t[k] < t) ++k;
-      const double a = s.t.size() > 1 ? (t - s.t[k - 1]) / (s.t[k] - s.t[k - 1]) : 0;
-      metrics[name] = s.t.size() > 1 ? (1 - a) * s.v[k - 1] + a * s.v[k] : s.v[0];
+      metrics[name] = value_at(s, t);
       continue;
     }
     if (type == "roughness") {
@@ -128,6 +159,12 @@ void derive_case_metrics(const cfg::CaseFile& c, const std::vector<std::pair<std
       for (size_t k = 1; k + 1 < s.v.size(); ++k) r = std::max(r, std::abs(s.v[k + 1] - 2 * s.v[k] + s.v[k - 1]));
       const double range = series_max(s) - series_min(s);
       metrics[name] = range > 0 ? r / range : 0.0;
+      continue;
+    }
+    if (type == "max_abs") {
+      double m = 0;
+      for (double v : s.v) m = std::max(m, std::abs(v));
+      metrics[name] = s.v.empty() ? std::nan("") : m;
       continue;
     }
     metrics[name] = type == "final"       ? series_final(s)

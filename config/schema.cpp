@@ -1,6 +1,7 @@
 #include "config/schema.hpp"
 
 #include <cmath>
+#include <set>
 #include <sstream>
 
 #include "base/errors.hpp"
@@ -348,9 +349,12 @@ std::string markdown(const Schema& schema, const std::string& title) {
   std::ostringstream out;
   out << "# " << title << "\n";
   std::vector<std::pair<std::string, const Schema*>> pending{{"", &schema}};
+  std::set<std::string> written;  // variants sharing a sub-schema (a mesh) print it once
   for (size_t i = 0; i < pending.size(); ++i) {
     auto [path, s] = pending[i];
-    markdown_object(out, *s, path, pending);
+    std::ostringstream section;
+    markdown_object(section, *s, path, pending);
+    if (written.insert(section.str()).second) out << section.str();
   }
   return out.str();
 }

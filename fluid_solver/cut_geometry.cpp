@@ -97,6 +97,33 @@ struct Dsu {
   int find(int a) { return parent[size_t(a)] == a ? a : parent[size_t(a)] = find(parent[size_t(a)]); }
   void join(int a, int b) { parent[size_t(find(a))] = find(b); }
 };
+
+// Area of the polygon (ccw) inside the box [lo, hi], by Sutherland-Hodgman against its four
+// sides: only coordinate comparisons and axis-line intersections, robust at any degeneracy.
+// A concave polygon's clip has zero-area bridges along the box, which leave the area exact.
+double area_in_box(const std::vector<Vec2>& poly, const Vec2& lo, const Vec2& hi) {
+  std::vector<Vec2> cur = poly, next;
+  for (int side = 0; side < 4 && !cur.empty(); ++side) {
+    const int k = side % 2;  // the coordinate the side bounds
+    const bool upper = side >= 2;
+    const double bound = upper ? hi[k] : lo[k];
+    auto inside = [&](const Vec2& p) { return upper ? p[k] <= bound : p[k] >= bound; };
+    next.clear();
+    for (size_t i = 0; i < cur.size(); ++i) {
+      const Vec2 &a = cur[i], &b = cur[(i + 1) % cur.size()];
+      const bool ia = inside(a), ib = inside(b);
+      if (ia) next.push_back(a);
+      if (ia != ib) {
+        const double t = (bound - a[k]) / (b[k] - a[k]);
+        Vec2 x = a + t * (b - a);
+        x[k] = bound;
+        next.push_back(x);
+      }
+    }
+    std::swap(cur, next);
+  }
+  return cur.size() < 3 ? 0.0 : polygon_area(cur);
+}
 }  // namespace
 
 std::array<int, 4> BackgroundGrid::cell_nodes(int c) const {
@@ -141,6 +168,20 @@ std::vector<Vec2> circle_polygon(const Vec2& centre, double radius, int n) {
   return v;
 }
 
+std::vector<std::pair<Vec2, Vec2>> side_fluid_parts(const CellCut& cell, const Vec2& a, const Vec2& b, const Vec2& n,
+                                                    double tol) {
+  std::vector<std::pair<Vec2, Vec2>> parts;
+  const double len = (b - a).norm();
+  for (const std::vector<Vec2>& ring : cell.polygons)
+    for (size_t k = 0; k < ring.size(); ++k) {
+      const Vec2 &p = ring[k], &q = ring[(k + 1) % ring.size()];
+      if (std::abs((p - a).dot(n)) > tol || std::abs((q - a).dot(n)) > tol) continue;
+      if ((q - p).norm() <= tol * len) continue;
+      parts.push_back({p, q});
+    }
+  return parts;
+}
+
 CutMesh::CutMesh(BackgroundGrid grid, CutOptions options) : grid_(std::move(grid)), options_(options) {
   cells_.assign(size_t(grid_.n_cells()), CellCut{});
   const int nx = grid_.nx(), ny = grid_.ny();
@@ -173,11 +214,11 @@ std::vector<BodyBoundary> CutMesh::checked_outlines(const std::vector<BodyBounda
       reversed[bi] = 1;
     }
     for (const Vec2& p : b.vertices)
-      if (p.x() < box_lo.x() || p.x() > box_hi.x() || p.y() < box_lo.y() || p.y() > box_hi.y())
+      if (!b.may_leave_box && (p.x() < box_lo.x() || p.x() > box_hi.x() || p.y() < box_lo.y() || p.y() > box_hi.y()))
         throw OutlineError(b.name, "body '" + b.name + "' leaves the fluid box: vertex (" + std::to_string(p.x()) +
                                        ", " + std::to_string(p.y()) + ") is outside [" + std::to_string(box_lo.x()) +
                                        ", " + std::to_string(box_hi.x()) + "] x [" + std::to_string(box_lo.y()) + ", " +
-                                       std::to_string(box_hi.y()) + "]; enlarge the box or move the body");
+                                       std::to_string(box_hi.y()) + "]; enlarge the box, move the body, or set beyond_box: true on it (its interface) if it reaches beyond the box by design");
     // Vertices within 1e-10 of a cell size from a grid line are put on it: round-off in the
     // coordinates must not leave an edge a hair off a grid line, between two cells.
     for (Vec2& p : b.vertices) snap_to_grid(grid_, p);
@@ -317,18 +358,48 @@ void CutMesh::classify_cells(const Outlines& o, const std::vector<char>& has_pie
   }
 }
 
+// Boost.Geometry's floating-point overlay (rescaling is off, see CMakeLists.txt) can return a
+// wrong difference when a vertex lies within ~1e-11 ... 1e-7 cell sizes of a grid line, or an
+// edge passes that close to a grid node: a body that starts on grid lines and moves a hair does
+// exactly that. The fluid area is therefore checked against the robust clip of each body
+// (area_in_box), and a failed cell is cut again with the bodies shifted by 1e-6 cell sizes,
+// out of the near-degenerate range (its volume then lies 1e-6 h off its interface pieces).
+namespace {
+BMulti cell_fluid(const BackgroundGrid& grid, const std::vector<BodyBoundary>& bodies, int c,
+                  const std::vector<int>& candidates) {
+  const Vec2 lo = grid.lower(c), hi = grid.upper(c);
+  const double cell_area = (hi - lo).prod(), h = grid.h(c);
+  for (int attempt = 0; attempt < 9; ++attempt) {
+    const double angle = 2.39996 * attempt, size = attempt == 0 ? 0.0 : 1e-6 * h * (1 + attempt / 3);
+    const Vec2 shift = size * Vec2(std::cos(angle), std::sin(angle));
+    BMulti fluid{box_polygon(lo, hi)};
+    double covered_sum = 0, covered_max = 0;
+    for (int b : candidates) {
+      std::vector<Vec2> moved = bodies[size_t(b)].vertices;
+      for (Vec2& p : moved) p += shift;
+      const double covered = area_in_box(moved, lo, hi);
+      covered_sum += covered, covered_max = std::max(covered_max, covered);
+      BPolygon poly;
+      for (const Vec2& p : moved) poly.outer().push_back(bp(p));
+      poly.outer().push_back(bp(moved.front()));
+      BMulti rest;
+      bg::difference(fluid, poly, rest);
+      fluid = std::move(rest);
+    }
+    // Touching or overlapping bodies cover between the largest and the sum of their areas.
+    const double area = bg::area(fluid), tol = 1e-6 * cell_area;  // failures are gross (a cell full or empty)
+    if (area <= cell_area - covered_max + tol && area >= cell_area - covered_sum - tol) return fluid;
+  }
+  throw std::runtime_error("fluid grid cell " + std::to_string(c) +
+                           ": the cut geometry is inconsistent even after shifting the bodies by "
+                           "1e-6 cell sizes (please report this case)");
+}
+}  // namespace
+
 void CutMesh::cut_cell(int c, const std::vector<int>& candidates) {
   CellCut& cc = cells_[size_t(c)];
   const Vec2 lo = grid_.lower(c), hi = grid_.upper(c);
-  BMulti fluid{box_polygon(lo, hi)};
-  for (int b : candidates) {
-    BPolygon poly;
-    for (const Vec2& p : bodies_[size_t(b)].vertices) poly.outer().push_back(bp(p));
-    poly.outer().push_back(bp(bodies_[size_t(b)].vertices.front()));
-    BMulti rest;
-    bg::difference(fluid, poly, rest);
-    fluid = std::move(rest);
-  }
+  const BMulti fluid = cell_fluid(grid_, bodies_, c, candidates);
   const double cell_area = (hi - lo).prod();
   const double area = bg::area(fluid);
   cc.fluid_fraction = std::clamp(area / cell_area, 0.0, 1.0);

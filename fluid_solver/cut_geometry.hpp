@@ -49,6 +49,7 @@ struct BackgroundGrid {
 struct BodyBoundary {
   std::string name;
   std::vector<Vec2> vertices;
+  bool may_leave_box = false;  // a wall the box ends at: only its part inside is wetted
 };
 
 enum class CellKind { fluid, cut, outside };
@@ -156,5 +157,9 @@ class CutMesh {
 double polygon_area(const std::vector<Vec2>& ring);  // signed, counter-clockwise positive
 // Closed polygon approximating a circle by n segments whose vertices lie on the circle.
 std::vector<Vec2> circle_polygon(const Vec2& centre, double radius, int n);
+// The fluid parts of the side a-b (outer normal n) of a cut cell: its fluid polygons' edges on
+// that side (within tol of it), each as a segment.
+std::vector<std::pair<Vec2, Vec2>> side_fluid_parts(const CellCut& cell, const Vec2& a, const Vec2& b, const Vec2& n,
+                                                    double tol);
 
 }  // namespace asperity::cut

@@ -1,5 +1,6 @@
 #include "fluid_solver/fluid_adapter.hpp"
 
+#include <limits>
 #include <numeric>
 
 #include "coupling_lib/binding/body_binding.hpp"
@@ -85,6 +86,7 @@ void FluidAdapter::connect(app::Participant& p) {
     d.seepage.assign(d.loop.size(), Vec2::Zero());
     d.permeability.assign(d.loop.size(), 0.0);
   }
+  find_shared_vertices();
   field_ = std::make_unique<FluidField>(std::move(setup_));
   field_->retain_cells_within_step(true);
   field_->set_motion_limit(2);
@@ -96,11 +98,51 @@ void FluidAdapter::connect(app::Participant& p) {
   monitors_ = read_monitors(ctx_.c, *field_);
 }
 
+void FluidAdapter::find_shared_vertices() {
+  double size = 0;
+  for (const auto& [b, d] : driven_)
+    for (const Vec2& v : d.reference) size = std::max(size, v.cwiseAbs().maxCoeff());
+  const double tol = 1e-12 * size;
+  double h = std::numeric_limits<double>::infinity();
+  for (int c = 0; c < setup_.grid.n_cells(); ++c) h = std::min(h, setup_.grid.h(c));
+  for (auto a = driven_.begin(); a != driven_.end(); ++a) {
+    const std::vector<Vec2>& ra = a->second.reference;
+    double area = 0;  // the orientation of a's loop
+    for (size_t i = 0; i < ra.size(); ++i) {
+      const Vec2 &p = ra[i], &q = ra[(i + 1) % ra.size()];
+      area += p.x() * q.y() - q.x() * p.y();
+    }
+    for (auto b = std::next(a); b != driven_.end(); ++b)
+      for (size_t i = 0; i < ra.size(); ++i)
+        for (size_t j = 0; j < b->second.reference.size(); ++j) {
+          if ((ra[i] - b->second.reference[j]).norm() > tol) continue;
+          // a's inward direction at vertex i: its two edges' inward normals, averaged
+          const Vec2 prev = ra[i] - ra[(i + ra.size() - 1) % ra.size()], next = ra[(i + 1) % ra.size()] - ra[i];
+          auto inward = [&](const Vec2& e) { return Vec2(area > 0 ? -e.y() : e.y(), area > 0 ? e.x() : -e.x()); };
+          const Vec2 n = (inward(prev).normalized() + inward(next).normalized()).normalized();
+          shared_.push_back({a->first, int(i), b->first, int(j), 1e-3 * h * n});
+        }
+  }
+}
+
+NewtonReport FluidAdapter::solve_step(double t) {
+  for (const auto& [b, d] : driven_) drive(b);
+  return field_->solve_step(t);
+}
+
 void FluidAdapter::drive(int body) {
   const Driven& d = driven_.at(body);
-  std::vector<Vec2> x(d.loop.size());
+  std::vector<Vec2> x(d.loop.size()), v = d.velocity;
   for (size_t k = 0; k < x.size(); ++k) x[k] = d.reference[k] + d.displacement[k];
-  field_->drive_body(body, x, d.velocity);
+  for (const SharedVertex& s : shared_) {
+    if (s.body_a != body && s.body_b != body) continue;
+    const Driven &da = driven_.at(s.body_a), &db = driven_.at(s.body_b);
+    const size_t k = size_t(s.body_a == body ? s.k_a : s.k_b);
+    x[k] = da.reference[size_t(s.k_a)] + 0.5 * (da.displacement[size_t(s.k_a)] + db.displacement[size_t(s.k_b)]);
+    if (s.body_b == body) x[k] += s.into_a;
+    v[k] = 0.5 * (da.velocity[size_t(s.k_a)] + db.velocity[size_t(s.k_b)]);
+  }
+  field_->drive_body(body, x, v);
   if (field_->setup().bodies[size_t(body)].porous) field_->drive_porous(body, d.seepage, d.permeability);
 }
 
@@ -116,7 +158,6 @@ void FluidAdapter::read(const app::BodyBinding& b, std::span<const double> value
     for (size_t k = 0; k < d.loop.size(); ++k)
       target[k] = {values[size_t(2 * d.loop[k])], values[size_t(2 * d.loop[k] + 1)]};
   }
-  drive(body);
 }
 
 std::vector<double> FluidAdapter::write(const app::BodyBinding& b) const {

@@ -32,7 +32,7 @@ class FluidAdapter {
   std::vector<double> write(const app::BodyBinding& b) const;
   Checkpoint checkpoint() const { return field_->checkpoint(); }
   void restore(const Checkpoint& c) { field_->restore(c); }
-  NewtonReport solve_step(double t) { return field_->solve_step(t); }
+  NewtonReport solve_step(double t);
   void accept_step() { field_->accept_step(); }
   double time() const { return field_->time(); }
   // Solved, but the interface moved more than a cell: the coupling must not end a window on it.
@@ -58,6 +58,17 @@ class FluidAdapter {
     std::vector<double> permeability;
   };
   void drive(int body);
+  // Vertices of two wetted bodies at the same reference point are one glued material point (a
+  // solid tied to a layer on matching nodes): the fluid moves both with the mean of the two
+  // bodies' iterates, so that no sliver of fluid opens between them while the tie converges,
+  // and moves b's copy 1e-3 cell sizes into a (into_a): the bodies then overlap along their
+  // glued edges instead of sharing them exactly, which the polygon Booleans cannot resolve.
+  struct SharedVertex {
+    int body_a, k_a, body_b, k_b;
+    Vec2 into_a;
+  };
+  void find_shared_vertices();
+  std::vector<SharedVertex> shared_;
 
   const app::ParticipantContext& ctx_;
   Logger log_;

@@ -192,6 +192,7 @@ FluidSetup fluid_setup_from_case(const cfg::CaseFile& c, const YAML::Node& body)
       b.offset = [ox, oy](double t) { return Vec2(ox({t}), oy({t})); };
       b.angle = [an](double t) { return an({t}); };
     }
+    b.beyond_box = e["beyond_box"].as<bool>();
     s.bodies.push_back(std::move(b));
   }
   // Solid boundaries wetted by this fluid (fsi interfaces): embedded bodies driven by the solid;
@@ -208,6 +209,7 @@ FluidSetup fluid_setup_from_case(const cfg::CaseFile& c, const YAML::Node& body)
         if (o.name == b.name)
           c.fail(side, "the fluid already has an embedded body '" + b.name + "'", "name the interface side differently");
       b.driven = true;  // vertices and velocities come from the solid or the layer
+      b.beyond_box = in["beyond_box"].as<bool>();
       if (type == "fpi") {
         EmbeddedBody::Porous pb;
         pb.alpha_bj = in["alpha_bj"].as<double>();

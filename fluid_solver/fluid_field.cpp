@@ -107,7 +107,7 @@ void FluidField::set_initial_velocity(const VectorField& u0) {
 void FluidField::update_geometry(double t) {
   auto t0 = Clock::now();
   std::vector<cut::BodyBoundary> bodies;
-  for (const EmbeddedBody& b : setup_.bodies) bodies.push_back({b.name, b.vertices_at(t)});
+  for (const EmbeddedBody& b : setup_.bodies) bodies.push_back({b.name, b.vertices_at(t), b.beyond_box});
   cut_body_vertices_.clear();
   for (const cut::BodyBoundary& b : bodies) cut_body_vertices_.push_back(b.vertices);
   cut_.retain(retention_.engage());
@@ -284,16 +284,15 @@ void FluidField::cell_terms(int c, const T* x, T* R) const {
     else if (side == 2 && j == 0) a = lo, b = Vec2(hi.x(), lo.y()), n = Vec2(0, -1);
     else if (side == 3 && j == g.ny() - 1) a = Vec2(lo.x(), hi.y()), b = hi, n = Vec2(0, 1);
     else continue;
-    const double L = (b - a).norm();
-    for (double s : gauss_points(2).x) {
-      const Vec2 p = a + 0.5 * (1 + s) * (b - a);
-      // Parts of the side covered by a body are not fluid (checked point by point).
-      if (cc.kind == cut::CellKind::cut) {
-        bool covered = false;
-        for (const cut::InterfacePiece& piece : cc.interface)
-          if ((p - piece.a).dot(piece.normal) > 0 && (p - piece.b).dot(piece.normal) > 0) covered = true;
-        if (covered) continue;
-      }
+    // A cut cell's side is fluid where its fluid polygons have edges on it: integrating over
+    // those exactly keeps a uniform pressure an exact solution where a body meets the side.
+    std::vector<std::pair<Vec2, Vec2>> parts;
+    if (cc.kind == cut::CellKind::cut) parts = side_fluid_parts(cc, a, b, n, 1e-9 * h);
+    else parts.push_back({a, b});
+    for (const auto& [pa, pb] : parts) {
+      const double L = (pb - pa).norm();
+      for (double s : gauss_points(2).x) {
+        const Vec2 p = pa + 0.5 * (1 + s) * (pb - pa);
       double t[2] = {0, 0};
       if (sc.type == SideCondition::Type::traction) {
         Vec2 tv = sc.value(p, t_new_);
@@ -301,6 +300,7 @@ void FluidField::cell_terms(int c, const T* x, T* R) const {
         t[0] = tv.x(), t[1] = tv.y();
       }
       kernels::outer_point(setup_.flow, x, shape(c, p), n, t, sc.type == SideCondition::Type::do_nothing, 0.5 * L, R);
+      }
     }
   }
 }

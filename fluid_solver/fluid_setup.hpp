@@ -55,6 +55,8 @@ struct EmbeddedBody {
     std::vector<double> permeability;
   };
   std::optional<Porous> porous;
+  // The body reaches beyond the fluid's box (the box ends at it): only its part inside is wetted.
+  bool beyond_box = false;
   std::vector<Vec2> vertices_at(double t) const;
   Vec2 velocity_at(const Vec2& x, double t) const;
 };

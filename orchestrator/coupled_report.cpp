@@ -115,13 +115,15 @@ json monitor_metrics(const cfg::CaseFile& c, const std::string& dir, const std::
   for (const auto& [n, s] : owned)
     if (!s.t.empty()) series.emplace_back(n, &s);
   std::map<std::string, double> m;
+  ListMetrics lists;
   try {
-    derive_case_metrics(c, series, m);
+    derive_case_metrics(c, series, m, &lists);
   } catch (const std::exception& e) {
     error = e.what();
   }
   json out = json::object();
   for (const auto& [k, v] : m) out[k] = v;
+  for (const auto& [k, v] : lists) out[k] = v;
   return out;
 }
 

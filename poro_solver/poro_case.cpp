@@ -1,5 +1,7 @@
 #include "poro_solver/poro_case.hpp"
 
+#include <algorithm>
+
 #include "base/text.hpp"
 #include "config/case_checks.hpp"
 #include "config/case_mesh.hpp"
@@ -60,6 +62,22 @@ PoroSetup poro_setup_from_case(const cfg::CaseFile& c, const YAML::Node& body) {
     pc.value = c.expression(bc["value"][0], kXYT);
     pc.curve = cfg::curve_from_case(c, bc);
     s.pressures.push_back(std::move(pc));
+  }
+  // A boundary tied to a solid is impermeable (eq:psci_nopen: the solid takes no fluid): no
+  // outflow there unless the case says so already.
+  for (const YAML::Node& in : c.root()["interfaces"]) {
+    if (in["type"].as<std::string>() != "tied") continue;
+    const std::string a = in["between"][0].as<std::string>(), b = in["between"][1].as<std::string>();
+    for (const auto& [mine, other] : {std::pair{a, b}, std::pair{b, a}}) {
+      if (mine.substr(0, mine.find('.')) != s.name) continue;
+      const std::string other_body = other.substr(0, other.find('.'));
+      bool solid = false;
+      for (const YAML::Node& ob : c.root()["bodies"])
+        if (ob["name"].as<std::string>() == other_body) solid = ob["type"].as<std::string>() == "solid";
+      const std::string boundary = mine.substr(mine.find('.') + 1);
+      if (solid && std::find(s.no_outflow.begin(), s.no_outflow.end(), boundary) == s.no_outflow.end())
+        s.no_outflow.push_back(boundary);
+    }
   }
   for (const YAML::Node& sec : body["sections"]) {
     Section x;

@@ -124,7 +124,8 @@ class MandelCheck final : public ReferenceCheck {
 class LayerLeakCheck final : public ReferenceCheck {
  public:
   LayerLeakCheck(std::string section, std::string stress, std::string inlet, std::string outlet,
-                 std::vector<double> times, const PoroField& f, const RunDirectory& dir, const std::string& prefix)
+                 std::vector<double> times, double length, const PoroField& f, const RunDirectory& dir,
+                 const std::string& prefix)
       : section_(std::move(section)),
         stress_(std::move(stress)),
         inlet_(std::move(inlet)),
@@ -134,7 +135,7 @@ class LayerLeakCheck final : public ReferenceCheck {
              {"t", "solid_stress", "p_in", "p_out", "leak_rate", "leak_rate_1d", "rel_err"}) {
     Bounds b = bounds(f.mesh());
     H0_ = b.y1 - b.y0;
-    L_ = b.x1 - b.x0;
+    L_ = length > 0 ? length : b.x1 - b.x0;
   }
   void record(const PoroField& f, double t, int) override {
     if (time_index(times_, t) < 0) return;
@@ -221,8 +222,9 @@ std::unique_ptr<ReferenceCheck> make_reference_check(const cfg::CaseFile& c, con
   bool found = false;
   for (const Section& s : f.setup().sections) found = found || s.name == section;
   if (!found) c.fail(r["section"], "layer '" + f.setup().name + "' has no section '" + section + "'");
+  const double length = r["length"] ? c.number(r["length"]) : 0.0;
   return std::make_unique<LayerLeakCheck>(section, boundary("stress_boundary"), boundary("inlet"), boundary("outlet"),
-                                          times, f, dir, prefix);
+                                          times, length, f, dir, prefix);
 }
 
 }  // namespace asperity::poro

@@ -15,12 +15,16 @@ SolidAdapter::SolidAdapter(const app::ParticipantContext& ctx)
           },
           [&](const SolidField& f) { return read_monitors(ctx.c, {&f}, true); }) {
   coupling::check_quantities(bindings_, program, {Quantity::displacement, Quantity::force},
-                             {Quantity::displacement, Quantity::position, Quantity::velocity, Quantity::force});
+                             {Quantity::displacement, Quantity::position, Quantity::velocity, Quantity::force}, true);
 }
 
 void SolidAdapter::read(const app::BodyBinding& b, std::span<const double> values) {
-  if (b.quantity == Quantity::displacement) field_.set_interface_displacements(b.boundary, values);
-  else field_.set_interface_forces(b.boundary, values);
+  if (b.read_back) field_.set_interface_spring_anchor(b.boundary, values);
+  else if (b.quantity == Quantity::displacement) field_.set_interface_displacements(b.boundary, values);
+  else {
+    field_.set_interface_forces(b.boundary, values);
+    if (b.robin_stiffness > 0) field_.set_interface_spring(b.boundary, b.robin_stiffness);
+  }
 }
 
 std::vector<double> SolidAdapter::write(const app::BodyBinding& b) const {

@@ -285,6 +285,14 @@ double residual_rise(const NewtonReport& rep) {
 }  // namespace
 
 NewtonReport SolidField::solve_step(double t_new) {
+  if (!interface_springs_.empty()) {
+    spring_anchor_ = u_iterate_.empty() ? u_ : u_iterate_;
+    for (const auto& [boundary, d] : given_anchor_) {
+      const std::vector<int> nodes = setup_.mesh.boundary_nodes(boundary);
+      for (size_t j = 0; j < nodes.size(); ++j)
+        for (int i = 0; i < 2; ++i) spring_anchor_[size_t(2 * nodes[j] + i)] = d[2 * j + size_t(i)];
+    }
+  }
   begin_step(t_new);
   predict();
   const std::vector<double> start = u_;
@@ -400,6 +408,13 @@ void SolidField::assemble(bool with_jacobian) {
     }
     assembler_->add_cell(c, with_jacobian ? Ke.data() : nullptr, Re.data());
   }
+  for (const auto& [boundary, springs] : interface_springs_)
+    for (const auto& [node, k] : springs)
+      for (int i = 0; i < 2; ++i) {
+        const int dof = 2 * node + i;
+        const double r = k * (u_[size_t(dof)] - spring_anchor_[size_t(dof)]);
+        assembler_->add_dofs(std::span<const int>(&dof, 1), with_jacobian ? &k : nullptr, &r);
+      }
   // Boundary loads at t_new (theta-weighted) and the old net force (1 - theta weighted).
   std::vector<double> extra(size_t(dofs_.n_dofs()), 0.0);
   add_external_loads(t_new_, -th, extra);
@@ -577,6 +592,26 @@ void SolidField::set_interface_forces(const std::string& boundary, std::span<con
     throw UserError("interface forces on '" + boundary + "': expected " + std::to_string(2 * n) +
                     " values (2 per node), got " + std::to_string(forces.size()));
   interface_forces_[boundary].assign(forces.begin(), forces.end());
+}
+
+void SolidField::set_interface_spring(const std::string& boundary, double stiffness_per_area) {
+  const Mesh<2>& m = setup_.mesh;
+  std::map<int, double> share;  // each node's half of its boundary facets
+  for (const auto& f : m.boundary(boundary)) {
+    const auto nodes = m.facet_nodes(f);
+    const double L = (m.nodes[size_t(nodes[1])] - m.nodes[size_t(nodes[0])]).norm();
+    for (int n : nodes) share[n] += 0.5 * L;
+  }
+  std::vector<std::pair<int, double>>& springs = interface_springs_[boundary];
+  springs.clear();
+  for (const auto& [n, L] : share) springs.push_back({n, stiffness_per_area * L});
+}
+
+void SolidField::set_interface_spring_anchor(const std::string& boundary, std::span<const double> displacement) {
+  if (displacement.size() != 2 * setup_.mesh.boundary_nodes(boundary).size())
+    throw UserError("spring anchor on '" + boundary + "': expected 2 values per node, got " +
+                    std::to_string(displacement.size()));
+  given_anchor_[boundary].assign(displacement.begin(), displacement.end());
 }
 
 std::vector<double> SolidField::interface_positions(const std::string& boundary) const {

@@ -104,6 +104,14 @@ class SolidField final : public NonlinearProblem {
   InterfaceMesh interface_mesh(const std::string& boundary) const { return asperity::interface_mesh(mesh(), boundary); }
   // Nodal forces (2 per interface node, in the order of interface_mesh().nodes) acting at t_new.
   void set_interface_forces(const std::string& boundary, std::span<const double> forces);
+  // A Robin spring on a boundary that reads forces: stiffness per reference area (lumped on its
+  // nodes) towards the last converged solve (a coupling iterate). It vanishes once the iterates
+  // agree, and makes a floating body's Dirichlet-Neumann tie well posed (docs/coupling.md).
+  void set_interface_spring(const std::string& boundary, double stiffness_per_area);
+  // The springs' anchor given from outside (2 per node, interface_mesh order): the coupling's
+  // accelerated value of this body's own interface displacement, so that the body's response is
+  // a function of the coupling data alone (what quasi-Newton methods assume).
+  void set_interface_spring_anchor(const std::string& boundary, std::span<const double> displacement);
   std::vector<double> interface_positions(const std::string& boundary) const;
   std::vector<double> interface_velocities(const std::string& boundary) const;
   std::vector<double> interface_displacements(const std::string& boundary) const;
@@ -185,6 +193,9 @@ class SolidField final : public NonlinearProblem {
   std::vector<Eigen::Matrix<double, 2, 4>> dN0_;  // [cell], centre (F-bar)
   std::vector<Vec2> manufactured_force_;          // [cell * nq + q]
   std::map<std::string, std::vector<double>> interface_forces_;
+  std::map<std::string, std::vector<std::pair<int, double>>> interface_springs_;  // node, stiffness
+  std::vector<double> spring_anchor_;  // the displacement the springs pull towards (this solve)
+  std::map<std::string, std::vector<double>> given_anchor_;  // per boundary, from the coupling
 
   double t_ = 0, t_new_ = 0, dt_ = 0;
   std::vector<double> u_, v_;                  // current state (the trial state during a step)

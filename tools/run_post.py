@@ -232,6 +232,81 @@ def plot_coupling_tables(run, written):
         save(fig, run, "coupling_time.png", written)
 
 
+def read_xdmf_steps(path):
+    """(time, HDF5 group) of each step of a participant's temporal collection."""
+    steps = []
+    for grid in ET.parse(path).getroot().iter("Grid"):
+        time = grid.find("Time")
+        attr = grid.find("Attribute/DataItem")
+        if time is not None and attr is not None:
+            steps.append((float(time.get("Value")), attr.text.strip().split(":")[1].rsplit("/", 1)[0]))
+    return steps
+
+
+def plot_fields(run, spec, written):
+    """Nodal fields of one body on its deformed mesh, one picture per requested time."""
+    import h5py  # only needed for this plot
+    import matplotlib.tri as mtri
+
+    body = spec["body"]
+    xdmf = os.path.join(run, "results", body + ".xdmf")
+    if not os.path.exists(xdmf):
+        return
+    steps = read_xdmf_steps(xdmf)
+    with h5py.File(os.path.join(run, "results", body + ".h5"), "r") as h5:
+        xy = h5["mesh/geometry"][:, :2]
+        quads = h5["mesh/topology"][:]
+        triangles = [[q[0], q[1], q[2]] for q in quads] + [[q[0], q[2], q[3]] for q in quads]
+        for t in spec["times"]:
+            done = [s for s in steps if s[0] <= t + 1e-9]
+            if not done:
+                continue
+            t_out, group = done[-1]
+            x = xy + h5[group + "/displacement"][:, :2]
+            stretch = spec.get("stretch", 1)
+            fields = spec["fields"]
+            fig, axes = plt.subplots(len(fields), 1, figsize=(9, 1.2 + 1.6 * len(fields)), squeeze=False)
+            tri = mtri.Triangulation(x[:, 0] * 1e3, x[:, 1] * 1e3 * stretch, triangles)
+            for ax, name in zip(axes[:, 0], fields):
+                pc = ax.tripcolor(tri, h5[group + "/" + name][:], shading="gouraud", cmap="viridis")
+                fig.colorbar(pc, ax=ax, label=name)
+                ax.set_aspect("auto")
+                ax.set_xlabel("x [mm]")
+                ax.set_ylabel(f"y [mm] x {stretch:g}" if stretch != 1 else "y [mm]")
+            axes[0, 0].set_title(f"{body} at t = {t_out:g} s")
+            save(fig, run, f"{spec['name']}_t{t:g}.png", written)
+
+
+def plot_case_plots(run, written):
+    """The plots a case asks for in its `plots:` section."""
+    case_path = os.path.join(run, "case.yaml")
+    if not os.path.exists(case_path):
+        return
+    import yaml
+
+    with open(case_path) as f:
+        case = yaml.safe_load(f) or {}
+    summary = {}
+    if os.path.exists(os.path.join(run, "summary.json")):
+        with open(os.path.join(run, "summary.json")) as f:
+            summary = json.load(f).get("metrics", {})
+    for spec in case.get("plots") or []:
+        if spec["type"] == "fields":
+            plot_fields(run, spec, written)
+            continue
+        x, y = summary.get(spec["x"]), summary.get(spec["y"])
+        if not isinstance(x, list) or not isinstance(y, list):
+            continue  # the run did not get as far as its metrics
+        fig, ax = plt.subplots(figsize=(6, 4))
+        ax.plot(x, y, "o-", lw=1.5)
+        if spec.get("log_y"):
+            ax.set_yscale("log")
+        ax.set_xlabel(spec.get("xlabel", spec["x"]))
+        ax.set_ylabel(spec.get("ylabel", spec["y"]))
+        ax.grid(alpha=0.3)
+        save(fig, run, spec["name"] + ".png", written)
+
+
 def combine_xdmf(run, written):
     """results.xdmf: every participant's temporal collection in one domain."""
     parts = sorted(glob.glob(os.path.join(run, "results", "*.xdmf")))
@@ -265,6 +340,7 @@ def main():
     plot_coupling(run, written)
     plot_iteration_history(run, written)
     plot_coupling_tables(run, written)
+    plot_case_plots(run, written)
     combine_xdmf(run, written)
     for w in written:
         print(w)

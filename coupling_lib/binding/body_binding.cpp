@@ -39,6 +39,16 @@ std::vector<BodyBinding> body_bindings(const cfg::CaseFile& c, const CouplingCon
                    d.components,
                    reads,
                    {}});
+    if (reads && out.back().quantity == Quantity::force)
+      for (const YAML::Node& in : c.root()["interfaces"])
+        if (in["name"].as<std::string>() == mc.interface && in["robin_stiffness"])
+          out.back().robin_stiffness = in["robin_stiffness"].as<double>();
+    if (reads && d.writer == body) {  // it writes the data and reads the accelerated value back
+      out.back().read = false;
+      out.push_back(out.back());
+      out.back().read = true;
+      out.back().read_back = true;
+    }
   }
   return out;
 }
@@ -116,8 +126,23 @@ YAML::Node case_body(const cfg::CaseFile& c, const std::string& name, const std:
 }
 
 void check_quantities(const std::vector<BodyBinding>& bindings, const std::string& program,
-                      const std::vector<Quantity>& reads, const std::vector<Quantity>& writes) {
+                      const std::vector<Quantity>& reads, const std::vector<Quantity>& writes, bool can_robin) {
   for (const BodyBinding& b : bindings) {
+    if (b.robin_stiffness > 0 && !can_robin)
+      throw UserError(program + " reads the tied force '" + b.data + "' on '" + b.boundary +
+                      "' but has no Robin springs (robin_stiffness): only a solid body has; let the solid "
+                      "side read the force, or remove robin_stiffness");
+    if (b.read_back) {
+      const bool anchor = b.quantity == Quantity::displacement &&
+                          std::any_of(bindings.begin(), bindings.end(), [&](const BodyBinding& o) {
+                            return o.read && o.robin_stiffness > 0 && o.boundary == b.boundary;
+                          });
+      if (!anchor)
+        throw UserError(program + " writes '" + b.data + "' and lists itself among its readers: reading back "
+                        "its own data means only a solid's displacement on a boundary that reads a tied force "
+                        "with robin_stiffness (the springs' anchor); remove it from 'to'");
+      continue;
+    }
     const std::vector<Quantity>& can = b.read ? reads : writes;
     if (std::find(can.begin(), can.end(), b.quantity) != can.end()) continue;
     throw UserError(program + " cannot " + (b.read ? "read '" : "write '") + to_string(b.quantity) + "' (data '" +

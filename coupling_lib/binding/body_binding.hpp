@@ -21,6 +21,10 @@ struct BodyBinding {
   int components = 2;
   bool read = false;
   std::vector<int> to_mesh;  // boundary node j (mesh.boundary_nodes order) -> interface mesh node
+  double robin_stiffness = 0;  // a tied force the body reads: its Robin spring (Pa/m), 0 = none
+  // The body reads back what it writes (implicit schemes: the accelerated value); only a solid's
+  // displacement on a Robin boundary, the springs' anchor, means something so far.
+  bool read_back = false;
 };
 
 // The case's body `name` of type `type` (solid, fluid, poro); throws a UserError naming the
@@ -39,8 +43,11 @@ void match_nodes(std::vector<BodyBinding>& bindings, const Participant& p, const
                  const std::string& body);
 // Every quantity a body reads (writes) is one its field offers, or a UserError naming `program`,
 // the data set and what it can read (write).
+// Throws a UserError for data the program cannot read or write; Robin springs (robin_stiffness)
+// only where can_robin.
 void check_quantities(const std::vector<BodyBinding>& bindings, const std::string& program,
-                      const std::vector<Quantity>& reads, const std::vector<Quantity>& writes);
+                      const std::vector<Quantity>& reads, const std::vector<Quantity>& writes,
+                      bool can_robin = false);
 // Values of a read binding in boundary-node order, and the inverse for writing.
 std::vector<double> read_binding(const Participant& p, const BodyBinding& b);
 void write_binding(Participant& p, const BodyBinding& b, const std::vector<double>& mine);

@@ -82,6 +82,16 @@ Eigen::VectorXd IqnIls::next(const Eigen::VectorXd& x, const Eigen::VectorXd& h)
     // residual many times over, the window goes on with its own.
     if (drop_reused_above_ > 0 && r.norm() > drop_reused_above_ * prev_r_.norm()) drop_reused();
     Column c{r - prev_r_, h - prev_h_, window_};
+    // A step that left the residual as it was (by less than 0.1 %) adds no secant, so the least
+    // squares over the same columns would propose the same step again: a false fixed point. The
+    // columns are dropped and the iteration goes on by relaxation.
+    if (!cols_.empty() && c.v.norm() < 1e-3 * r.norm()) {
+      forget_history();
+      prev_r_ = r;
+      prev_h_ = h;
+      have_prev_ = true;
+      return x + omega0_ * r;
+    }
     if (qr_.insert_front(c.v)) {
       cols_.push_front(std::move(c));
       apply_filter();

@@ -65,9 +65,11 @@ void Controller::scatter(const Eigen::VectorXd& x) {
 }
 
 void Controller::update_weights(const std::map<std::string, Eigen::VectorXd>& outputs) {
-  // Value scaling: each accelerated data set divided by its RMS, so that data of very different
-  // magnitude (forces, displacements) weigh alike. Updated when a set's magnitude changed by more
-  // than a factor 2 (rebuilding the stored secant columns costs O(n m^2)).
+  // Value scaling: each accelerated data set divided by its magnitude, so that data of very
+  // different size (forces, displacements) weigh alike. The magnitude is the largest RMS the set
+  // had so far: a velocity at rest during a hold (RMS ~ round-off) would otherwise weigh 1e10 and
+  // its noise steer the quasi-Newton once the load moves again. Updated when a weight changed by
+  // more than a factor 2 (rebuilding the stored secant columns costs O(n m^2)).
   int n = 0;
   for (const auto& d : accelerated_) n += sizes_.at(d);
   Eigen::VectorXd w = Eigen::VectorXd::Ones(n);
@@ -75,9 +77,9 @@ void Controller::update_weights(const std::map<std::string, Eigen::VectorXd>& ou
     int k = 0;
     for (const auto& d : accelerated_) {
       const Eigen::VectorXd& h = outputs.at(d);
-      double rms = h.size() ? h.norm() / std::sqrt(double(h.size())) : 0;
-      double old = weights_set_ ? weights_[k] : 0;
-      double wd = rms > 0 ? 1.0 / rms : (old > 0 ? old : 1.0);
+      double& rms = largest_rms_[d];
+      rms = std::max(rms, h.size() ? h.norm() / std::sqrt(double(h.size())) : 0.0);
+      double wd = rms > 0 ? 1.0 / rms : 1.0;
       w.segment(k, sizes_.at(d)).setConstant(wd);
       k += sizes_.at(d);
     }
@@ -212,7 +214,11 @@ void Controller::finish_window(const std::map<std::string, Eigen::VectorXd>& out
     done_ = true;
     return;
   }
-  size_ = std::min(c_.window_size, remaining);
+  // After a cut-back the windows return to the grid start + k * window_size, so that outputs and
+  // metrics keep the times the case names.
+  const double k = std::ceil((t_ - c_.start_time) / c_.window_size - 1e-6);
+  const double to_grid = c_.start_time + k * c_.window_size - t_;
+  size_ = std::min(to_grid > 1e-6 * c_.window_size ? to_grid : c_.window_size, remaining);
   for (const auto& d : c_.data) {  // the next window's first iterate
     const Eigen::VectorXd& now = outputs.at(d.name);
     auto prev = previous_window_.find(d.name);

@@ -73,6 +73,7 @@ class Controller {
   std::unique_ptr<Accelerator> accel_;
   Eigen::VectorXd weights_;  // per entry of the accelerated vector
   bool weights_set_ = false;
+  std::map<std::string, double> largest_rms_;  // per accelerated data set, over the run so far
   int window_ = 0, iteration_ = 0, cutbacks_in_window_ = 0;
   // Backtracks of the window over its cut-backs (reported), and of its current size (the budget).
   int backtracks_in_window_ = 0, backtracks_in_attempt_ = 0;

@@ -74,3 +74,11 @@ asperity_failure_test(coupling_bad_solid_reads_porosity 1
 asperity_failure_test(coupling_bad_misspelt_quantity 2
   "misspelt_quantity.yaml:[0-9]+:[0-9]+: error: 'displacment' is not a valid value .*did you mean 'displacement'"
   $<TARGET_FILE:orchestrator> validate ${ASP_CASES}/bad/coupling/misspelt_quantity.yaml)
+# Robin ties (docs/coupling.md): the springs belong to a solid, and only the springs' anchor is
+# read back by its writer.
+asperity_failure_test(coupling_bad_robin_on_layer 2
+  "robin_on_layer.yaml:[0-9]+:[0-9]+: error: interface 'glue_s2' has robin_stiffness, but its force 'bottom_force' is read by 'layer', a poro body: only a solid has Robin springs"
+  $<TARGET_FILE:orchestrator> validate ${ASP_CASES}/bad/coupling/robin_on_layer.yaml)
+asperity_failure_test(coupling_bad_read_back_without_robin 2
+  "read_back_without_robin.yaml:[0-9]+:[0-9]+: error: data 'top_displacement' lists its writer 's1' among its readers"
+  $<TARGET_FILE:orchestrator> validate ${ASP_CASES}/bad/coupling/read_back_without_robin.yaml)

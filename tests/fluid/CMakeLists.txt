@@ -33,7 +33,7 @@ add_test(NAME fluid_sliver_force_jump COMMAND ${ASPERITY_PYTHON} ${ASP_TOOLS}/ch
 # Bad input: a clear message (file and line for case problems) and a non-zero exit.
 set(bad ${ASP_CASES}/bad/fluid)
 set(fluid $<TARGET_FILE:fluid_solver>)
-asperity_failure_test(fluid_bad_body_outside 2 "body_outside.yaml:[0-9]+:[0-9]+: error: body 'cylinder' leaves the fluid box.*enlarge the box or move the body"
+asperity_failure_test(fluid_bad_body_outside 2 "body_outside.yaml:[0-9]+:[0-9]+: error: body 'cylinder' leaves the fluid box.*enlarge the box, move the body, or set beyond_box: true on it"
   ${fluid} ${bad}/body_outside.yaml --out ${ASP_RUNS}/fluid_bad_body_outside)
 asperity_failure_test(fluid_bad_self_intersecting 2 "self_intersecting.yaml:[0-9]+:[0-9]+: error: body 'bowtie': its boundary crosses itself"
   ${fluid} ${bad}/self_intersecting.yaml --out ${ASP_RUNS}/fluid_bad_self_intersecting)
@@ -67,7 +67,7 @@ set_tests_properties(fluid_schaefer_turek_2d1 PROPERTIES FIXTURES_SETUP st2d1)
 add_test(NAME fluid_nodal_forces_sum_to_drag COMMAND ${ASPERITY_PYTHON} -c
   "import csv,json,sys; d='${ASP_RUNS}/fluid_schaefer_turek_2d1'; m=json.load(open(d+'/summary.json'))['metrics']; rows=list(csv.DictReader(open(d+'/results/cylinder_nodal_forces.csv'))); fx=sum(float(r['fx']) for r in rows)*2/(0.2**2*0.1); fy=sum(float(r['fy']) for r in rows)*2/(0.2**2*0.1); print('vertices', len(rows), 'sum fx', fx, 'drag', m['drag'], 'sum fy', fy, 'lift', m['lift']); sys.exit(0 if len(rows) == 512 and abs(fx-m['drag']) < 1e-9*abs(m['drag']) and abs(fy-m['lift']) < 1e-7 else 1)")
 set_tests_properties(fluid_nodal_forces_sum_to_drag PROPERTIES FIXTURES_REQUIRED st2d1)
-asperity_failure_test(fluid_bad_components 2 "components_on_traction.yaml:[0-9]+:[0-9]+: error: 'components: normal' applies to velocity sides only"
+asperity_failure_test(fluid_bad_components 2 "components_on_traction.yaml:[0-9]+:[0-9]+: error: 'components: tangential' applies to velocity sides"
   ${fluid} ${bad}/components_on_traction.yaml --out ${ASP_RUNS}/fluid_bad_components)
 
 # Partitioned FSI groundwork (issue 7): fluid_solver and solid_solver as two processes, the

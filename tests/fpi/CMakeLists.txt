@@ -38,3 +38,26 @@ asperity_failure_test(fpi_bad_alpha_bj 2 "alpha_bj_zero.yaml:[0-9]+:[0-9]+: erro
   ${orch} validate ${ASP_CASES}/bad/fpi/alpha_bj_zero.yaml)
 asperity_failure_test(fpi_bad_outside_grid 2 "outside_grid.yaml:[0-9]+:[0-9]+: error: interface 'faces': boundary 'outline' of 'plug' .* lies outside the fluid's grid .* the fluid never meets it"
   ${orch} validate ${ASP_CASES}/bad/fpi/outside_grid.yaml)
+# 4. Partitioned iterations over the permeability: the plug for K = 1e-6 ... 1e-12 m^2 with
+# constant relaxation, Aitken and IQN-ILS; each run converges (no stall: < 30 iterations) to
+# Darcy's flux within 0.5 % (bench/fpi_permeability_sweep.sh runs every decade).
+add_test(NAME fpi_permeability_sweep
+  COMMAND ${ASPERITY_PYTHON} ${ASP_TOOLS}/check_fpi_permeability_sweep.py ${orch} ${ASP_CASES}/verify/fpi_plug.yaml
+          ${ASP_RUNS}/fpi_permeability_sweep --k 1e-6,1e-9,1e-12 --max-iterations 30 --max-error 0.005)
+
+# The paper's leakage test, coarse (fluid 51 x 20, S1 50 x 10, S2 100 x 2; the layer as in the case;
+# the first two levels, 57 s): the stationary leak of the coupled four-participant scene against
+# the 1D reduction of the squeezed layer (within 5 %: the reduction ignores the entrance zones at
+# both ends of the squeezed part, about 2 delta / L = 4 %; measured -4.1 % and -0.7 %) and against
+# the layer alone with the same loads (within 2 %; measured -1.5 % and +0.3 %, on the case's grids
+# -0.9 % and +0.4 %), the reservoirs' pressure drop below 1 % of p_in, the plots.
+set(leak_levels --set time.end=7 --set "metrics.stationary_leak.times=[6,7]" --set "metrics.stress_levels_kPa.times=[6,7]")
+add_test(NAME leakage_coarse
+  COMMAND ${ASPERITY_PYTHON} ${ASP_TOOLS}/check_leakage.py ${orch} ${ASP_CASES}/paper/leakage.yaml
+          ${ASP_CASES}/paper/leakage_layer_alone.yaml ${ASP_RUNS}/leakage_coarse --levels 2
+          --max-1d-error 0.05 --max-alone-diff 0.02 ${leak_levels}
+          --set "bodies.fluid.grid.cells=[51,20]" --set "bodies.s1.mesh.cells=[50,10]" --set "bodies.s2.mesh.cells=[100,2]"
+          --set "plots.layer_fields.times=[6,7]"
+          --set-alone time.end=7 --set-alone "metrics.stationary_leak.times=[6,7]"
+          --set-alone "metrics.stress_levels_kPa.times=[6,7]" --set-alone "bodies.layer.reference.times=[6,7]")
+set_tests_properties(leakage_coarse PROPERTIES TIMEOUT 900)

@@ -109,6 +109,27 @@ TEST(IqnIls, ReusedColumnsSpeedUpTheNextWindow) {
   EXPECT_GT(solve_window(none, 1, 2 * x0), 3);
 }
 
+TEST(IqnIls, AStepThatLeftTheResidualUnchangedDropsTheSecantsAndRelaxes) {
+  // A participant insensitive to the last step returns the same residual: its secant is zero, and
+  // the least squares over the old columns would propose the same step forever (seen on the
+  // leakage test after a hold). The accelerator relaxes instead.
+  const int n = 4;
+  LinearMap H(n);
+  IqnIls q(0.25, 4, 1e-12, 100);
+  q.start_window(0);
+  Eigen::VectorXd x0 = Eigen::VectorXd::Ones(n);
+  Eigen::VectorXd x1 = q.next(x0, H(x0));
+  Eigen::VectorXd x2 = q.next(x1, H(x1));
+  ASSERT_EQ(q.columns(), 1);
+  const Eigen::VectorXd r = H(x1) - x1;  // x2's outputs gave x1's residual again
+  const Eigen::VectorXd x3 = q.next(x2, x2 + r);
+  EXPECT_EQ(q.columns(), 0);
+  EXPECT_LT((x3 - (x2 + 0.25 * r)).norm(), 1e-14 * x3.norm());
+  // and a later, informative step builds secants again
+  q.next(x3, H(x3));
+  EXPECT_EQ(q.columns(), 1);
+}
+
 TEST(IqnIls, ColumnsOfEarlierWindowsAreDroppedWhenTheirStepRaisesTheResidual) {
   // Window 0 learns H1; window 1 solves H2 with A2 - I = -12 (A1 - I) (another flow): the first
   // quasi-Newton step from H1's secants, H1's Newton step, raises the residual 13-fold.

@@ -254,3 +254,51 @@ TEST(CutGeometry, RetainedCellsStayActiveAsGhostOnlyNextToTheFluid) {
   }
   EXPECT_TRUE(ghost);
 }
+
+TEST(CutGeometry, BodiesAHairOffGridLinesAndNodesAreCutExactly) {
+  // A layer whose top starts on a grid line and whose vertices moved by 1e-11 ... 1e-7 cell
+  // sizes (a coupled body at rest that moved a hair; the floating-point overlay returned full or
+  // empty cells there), and a wedge whose edge passes that close to a grid node: every cell's
+  // fluid area against the exact polygon's.
+  const double h = 1e-4;
+  for (double d : {1e-11, 1e-10, 1e-9, 1e-8, 1e-7}) {
+    CutMesh mesh(uniform_grid(0, 20 * h, 20, 0, 6 * h, 6));
+    std::vector<Vec2> layer = {{0, 0}, {20 * h, 0}};
+    for (int i = 20; i >= 0; --i) {
+      const double x = i * h + (i % 3 == 1 ? d * h : i % 3 == 2 ? -d * h : 0);
+      layer.push_back({x, 2.5 * h - 3e-7 * h + 1e-8 * h * (i % 2)});
+    }
+    // A wedge whose lower edge passes d h beside the grid node (10 h, 4 h).
+    const Vec2 node(10 * h, 4 * h), t = Vec2(1, 0.4).normalized(), n(-t.y(), t.x());
+    const Vec2 a = node + d * h * n - 3 * h * t, b = node + d * h * n + 3 * h * t;
+    const std::vector<Vec2> wedge = {a, b, b + 0.5 * h * n};
+    ASSERT_TRUE(mesh.update({{"layer", layer}, {"wedge", wedge}}));
+    const BackgroundGrid& g = mesh.grid();
+    double worst = 0;
+    for (int c = 0; c < g.n_cells(); ++c) {
+      const Vec2 lo = g.lower(c), hi = g.upper(c);
+      // the reference: the cell minus each body (they do not overlap), by scanlines
+      auto clipped_area = [&](const std::vector<Vec2>& poly) {
+        double area = 0;
+        const int N = 400;  // midpoint sampling is too coarse; clip with a fine scanline instead
+        for (int k = 0; k < N; ++k) {
+          const double y = lo.y() + (k + 0.5) * (hi.y() - lo.y()) / N;
+          std::vector<double> xs;
+          for (size_t i = 0; i < poly.size(); ++i) {
+            const Vec2 p = poly[i], q = poly[(i + 1) % poly.size()];
+            if ((p.y() <= y) != (q.y() <= y)) xs.push_back(p.x() + (y - p.y()) / (q.y() - p.y()) * (q.x() - p.x()));
+          }
+          std::sort(xs.begin(), xs.end());
+          for (size_t i = 0; i + 1 < xs.size(); i += 2)
+            area += std::max(0.0, std::min(xs[i + 1], hi.x()) - std::max(xs[i], lo.x())) * (hi.y() - lo.y()) / N;
+        }
+        return area;
+      };
+      const double cell = (hi - lo).prod();
+      const double exact = (cell - clipped_area(layer) - clipped_area(wedge)) / cell;
+      worst = std::max(worst, std::abs(mesh.cell(c).fluid_fraction - exact));
+    }
+    // The scanline reference is exact to ~1/N^2 of a cell where an edge is slanted.
+    EXPECT_LT(worst, 1e-4) << "offset " << d << " cell sizes";
+  }
+}

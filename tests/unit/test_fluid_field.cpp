@@ -676,3 +676,76 @@ TEST(FluidDriven, AnOutlineWithOtherVerticesIsCheckedForMotionAgainstTheAccepted
     EXPECT_NE(std::string(e.what()).find("moves 0.07 m"), std::string::npos) << e.what();
   }
 }
+
+TEST(FluidTangent, PoroLayerInterfaceTermsMatchFiniteDifferences) {
+  // eq:w_fpi at the cut cells of a porous block with skeleton velocity, seepage and a
+  // permeability that vary along the outline (kappa > 0), and with the Saffman option.
+  for (bool saffman : {false, true}) {
+    FluidSetup s = mms_setup(8, false);
+    EmbeddedBody b;
+    b.name = "layer";
+    b.vertices = {{0.2, 0.23}, {0.8, 0.27}, {0.77, 0.61}, {0.24, 0.58}};
+    b.driven = true;
+    b.porous = EmbeddedBody::Porous{};
+    b.porous->saffman = saffman;
+    s.bodies.push_back(b);
+    s.steady = false;
+    FluidField f(s);
+    f.initialize(0);
+    f.drive_body(0, b.vertices, {{0.1, -0.2}, {0.3, 0.1}, {-0.2, 0.05}, {0.0, 0.4}});
+    f.drive_porous(0, {{0.05, 0.1}, {-0.2, 0.1}, {0.3, -0.1}, {0.1, 0.2}}, {0.01, 0.03, 0.002, 0.02});
+    f.solve_step(0.1);
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> U(-1, 1);
+    for (double& v : f.state()) v = U(rng);
+    int checked = 0;
+    for (int c = 0; c < s.grid.n_cells() && checked < 4; ++c)
+      if (f.cut_mesh().cell(c).kind == cut::CellKind::cut && !f.cut_mesh().cell(c).interface.empty()) {
+        expect_tangent_matches(f, false, c);
+        ++checked;
+      }
+    EXPECT_EQ(checked, 4);
+  }
+}
+
+TEST(FluidSides, AUniformPressureIsExactWhereABodyMeetsATractionSide) {
+  // Traction sides at the same pressure, slip walls, and a block that reaches through the left
+  // side off the grid lines: the fluid at rest is the discrete solution (the traction side is
+  // integrated over its fluid part only; point-by-point masking drove a spurious corner flow).
+  FluidSetup s;
+  s.grid = grid(10);
+  s.flow = {1000.0, 1e-3};
+  s.steady = true;
+  const double p = 100;
+  for (const char* side : {"left", "right"}) {
+    SideCondition sc{side, SideCondition::Type::traction, [p, side](const Vec2&, double) {
+                       return Vec2(std::string(side) == "left" ? p : -p, 0);
+                     }};
+    sc.components = SideCondition::Components::normal;
+    s.sides.push_back(sc);
+  }
+  for (const char* w : {"bottom", "top"}) {
+    SideCondition sc{w, SideCondition::Type::velocity, [](const Vec2&, double) { return Vec2(0, 0); }};
+    sc.components = SideCondition::Components::normal;
+    s.sides.push_back(sc);
+  }
+  EmbeddedBody b;
+  b.name = "block";
+  b.vertices = {{-0.2, 0.27}, {0.43, 0.27}, {0.43, 0.61}, {-0.2, 0.61}};
+  b.beyond_box = true;
+  s.bodies.push_back(b);
+  FluidField f(s);
+  f.initialize(0);
+  ASSERT_TRUE(f.solve_step(1).converged);
+  double u_max = 0, p_err = 0;
+  for (int n = 0; n < 121; ++n) {
+    const Vec2 x(0.1 * (n % 11), 0.1 * (n / 11));
+    const bool in_block = x.x() < 0.43 && x.y() > 0.27 && x.y() < 0.61;
+    if (in_block) continue;
+    u_max = std::max(u_max, f.velocity(x).norm());
+    p_err = std::max(p_err, std::abs(f.pressure(x) - p));
+  }
+  const double u_scale = p * 0.1 / s.flow.mu;  // the velocity a pressure p drives over a cell
+  EXPECT_LT(u_max, 1e-13 * u_scale);
+  EXPECT_LT(p_err, 1e-10 * p);
+}

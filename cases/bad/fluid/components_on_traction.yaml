@@ -1,4 +1,4 @@
-# 'components' restricts velocity sides only.
+# A traction side takes only components: normal (tangential is for velocity sides).
 name: components_on_traction
 time: {mode: steady, end: 1, step: 1}
 bodies:
@@ -8,4 +8,4 @@ bodies:
     fluid: {viscosity: 1, density: 1}
     boundary_conditions:
       - {side: left, type: velocity, value: [1, 0]}
-      - {side: right, type: traction, components: normal, value: [0, 0]}
+      - {side: right, type: traction, components: tangential, value: [0, 0]}
