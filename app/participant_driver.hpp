@@ -109,6 +109,7 @@ int run_participant(const ParticipantArgs& args) {
     coupling::RestartFiles restart(ctx.c, ctx.name);
     const std::optional<StateFile> state = restart.restart_state();
     a.start(ctx.config.start_time, state);
+    if (state) p.set_restart_values(coupling::coupling_values(*state));
     if (state)  // the peers start from this participant's restored interface: its initial data
       for (const BodyBinding& b : a.bindings())
         if (!b.read && ctx.config.mesh_config(b.mesh).owner == ctx.name) coupling::write_binding(p, b, a.write(b));
@@ -124,10 +125,10 @@ int run_participant(const ParticipantArgs& args) {
     auto on_window = [&] {
       monitors.window(a.time(), a.monitor_values());
       if (out) out->write_step(a.time(), a.output_fields());
-      restart.window_done(a, !p.is_coupling_ongoing());
+      restart.window_done(a, p, !p.is_coupling_ongoing());
       a.on_window();
     };
-    const int newton = restart.keep_state_on_failure(a, [&] { return couple_field(p, a, on_iteration, on_window); });
+    const int newton = restart.keep_state_on_failure(a, p, [&] { return couple_field(p, a, on_iteration, on_window); });
     p.finalize();
     nlohmann::json extra = {{"dofs", a.n_free_dofs()}, {"newton_iterations", newton}};
     a.report(extra);

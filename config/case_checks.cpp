@@ -116,8 +116,8 @@ void check_body(const CaseFile& c, const YAML::Node& body, std::map<std::string,
 namespace {
 
 // Robin ties (docs/coupling.md): the force of a tie with robin_stiffness is read by solids only
-// (they have the springs); a data set whose writer also reads it back is a solid's displacement on
-// such a tie (the springs' anchor).
+// (they have the springs); a body that reads back what it writes does so only for a solid's
+// displacement on such a tie (the springs' anchor).
 void check_robin_ties(const CaseFile& c) {
   const YAML::Node& root = c.root();
   if (!root["coupling"]) return;
@@ -146,7 +146,9 @@ void check_robin_ties(const CaseFile& c) {
                    d["name"].as<std::string>() + "' is read by '" + reader + "', a " + body_type(reader) +
                    " body: only a solid has Robin springs",
                "let the solid side read the force (and write the displacement), or remove robin_stiffness");
-      if (reader == writer && !(robin && quantity == "displacement" && body_type(writer) == "solid"))
+      // (a participant that is not a body, the contact broker, iterates its own unknowns so)
+      if (reader == writer && !body_type(writer).empty() &&
+          !(robin && quantity == "displacement" && body_type(writer) == "solid"))
         c.fail(to,
                "data '" + d["name"].as<std::string>() + "' lists its writer '" + writer +
                    "' among its readers: reading back its own data is only meant for a solid's displacement "

@@ -40,6 +40,13 @@ std::optional<StateFile> RestartFiles::restart_state() const {
                   " (looked for " + name_ + ".state and " + name_ + ".previous.state)");
 }
 
+std::map<std::string, std::vector<double>> coupling_values(const StateFile& s) {
+  std::map<std::string, std::vector<double>> out;
+  for (const std::string& n : s.names())
+    if (n.rfind(kCouplingPrefix, 0) == 0) out[n.substr(kCouplingPrefix.size())] = s.get(n);
+  return out;
+}
+
 void RestartFiles::write(const StateFile& s) const {
   std::filesystem::create_directories(dir_);
   const std::string latest = state_path(dir_, name_, false);

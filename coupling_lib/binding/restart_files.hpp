@@ -6,14 +6,20 @@
 // that a run stopped while its participants write still has a set of one time).
 // `orchestrator run --restart-from DIR` sets ASPERITY_RESTART_DIR and coupling.start; the
 // participant then starts from the state of that time. Field: save_state(StateFile&) const.
+#include <map>
 #include <optional>
 #include <string>
 
 #include "config/case_file.hpp"
 #include "coupling_lib/core/errors.hpp"
+#include "coupling_lib/core/participant.hpp"
 #include "fem/state_file.hpp"
 
 namespace asperity::coupling {
+
+inline const std::string kCouplingPrefix = "coupling.";
+// The coupling data values a controller's state carries (empty for the other participants').
+std::map<std::string, std::vector<double>> coupling_values(const StateFile& s);
 
 class RestartFiles {
  public:
@@ -21,29 +27,32 @@ class RestartFiles {
   // The state this run starts from, or none (not a restart).
   std::optional<StateFile> restart_state() const;
   // After every completed window (last: the run's final one): writes the state when it is due.
+  // The controller's state carries every data set's value at the window's end as well
+  // (Participant::window_values), from which a restart starts the first window.
   template <class Field>
-  void window_done(const Field& field, bool last) {
+  void window_done(const Field& field, const Participant& p, bool last) {
     ++windows_;
-    if (last || (every_ > 0 && windows_ % every_ == 0)) save(field);
+    if (last || (every_ > 0 && windows_ % every_ == 0)) save(field, p);
   }
   // Runs the coupling loop; should the coupling stop on a failure (a window not converged), the
   // last accepted state is written first, so that the run can be continued from there.
   template <class Field, class Loop>
-  auto keep_state_on_failure(const Field& field, Loop loop) const {
+  auto keep_state_on_failure(const Field& field, const Participant& p, Loop loop) const {
     try {
       return loop();
     } catch (const ConvergenceError&) {
-      save(field);
+      save(field, p);
       throw;
     }
   }
 
  private:
   template <class Field>
-  void save(const Field& field) const {
+  void save(const Field& field, const Participant& p) const {
     if (dir_.empty()) return;
     StateFile s;
     field.save_state(s);
+    for (auto& [name, v] : p.window_values()) s.put(kCouplingPrefix + name, std::move(v));
     write(s);
   }
   void write(const StateFile& s) const;

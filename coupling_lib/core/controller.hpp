@@ -42,6 +42,8 @@ class Controller {
   double window_size() const { return size_; }
   bool done() const { return done_; }
   const std::vector<WindowRecord>& records() const { return records_; }
+  // Every data set's value at the end of the last completed window (empty before the first).
+  const std::map<std::string, Eigen::VectorXd>& window_values() const { return previous_window_; }
   int acceleration_columns() const { return accel_ ? accel_->columns() : 0; }
 
  private:

@@ -90,7 +90,7 @@ struct Participant::Impl {
   std::unique_ptr<Controller> controller_;
   std::function<void(const IterationEvent&)> observer_;
   std::map<std::string, MeshView> meshes_;
-  std::map<std::string, Eigen::VectorXd> read_, written_;
+  std::map<std::string, Eigen::VectorXd> read_, written_, restart_values_;
   std::map<std::string, Eigen::VectorXd> member_outputs_;  // serial controller: first's outputs
   bool initialized_ = false, finalized_ = false, ongoing_ = true;
   bool write_checkpoint_ = false, read_checkpoint_ = false, window_complete_ = false;
@@ -304,6 +304,11 @@ void Participant::Impl::controller_initialize() {
     auto m = meshes_.find(d.mesh);
     if (m == meshes_.end()) throw CouplingError("mesh '" + d.mesh + "' was not defined by its owner");
     sizes[d.name] = m->second.n_nodes() * d.components;
+    // A restart: data without initial values from its writer (on a mesh the writer does not own)
+    // starts from the restarted window's end, unless the mesh changed (then from zero).
+    auto r = restart_values_.find(d.name);
+    if (!initial.count(d.name) && r != restart_values_.end() && r->second.size() == sizes[d.name])
+      initial[d.name] = r->second;
     auto i = initial.find(d.name);
     if (i != initial.end() && i->second.size() != sizes[d.name])
       throw ProtocolError("initial data '" + d.name + "' has " + std::to_string(i->second.size()) +
@@ -607,6 +612,19 @@ void Participant::set_mesh(const std::string& mesh, std::span<const double> coor
   impl_->set_mesh(mesh, coords, segments);
 }
 void Participant::initialize() { impl_->initialize(); }
+void Participant::set_restart_values(std::map<std::string, std::vector<double>> values) {
+  if (impl_->initialized_) throw CouplingError("set_restart_values() after initialize()");
+  for (auto& [name, v] : values) {
+    impl_->config_.data_config(name);  // throws for data the configuration does not know
+    impl_->restart_values_[name] = Eigen::Map<const Eigen::VectorXd>(v.data(), Eigen::Index(v.size()));
+  }
+}
+std::map<std::string, std::vector<double>> Participant::window_values() const {
+  std::map<std::string, std::vector<double>> out;
+  if (!impl_->controller_) return out;
+  for (const auto& [name, v] : impl_->controller_->window_values()) out[name].assign(v.data(), v.data() + v.size());
+  return out;
+}
 const MeshView& Participant::mesh(const std::string& name) const { return impl_->mesh(name); }
 bool Participant::knows_mesh(const std::string& name) const { return impl_->meshes_.count(name) > 0; }
 bool Participant::is_coupling_ongoing() const { return impl_->ongoing_; }

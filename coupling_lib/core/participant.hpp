@@ -79,6 +79,12 @@ class Participant {
   void set_mesh(const std::string& mesh, std::span<const double> coords,
                 std::span<const std::array<int, 2>> segments = {});
   void initialize();
+  // Restarts (before initialize): the values every data set had at the end of the window the run
+  // restarts from, as window_values() gave them; the controller starts the first window from
+  // them where the writer sends no initial data (a participant's data on a mesh it does not own).
+  void set_restart_values(std::map<std::string, std::vector<double>> values);
+  // The controller: every data set's value at the end of the last completed window; others: empty.
+  std::map<std::string, std::vector<double>> window_values() const;
   // After initialize: every mesh, own or received (before: the own ones set so far).
   const MeshView& mesh(const std::string& name) const;
   bool knows_mesh(const std::string& name) const;

@@ -61,3 +61,13 @@ add_test(NAME leakage_coarse
           --set-alone time.end=7 --set-alone "metrics.stationary_leak.times=[6,7]"
           --set-alone "metrics.stress_levels_kPa.times=[6,7]" --set-alone "bodies.layer.reference.times=[6,7]")
 set_tests_properties(leakage_coarse PROPERTIES TIMEOUT 900)
+# A restart in the middle of a level change (t = 6 s, coarse) continues as the straight run does:
+# the fluid's and the layer's data on the other participants' meshes start from the controller's
+# saved values (before: from zero, and the restarted window failed).
+add_test(NAME leakage_restart_equals_straight_run
+  COMMAND ${ASPERITY_PYTHON} ${ASP_TOOLS}/check_restart_equal.py ${orch} ${ASP_CASES}/paper/leakage.yaml
+          ${ASP_RUNS}/leakage_restart --t1 6 --t2 6.3 --participants fluid,s1,layer,s2 --monitor layer:leak_rate
+          --rtol 1e-5 --set "bodies.fluid.grid.cells=[51,20]" --set "bodies.s1.mesh.cells=[50,10]"
+          --set "bodies.s2.mesh.cells=[100,2]" --set "metrics.stationary_leak.times=[6]"
+          --set "metrics.stress_levels_kPa.times=[6]" --set "plots.layer_fields.times=[6]")
+set_tests_properties(leakage_restart_equals_straight_run PROPERTIES TIMEOUT 900)

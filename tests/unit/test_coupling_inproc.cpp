@@ -495,3 +495,60 @@ TEST(CouplingApi, AnIterateThatCannotEndTheWindowIsIteratedOnButNotAccepted) {
   EXPECT_DOUBLE_EQ(last.report_b.records.at(0).size, 0.25);
   EXPECT_TRUE(last.report_b.records.at(0).converged);
 }
+
+namespace {
+// The scalar pair from `start` to 1.0; b (the controller) gets `restart` before initialize.
+// Returns y as a read it first, and b's window values after the first window.
+std::pair<double, std::map<std::string, std::vector<double>>> scalar_from(
+    double start, const std::map<std::string, std::vector<double>>& restart) {
+  CouplingConfig c = scalar_config();
+  c.start_time = start;
+  ParticipantOptions o;
+  o.in_process = true;
+  o.run_id = "scalar-restart-" + std::to_string(++run_counter);
+  std::map<std::string, std::vector<double>> after_first;
+  std::thread tb([&] {
+    Participant p("b", c, o);
+    if (!restart.empty()) p.set_restart_values(restart);
+    p.initialize();
+    double x = 0, y;
+    while (p.is_coupling_ongoing()) {
+      if (p.window() == 1 && after_first.empty()) after_first = p.window_values();
+      p.read_data("point", "x", std::span<double>(&x, 1));
+      y = 2 - 0.8 * x;
+      p.write_data("point", "y", std::span<const double>(&y, 1));
+      p.advance(p.max_time_step_size());
+    }
+    p.finalize();
+  });
+  Participant p("a", c, o);
+  double point = 0, y = 0, x, first = -1;
+  p.set_mesh("point", std::span<const double>(&point, 1));
+  p.initialize();
+  while (p.is_coupling_ongoing()) {
+    p.read_data("point", "y", std::span<double>(&y, 1));
+    if (first < 0) first = y;
+    x = 0.5 * y + 1 + p.time();
+    p.write_data("point", "x", std::span<const double>(&x, 1));
+    p.advance(p.max_time_step_size());
+  }
+  p.finalize();
+  tb.join();
+  return {first, after_first};
+}
+}  // namespace
+
+TEST(CouplingApi, ARestartStartsFromTheRestartedWindowsValues) {
+  // y lives on a's mesh but b writes it, so b cannot send it as initial data: a restart used to
+  // start the first window from y = 0. The controller's window values, saved with its restart
+  // state, give it the value the run had there.
+  auto [first, saved] = scalar_from(0.0, {});
+  EXPECT_EQ(first, 0.0);
+  ASSERT_EQ(saved.count("y"), 1u);
+  const double y_end_of_window_0 = 2 - 0.8 * (2 + 0.0) / 1.4;  // the fixed point at t = 0
+  EXPECT_NEAR(saved["y"][0], y_end_of_window_0, 1e-9);
+  auto [restarted_first, unused] = scalar_from(0.5, saved);
+  EXPECT_NEAR(restarted_first, y_end_of_window_0, 1e-12);
+  auto [cold_first, unused2] = scalar_from(0.5, {});
+  EXPECT_EQ(cold_first, 0.0);
+}
