@@ -182,14 +182,18 @@ class Validator {
 
  private:
   void error(const YAML::Node& node, const std::string& what, const std::string& hint = "") {
-    int line = node.Mark().line >= 0 ? node.Mark().line + 1 : 0;
-    int col = node.Mark().column >= 0 ? node.Mark().column + 1 : 0;
+    error_at(node.Mark(), what, hint);
+  }
+  void error_at(const YAML::Mark& mark, const std::string& what, const std::string& hint = "") {
+    int line = mark.line >= 0 ? mark.line + 1 : 0;
+    int col = mark.column >= 0 ? mark.column + 1 : 0;
     errors_.push_back(InputError(file_, line, col, what, hint).what());
   }
 
   void check_number(YAML::Node node, const Schema& s, const std::string& path) {
     if (!node.IsScalar()) return error(node, path + " must be a number");
     std::string text = node.as<std::string>();
+    const YAML::Mark mark = node.Mark();  // the resolved node below has none
     double v;
     if (!YAML::convert<double>::decode(node, v)) {
       // A number may be written as an expression of the case's parameters, e.g. "E/(2*(1+nu))".
@@ -199,12 +203,16 @@ class Validator {
         return error(node, path + " must be a number (or an expression of parameters): " + e.what());
       }
       node = v;  // the resolved case shows the value that was used
+      std::ostringstream shown;
+      shown << v;
+      text += " = " + shown.str();
     }
-    if (!std::isfinite(v)) return error(node, path + " must be finite");
-    if (s.kind == Kind::integer && v != std::floor(v)) return error(node, path + " must be an integer, got " + text);
+    if (!std::isfinite(v)) return error_at(mark, path + " must be finite");
+    if (s.kind == Kind::integer && v != std::floor(v))
+      return error_at(mark, path + " must be an integer, got " + text);
     bool low = s.min && (s.min_exclusive ? !(v > *s.min) : !(v >= *s.min));
     bool high = s.max && (s.max_exclusive ? !(v < *s.max) : !(v <= *s.max));
-    if (low || high) error(node, path + " = " + text + " is out of range (must be " + range_text(s) + ")");
+    if (low || high) error_at(mark, path + " = " + text + " is out of range (must be " + range_text(s) + ")");
   }
 
   void check_expression(YAML::Node node, const Schema& s, const std::string& path) {

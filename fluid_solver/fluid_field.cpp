@@ -293,13 +293,14 @@ void FluidField::cell_terms(int c, const T* x, T* R) const {
       const double L = (pb - pa).norm();
       for (double s : gauss_points(2).x) {
         const Vec2 p = pa + 0.5 * (1 + s) * (pb - pa);
-      double t[2] = {0, 0};
-      if (sc.type == SideCondition::Type::traction) {
-        Vec2 tv = sc.value(p, t_new_);
-        if (sc.components == SideCondition::Components::normal) tv = tv.dot(n) * n;  // the tangential: u.t = 0
-        t[0] = tv.x(), t[1] = tv.y();
-      }
-      kernels::outer_point(setup_.flow, x, shape(c, p), n, t, sc.type == SideCondition::Type::do_nothing, 0.5 * L, R);
+        double t[2] = {0, 0};
+        if (sc.type == SideCondition::Type::traction) {
+          Vec2 tv = sc.value(p, t_new_);
+          if (sc.components == SideCondition::Components::normal) tv = tv.dot(n) * n;  // the tangential: u.t = 0
+          t[0] = tv.x(), t[1] = tv.y();
+        }
+        kernels::outer_point(setup_.flow, x, shape(c, p), n, t, sc.type == SideCondition::Type::do_nothing, 0.5 * L,
+                             R);
       }
     }
   }

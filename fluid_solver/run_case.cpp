@@ -70,9 +70,16 @@ class StandaloneFluid final : public app::StandaloneFields {
       char head[160];
       std::snprintf(head, sizeof head,
                     "fluid '%s': Newton did not converge in step %d (t = %.6g): ", field_->setup().name.c_str(), s, t);
-      throw UserError(std::string(head) + rep.failure + "\n" + rep.history() +
-                      "  hint: reduce time.step, refine the grid where the flow is steep, or check "
-                      "the boundary data and units");
+      // A steady solve has no step to reduce: it needs a better start or more iterations.
+      const std::string hint =
+          field_->setup().steady
+              ? "  hint: Newton found no way from its start to this steady flow: reach it in smaller load "
+                "steps (time.mode: static, the inflow or load on a curve, a smaller time.step), raise "
+                "time.newton.max_iterations, refine the grid where the flow is steep, or check the boundary "
+                "data and units"
+              : "  hint: reduce time.step, refine the grid where the flow is steep, or check "
+                "the boundary data and units";
+      throw UserError(std::string(head) + rep.failure + "\n" + rep.history() + hint);
     }
     field_->accept_step();
     max_dropped_ = std::max(max_dropped_, field_->cut_mesh().statistics().dropped_islands);

@@ -6,6 +6,12 @@ add_test(NAME fluid_mms_fitted COMMAND ${check} ${ASP_CASES}/verify/fluid_mms_fi
   --participants fluid_solver --plots convergence.png
   --expect "summary['metrics']['vel_l2_rate'] >= 1.9" --expect "summary['metrics']['vel_h1_rate'] >= 0.95"
   --expect "summary['metrics']['p_l2_rate'] >= 1.4")
+# A tilted cut channel whose walls meet the traction outlet (issue 21): pressure rate 1.89 (0.60
+# before the outlet's traction was integrated over the fluid part of its cut cells only).
+add_test(NAME fluid_mms_tilted COMMAND ${check} ${ASP_CASES}/verify/fluid_mms_tilted.yaml ${ASP_RUNS}/fluid_mms_tilted
+  --participants fluid_solver --plots convergence.png
+  --expect "summary['metrics']['vel_l2_rate'] >= 1.9" --expect "summary['metrics']['vel_h1_rate'] >= 0.95"
+  --expect "summary['metrics']['p_l2_rate'] >= 1.4 and summary['metrics']['p_l2_rate_64'] >= 1.4")
 add_test(NAME fluid_mms_cut COMMAND ${check} ${ASP_CASES}/verify/fluid_mms_cut.yaml ${ASP_RUNS}/fluid_mms_cut
   --participants fluid_solver --plots convergence.png
   --expect "summary['metrics']['vel_l2_rate'] >= 1.9" --expect "summary['metrics']['vel_h1_rate'] >= 0.95"
@@ -67,6 +73,8 @@ set_tests_properties(fluid_schaefer_turek_2d1 PROPERTIES FIXTURES_SETUP st2d1)
 add_test(NAME fluid_nodal_forces_sum_to_drag COMMAND ${ASPERITY_PYTHON} -c
   "import csv,json,sys; d='${ASP_RUNS}/fluid_schaefer_turek_2d1'; m=json.load(open(d+'/summary.json'))['metrics']; rows=list(csv.DictReader(open(d+'/results/cylinder_nodal_forces.csv'))); fx=sum(float(r['fx']) for r in rows)*2/(0.2**2*0.1); fy=sum(float(r['fy']) for r in rows)*2/(0.2**2*0.1); print('vertices', len(rows), 'sum fx', fx, 'drag', m['drag'], 'sum fy', fy, 'lift', m['lift']); sys.exit(0 if len(rows) == 512 and abs(fx-m['drag']) < 1e-9*abs(m['drag']) and abs(fy-m['lift']) < 1e-7 else 1)")
 set_tests_properties(fluid_nodal_forces_sum_to_drag PROPERTIES FIXTURES_REQUIRED st2d1)
+asperity_failure_test(fluid_bad_steady_newton 1 "fluid 'fluid': Newton did not converge in step 1.*hint: Newton found no way from its start to this steady flow: reach it in smaller load steps"
+  ${fluid} ${bad}/steady_newton_fails.yaml --out ${ASP_RUNS}/fluid_bad_steady_newton)
 asperity_failure_test(fluid_bad_components 2 "components_on_traction.yaml:[0-9]+:[0-9]+: error: 'components: tangential' applies to velocity sides"
   ${fluid} ${bad}/components_on_traction.yaml --out ${ASP_RUNS}/fluid_bad_components)
 
