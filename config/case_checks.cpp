@@ -1,7 +1,9 @@
 #include "config/case_checks.hpp"
 
+#include <algorithm>
 #include <map>
 #include <set>
+#include <sstream>
 
 #include "base/text.hpp"
 #include "config/case_mesh.hpp"
@@ -158,6 +160,37 @@ void check_robin_ties(const CaseFile& c) {
   }
 }
 
+// A monitor point must lie in its body's extent (the reference configuration): outside, the
+// value would come from the nearest node and look valid.
+void check_monitor_point(const CaseFile& c, const YAML::Node& monitor, const YAML::Node& point, const YAML::Node& body,
+                         const std::map<std::string, Mesh<2>>& meshes) {
+  if (!point.IsSequence() || point.size() != 2) return;
+  const std::string name = body["name"].as<std::string>();
+  double x0, x1, y0, y1;
+  if (body["type"].as<std::string>() == "fluid") {
+    const YAML::Node g = body["grid"];
+    if (!g["origin"] || !g["size"]) return;  // a graded grid: its extent is checked where it is built
+    x0 = c.number(g["origin"][0]), y0 = c.number(g["origin"][1]);
+    x1 = x0 + c.number(g["size"][0]), y1 = y0 + c.number(g["size"][1]);
+  } else {
+    auto it = meshes.find(name);
+    if (it == meshes.end() || it->second.nodes.empty()) return;
+    x0 = x1 = it->second.nodes[0].x(), y0 = y1 = it->second.nodes[0].y();
+    for (const auto& n : it->second.nodes) {
+      x0 = std::min(x0, n.x()), x1 = std::max(x1, n.x());
+      y0 = std::min(y0, n.y()), y1 = std::max(y1, n.y());
+    }
+  }
+  const double x = c.number(point[0]), y = c.number(point[1]);
+  const double tol = 1e-9 * std::max({x1 - x0, y1 - y0, 1e-300});
+  if (x >= x0 - tol && x <= x1 + tol && y >= y0 - tol && y <= y1 + tol) return;
+  std::ostringstream where;
+  where << "[" << x << ", " << y << "] lies outside body '" << name << "', whose extent is [" << x0 << ", " << x1
+        << "] x [" << y0 << ", " << y1 << "]";
+  c.fail(point, "monitor '" + monitor["name"].as<std::string>() + "': the point " + where.str(),
+         "monitor points are in the body's reference configuration; move the point into the body");
+}
+
 void check_scene_without_variants(const CaseFile& c) {
   const YAML::Node root = c.root();
   std::map<std::string, Mesh<2>> meshes;
@@ -174,6 +207,8 @@ void check_scene_without_variants(const CaseFile& c) {
       c.fail(m["name"], "two monitors are named '" + m["name"].as<std::string>() + "'");
     std::string type = m["type"].as<std::string>();
     if (type == "point" && !m["point"]) c.fail(m, "a point monitor needs 'point: [x, y]'");
+    for (const char* key : {"point", "to"})
+      if (m[key]) check_monitor_point(c, m, m[key], body, meshes);
     if (type == "reaction") {
       if (!m["boundary"]) c.fail(m, "a reaction monitor needs 'boundary'");
       require_boundary(c, meshes.at(body["name"].as<std::string>()), m["boundary"], false);
