@@ -109,10 +109,11 @@ int run_participant(const ParticipantArgs& args) {
     coupling::RestartFiles restart(ctx.c, ctx.name);
     const std::optional<StateFile> state = restart.restart_state();
     a.start(ctx.config.start_time, state);
-    if (state) p.set_restart_values(coupling::coupling_values(*state));
-    if (state)  // the peers start from this participant's restored interface: its initial data
+    if (state) {  // the peers start from this participant's restored interface: its initial data
+      p.set_restart_values(coupling::coupling_values(*state));
       for (const BodyBinding& b : a.bindings())
         if (!b.read && ctx.config.mesh_config(b.mesh).owner == ctx.name) coupling::write_binding(p, b, a.write(b));
+    }
     p.initialize();
     a.connect(p);
     MonitorLog monitors(ctx.name, a.monitor_names());

@@ -45,13 +45,13 @@ YAML::Node require_body(const CaseFile& c, const YAML::Node& node, const std::st
          names.empty() ? "the case has no bodies" : "bodies: " + join(names));
 }
 
-namespace {
-
 std::string body_type(const CaseFile& c, const std::string& name) {
   for (const YAML::Node& b : c.root()["bodies"])
     if (b["name"].as<std::string>() == name) return b["type"].as<std::string>();
   return "";
 }
+
+namespace {
 
 // An fsi or fpi interface: [fluid.NAME, body.boundary] with the body a solid (fsi) or a poro
 // layer (fpi), and a boundary that lies in the fluid's box (else the fluid never meets it).
@@ -123,11 +123,6 @@ namespace {
 void check_robin_ties(const CaseFile& c) {
   const YAML::Node& root = c.root();
   if (!root["coupling"]) return;
-  auto body_type = [&](const std::string& name) {
-    for (const YAML::Node& b : root["bodies"])
-      if (b["name"].as<std::string>() == name) return b["type"].as<std::string>();
-    return std::string();
-  };
   auto interface_of_mesh = [&](const std::string& mesh) {
     for (const YAML::Node& m : root["coupling"]["meshes"])
       if (m["name"].as<std::string>() == mesh && m["interface"]) {
@@ -142,15 +137,15 @@ void check_robin_ties(const CaseFile& c) {
     const std::string writer = d["from"].as<std::string>(), quantity = d["quantity"] ? d["quantity"].as<std::string>() : "";
     for (const YAML::Node& to : d["to"]) {
       const std::string reader = to.as<std::string>();
-      if (robin && quantity == "force" && reader != writer && body_type(reader) != "solid")
+      if (robin && quantity == "force" && reader != writer && body_type(c, reader) != "solid")
         c.fail(tie["robin_stiffness"],
                "interface '" + tie["name"].as<std::string>() + "' has robin_stiffness, but its force '" +
-                   d["name"].as<std::string>() + "' is read by '" + reader + "', a " + body_type(reader) +
+                   d["name"].as<std::string>() + "' is read by '" + reader + "', a " + body_type(c, reader) +
                    " body: only a solid has Robin springs",
                "let the solid side read the force (and write the displacement), or remove robin_stiffness");
       // (a participant that is not a body, the contact broker, iterates its own unknowns so)
-      if (reader == writer && !body_type(writer).empty() &&
-          !(robin && quantity == "displacement" && body_type(writer) == "solid"))
+      if (reader == writer && !body_type(c, writer).empty() &&
+          !(robin && quantity == "displacement" && body_type(c, writer) == "solid"))
         c.fail(to,
                "data '" + d["name"].as<std::string>() + "' lists its writer '" + writer +
                    "' among its readers: reading back its own data is only meant for a solid's displacement "
@@ -175,11 +170,8 @@ void check_monitor_point(const CaseFile& c, const YAML::Node& monitor, const YAM
   } else {
     auto it = meshes.find(name);
     if (it == meshes.end() || it->second.nodes.empty()) return;
-    x0 = x1 = it->second.nodes[0].x(), y0 = y1 = it->second.nodes[0].y();
-    for (const auto& n : it->second.nodes) {
-      x0 = std::min(x0, n.x()), x1 = std::max(x1, n.x());
-      y0 = std::min(y0, n.y()), y1 = std::max(y1, n.y());
-    }
+    const MeshBounds b = mesh_bounds(it->second);
+    x0 = b.x0, x1 = b.x1, y0 = b.y0, y1 = b.y1;
   }
   const double x = c.number(point[0]), y = c.number(point[1]);
   const double tol = 1e-9 * std::max({x1 - x0, y1 - y0, 1e-300});

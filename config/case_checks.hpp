@@ -17,6 +17,9 @@ void require_boundary(const CaseFile& c, const Mesh<2>& mesh, const YAML::Node& 
 YAML::Node require_curve(const CaseFile& c, const YAML::Node& holder);
 // The body named by `name_node`; fails with "did you mean" if there is none.
 YAML::Node require_body(const CaseFile& c, const YAML::Node& name_node, const std::string& what);
+// The type (solid, poro, fluid) of the case's body `name`; empty if there is none (a participant
+// that is not a body, such as the contact broker).
+std::string body_type(const CaseFile& c, const std::string& name);
 
 // Every cross-reference of the scene, the variants of its study included.
 void check_scene(const CaseFile& c, const std::vector<std::string>& overrides = {});

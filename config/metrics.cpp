@@ -49,9 +49,7 @@ double observed_rate(double h_coarse, double e_coarse, double h_fine, double e_f
 namespace asperity {
 namespace {
 bool glob_match(const std::string& pattern, const std::string& s);
-}  // namespace
 
-namespace {
 // A series' value at t, linearly interpolated between its samples.
 double value_at(const TimeSeries& s, double t) {
   size_t k = 1;

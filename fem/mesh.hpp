@@ -2,6 +2,7 @@
 // Unstructured mesh of tensor-product cells (Q1 quadrilaterals in 2D, hexahedra in 3D) with named
 // boundaries (sets of cell faces), named subdomains (cell tags) and named node sets.
 #include <Eigen/Dense>
+#include <algorithm>
 #include <array>
 #include <map>
 #include <string>
@@ -58,6 +59,19 @@ class Mesh {
   // before boundary facets are built (they refer to local faces).
   int orient_cells();
 };
+
+// The axis-aligned box around a 2D mesh's nodes.
+struct MeshBounds {
+  double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+};
+inline MeshBounds mesh_bounds(const Mesh<2>& m) {
+  MeshBounds b;
+  for (const auto& p : m.nodes) {
+    b.x0 = std::min(b.x0, p.x()), b.x1 = std::max(b.x1, p.x());
+    b.y0 = std::min(b.y0, p.y()), b.y1 = std::max(b.y1, p.y());
+  }
+  return b;
+}
 
 // Dimension-specific members (only 2D exists so far).
 template <>

@@ -6,6 +6,7 @@
 #include <boost/geometry/geometries/point_xy.hpp>
 #include <boost/geometry/geometries/polygon.hpp>
 #include <cmath>
+#include <limits>
 #include <numeric>
 
 #include "fem/errors.hpp"
@@ -141,6 +142,13 @@ double BackgroundGrid::h(int c) const {
   return std::min(d.x(), d.y());
 }
 
+double BackgroundGrid::min_h() const {
+  double h = std::numeric_limits<double>::infinity();
+  for (const std::vector<double>* axis : {&xs, &ys})
+    for (size_t i = 0; i + 1 < axis->size(); ++i) h = std::min(h, (*axis)[i + 1] - (*axis)[i]);
+  return h;
+}
+
 int BackgroundGrid::locate(const Vec2& p) const {
   auto index = [](const std::vector<double>& v, double x) {
     int k = int(std::upper_bound(v.begin(), v.end(), x) - v.begin()) - 1;
@@ -214,11 +222,13 @@ std::vector<BodyBoundary> CutMesh::checked_outlines(const std::vector<BodyBounda
       reversed[bi] = 1;
     }
     for (const Vec2& p : b.vertices)
-      if (!b.may_leave_box && (p.x() < box_lo.x() || p.x() > box_hi.x() || p.y() < box_lo.y() || p.y() > box_hi.y()))
+      if (!b.beyond_box && (p.x() < box_lo.x() || p.x() > box_hi.x() || p.y() < box_lo.y() || p.y() > box_hi.y()))
         throw OutlineError(b.name, "body '" + b.name + "' leaves the fluid box: vertex (" + std::to_string(p.x()) +
                                        ", " + std::to_string(p.y()) + ") is outside [" + std::to_string(box_lo.x()) +
                                        ", " + std::to_string(box_hi.x()) + "] x [" + std::to_string(box_lo.y()) + ", " +
-                                       std::to_string(box_hi.y()) + "]; enlarge the box, move the body, or set beyond_box: true on it (its interface) if it reaches beyond the box by design");
+                                       std::to_string(box_hi.y()) +
+                                       "]; enlarge the box, move the body, or set beyond_box: true on it (its "
+                                       "interface) if it reaches beyond the box by design");
     // Vertices within 1e-10 of a cell size from a grid line are put on it: round-off in the
     // coordinates must not leave an edge a hair off a grid line, between two cells.
     for (Vec2& p : b.vertices) snap_to_grid(grid_, p);
@@ -241,8 +251,7 @@ std::vector<BodyBoundary> CutMesh::checked_outlines(const std::vector<BodyBounda
 // retained set is the same): the cut stands.
 bool CutMesh::unchanged(const std::vector<BodyBoundary>& bodies) const {
   if (n_cuts_ == 0 || bodies.size() != bodies_.size() || retain_ != applied_retain_) return false;
-  double hmin = std::numeric_limits<double>::infinity();
-  for (int c = 0; c < grid_.n_cells(); ++c) hmin = std::min(hmin, grid_.h(c));
+  const double hmin = grid_.min_h();
   for (size_t b = 0; b < bodies.size(); ++b) {
     if (bodies[b].vertices.size() != bodies_[b].vertices.size()) return false;
     for (size_t k = 0; k < bodies[b].vertices.size(); ++k)

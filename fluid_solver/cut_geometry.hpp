@@ -41,6 +41,7 @@ struct BackgroundGrid {
   Vec2 lower(int c) const { return {xs[size_t(c % nx())], ys[size_t(c / nx())]}; }
   Vec2 upper(int c) const { return {xs[size_t(c % nx() + 1)], ys[size_t(c / nx() + 1)]}; }
   double h(int c) const;  // shortest edge of the cell
+  double min_h() const;   // the shortest over all cells
   // The cell containing p (clamped to the grid), by bisection on xs / ys.
   int locate(const Vec2& p) const;
 };
@@ -49,7 +50,7 @@ struct BackgroundGrid {
 struct BodyBoundary {
   std::string name;
   std::vector<Vec2> vertices;
-  bool may_leave_box = false;  // a wall the box ends at: only its part inside is wetted
+  bool beyond_box = false;  // the box ends at it: only its part inside is wetted
 };
 
 enum class CellKind { fluid, cut, outside };

@@ -1,6 +1,5 @@
 #include "fluid_solver/fluid_adapter.hpp"
 
-#include <limits>
 #include <numeric>
 
 #include "coupling_lib/binding/body_binding.hpp"
@@ -102,16 +101,10 @@ void FluidAdapter::find_shared_vertices() {
   double size = 0;
   for (const auto& [b, d] : driven_)
     for (const Vec2& v : d.reference) size = std::max(size, v.cwiseAbs().maxCoeff());
-  const double tol = 1e-12 * size;
-  double h = std::numeric_limits<double>::infinity();
-  for (int c = 0; c < setup_.grid.n_cells(); ++c) h = std::min(h, setup_.grid.h(c));
+  const double tol = 1e-12 * size, h = setup_.grid.min_h();
   for (auto a = driven_.begin(); a != driven_.end(); ++a) {
     const std::vector<Vec2>& ra = a->second.reference;
-    double area = 0;  // the orientation of a's loop
-    for (size_t i = 0; i < ra.size(); ++i) {
-      const Vec2 &p = ra[i], &q = ra[(i + 1) % ra.size()];
-      area += p.x() * q.y() - q.x() * p.y();
-    }
+    const double area = cut::polygon_area(ra);  // the orientation of a's loop
     for (auto b = std::next(a); b != driven_.end(); ++b)
       for (size_t i = 0; i < ra.size(); ++i)
         for (size_t j = 0; j < b->second.reference.size(); ++j) {

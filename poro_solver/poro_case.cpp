@@ -70,10 +70,7 @@ PoroSetup poro_setup_from_case(const cfg::CaseFile& c, const YAML::Node& body) {
     const std::string a = in["between"][0].as<std::string>(), b = in["between"][1].as<std::string>();
     for (const auto& [mine, other] : {std::pair{a, b}, std::pair{b, a}}) {
       if (mine.substr(0, mine.find('.')) != s.name) continue;
-      const std::string other_body = other.substr(0, other.find('.'));
-      bool solid = false;
-      for (const YAML::Node& ob : c.root()["bodies"])
-        if (ob["name"].as<std::string>() == other_body) solid = ob["type"].as<std::string>() == "solid";
+      const bool solid = cfg::body_type(c, other.substr(0, other.find('.'))) == "solid";
       const std::string boundary = mine.substr(mine.find('.') + 1);
       if (solid && std::find(s.no_outflow.begin(), s.no_outflow.end(), boundary) == s.no_outflow.end())
         s.no_outflow.push_back(boundary);

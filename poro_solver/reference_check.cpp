@@ -12,18 +12,6 @@
 namespace asperity::poro {
 namespace {
 
-struct Bounds {
-  double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
-};
-Bounds bounds(const Mesh<2>& m) {
-  Bounds b;
-  for (const auto& p : m.nodes) {
-    b.x0 = std::min(b.x0, p.x()), b.x1 = std::max(b.x1, p.x());
-    b.y0 = std::min(b.y0, p.y()), b.y1 = std::max(b.y1, p.y());
-  }
-  return b;
-}
-
 // Which of the comparison times t is (within round-off), or -1.
 int time_index(const std::vector<double>& times, double t) {
   for (size_t i = 0; i < times.size(); ++i)
@@ -38,7 +26,7 @@ class TerzaghiCheck final : public ReferenceCheck {
       : ref_(ref),
         times_(std::move(times)),
         csv_(dir.path(prefix + "terzaghi.csv"), {"t", "z", "p", "p_exact", "settlement", "settlement_exact"}) {
-    Bounds b = bounds(f.mesh());
+    const MeshBounds b = mesh_bounds(f.mesh());
     top_ = b.y1;
     for (int n = 0; n < f.mesh().n_nodes(); ++n)
       if (std::abs(f.mesh().nodes[size_t(n)].y() - top_) <= 1e-9 * ref_.H) top_nodes_.push_back(n);
@@ -93,7 +81,7 @@ class MandelCheck final : public ReferenceCheck {
       : ref_(ref),
         times_(std::move(times)),
         csv_(dir.path(prefix + "mandel.csv"), {"t", "p_center", "p_center_exact"}) {
-    Bounds b = bounds(f.mesh());
+    const MeshBounds b = mesh_bounds(f.mesh());
     centre_ = f.mesh().nearest_node({b.x0, b.y0});
   }
   void record(const PoroField& f, double t, int) override {
@@ -133,7 +121,7 @@ class LayerLeakCheck final : public ReferenceCheck {
         times_(std::move(times)),
         csv_(dir.path(prefix + "leak_curve.csv"),
              {"t", "solid_stress", "p_in", "p_out", "leak_rate", "leak_rate_1d", "rel_err"}) {
-    Bounds b = bounds(f.mesh());
+    const MeshBounds b = mesh_bounds(f.mesh());
     H0_ = b.y1 - b.y0;
     L_ = length > 0 ? length : b.x1 - b.x0;
   }
@@ -198,7 +186,7 @@ std::unique_ptr<ReferenceCheck> make_reference_check(const cfg::CaseFile& c, con
     return r[key];
   };
   const BiotConstants k = biot_constants(f.setup().material);
-  Bounds b = bounds(f.mesh());
+  const MeshBounds b = mesh_bounds(f.mesh());
   if (type == "terzaghi") {
     Terzaghi t{k, need("load").as<double>(), b.y1 - b.y0};
     return std::make_unique<TerzaghiCheck>(t, times, f, dir, prefix);

@@ -16,15 +16,14 @@ SolidAdapter::SolidAdapter(const app::ParticipantContext& ctx)
           [&](const SolidField& f) { return read_monitors(ctx.c, {&f}, true); }) {
   coupling::check_quantities(bindings_, program, {Quantity::displacement, Quantity::force},
                              {Quantity::displacement, Quantity::position, Quantity::velocity, Quantity::force}, true);
+  for (const app::BodyBinding& b : bindings_)
+    if (b.read && b.robin_stiffness > 0) field_.set_interface_spring(b.boundary, b.robin_stiffness);
 }
 
 void SolidAdapter::read(const app::BodyBinding& b, std::span<const double> values) {
   if (b.read_back) field_.set_interface_spring_anchor(b.boundary, values);
   else if (b.quantity == Quantity::displacement) field_.set_interface_displacements(b.boundary, values);
-  else {
-    field_.set_interface_forces(b.boundary, values);
-    if (b.robin_stiffness > 0) field_.set_interface_spring(b.boundary, b.robin_stiffness);
-  }
+  else field_.set_interface_forces(b.boundary, values);
 }
 
 std::vector<double> SolidAdapter::write(const app::BodyBinding& b) const {
