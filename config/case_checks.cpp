@@ -8,6 +8,7 @@
 #include "base/text.hpp"
 #include "config/case_mesh.hpp"
 #include "config/case_schema.hpp"
+#include "config/contact_monitors.hpp"
 
 namespace asperity::cfg {
 
@@ -207,6 +208,9 @@ void check_scene_without_variants(const CaseFile& c) {
     }
   }
   std::set<std::string> metric_names(monitor_names);
+  for (const YAML::Node& in : root["interfaces"])  // the broker's own monitors
+    if (in["type"].as<std::string>() == "contact")
+      for (const std::string& k : contact_monitor_names()) metric_names.insert(in["name"].as<std::string>() + "_" + k);
   for (const YAML::Node& d : root["metrics"]) {
     std::string of = d["of"].as<std::string>();
     const std::string dtype = d["type"].as<std::string>();

@@ -7,14 +7,14 @@
 
 #include "base/run_context.hpp"
 #include "config/case_mesh.hpp"
+#include "config/contact_monitors.hpp"
 
 namespace asperity::contact {
 using app::Quantity;
 
 namespace {
 
-const std::vector<std::string> kMonitored = {"force", "peak_pressure", "active_nodes", "active_width",
-                                             "pressure_spread"};
+const std::vector<std::string>& kMonitored = cfg::contact_monitor_names();
 
 Surface surface(const coupling::MeshView& m, const std::vector<double>& x) {
   Surface s;
@@ -88,6 +88,7 @@ void BrokerAdapter::read_pairs(const app::ParticipantContext& ctx) {
       }
       if (d.mesh == p.slave.mesh && d.writer == name && d.meaning() == "multiplier") p.lambda = d.name;
       if (d.mesh == p.slave.mesh && d.writer == name && d.meaning() == "active") p.active_flags = d.name;
+      if (d.mesh == p.slave.mesh && d.writer == p.slave.body && d.meaning() == "pressure") p.pore_pressure = d.name;
     }
     for (const Side* s : {&p.slave, &p.master})
       if (s->position.empty() || s->force.empty())
@@ -109,6 +110,8 @@ void BrokerAdapter::read_pairs(const app::ParticipantContext& ctx) {
     bindings_.push_back({p.master.force, p.master.mesh, master, Quantity::force, 2, false, {}});
     if (!p.active_flags.empty())
       bindings_.push_back({p.active_flags, p.slave.mesh, slave, Quantity::active, 1, false, {}});
+    if (!p.pore_pressure.empty())
+      bindings_.push_back({p.pore_pressure, p.slave.mesh, slave, Quantity::pressure, 1, true, {}});
     pairs_.push_back(std::move(p));
   }
 }
@@ -183,6 +186,7 @@ void BrokerAdapter::read(const app::BodyBinding& b, std::span<const double> valu
     const bool slave = b.boundary == side_key(p.name, true);
     if (!slave && b.boundary != side_key(p.name, false)) continue;
     if (b.quantity == Quantity::multiplier) p.multipliers.assign(values.begin(), values.end());
+    else if (b.quantity == Quantity::pressure) p.pressure.assign(values.begin(), values.end());
     else (slave ? p.slave : p.master).x.assign(values.begin(), values.end());
   }
 }
@@ -228,29 +232,38 @@ int BrokerAdapter::update(Pair& p, const app::Participant& part) {
     p.restored.clear();
   }
   MortarCoupling mc = mortar_coupling(surface(ms, p.slave.x), surface(mm, p.master.x), p.search);
-  const std::vector<double> fn(p.multipliers.size(), 0.0);  // fluid pressure offset: none without fluid
-  const int changes = update_multipliers(mc, p.c_n, fn, p.multipliers, p.active);
+  // The pore-pressure offset on the part in contact as it stands (the active set of the last
+  // update): zero for a dry pair.
+  const Surface slave = surface(ms, p.slave.x);
+  p.active.resize(p.multipliers.size(), 0);
+  p.offset = p.pressure.empty() ? std::vector<double>(p.multipliers.size(), 0.0)
+                                : pore_pressure_offset(slave, mc.normal, p.pressure, p.active);
+  const int changes = update_multipliers(mc, p.c_n, p.offset, p.multipliers, p.active);
   contact_forces(mc, p.multipliers, p.slave_forces, p.master_forces, mm.n_nodes());
-  // Monitored: total normal force, peak multiplier, active nodes and their extent, and the spread
-  // of the multipliers as pressures (the uniformity of a patch test).
+  // Monitored (config/contact_monitors.hpp): force, peak, active nodes and extent, spread, offset,
+  // effective force.
   double force = 0, peak = 0, xmin = 1e300, xmax = -1e300, lo = 1e300, hi = -1e300;
+  double offset = 0, active_weight = 0, effective = 0;
   int active = 0;
   const std::vector<double>& lambda = p.multipliers;
   const std::vector<double>& xs = p.slave.x;
   for (size_t j = 0; j < lambda.size(); ++j) {
     force += mc.D[j] * lambda[j];
     peak = std::max(peak, lambda[j]);
+    effective += mc.D[j] * (lambda[j] - p.offset[j]);
     if (!p.active[j]) continue;
+    offset += mc.D[j] * p.offset[j], active_weight += mc.D[j];
     ++active, xmin = std::min(xmin, xs[2 * j]), xmax = std::max(xmax, xs[2 * j]);
     lo = std::min(lo, lambda[j]), hi = std::max(hi, lambda[j]);
   }
   p.monitored = {force, peak, double(active), active ? xmax - xmin : 0.0,
-                 active ? (hi - lo) / std::max(1e-300, 0.5 * (hi + lo)) : 0.0};
-  p.state_csv = "x,y,lambda,active,weight\n";
+                 active ? (hi - lo) / std::max(1e-300, 0.5 * (hi + lo)) : 0.0,
+                 active_weight > 0 ? offset / active_weight : 0.0, effective};
+  p.state_csv = "x,y,lambda,active,weight,offset,gap\n";
   for (size_t j = 0; j < lambda.size(); ++j) {
-    char row[160];
-    std::snprintf(row, sizeof row, "%.12g,%.12g,%.12g,%d,%.12g\n", xs[2 * j], xs[2 * j + 1], lambda[j],
-                  int(p.active[j]), mc.D[j]);
+    char row[200];
+    std::snprintf(row, sizeof row, "%.12g,%.12g,%.12g,%d,%.12g,%.12g,%.12g\n", xs[2 * j], xs[2 * j + 1], lambda[j],
+                  int(p.active[j]), mc.D[j], p.offset[j], mc.D[j] > 0 ? mc.gap[j] / mc.D[j] : 0.0);
     p.state_csv += row;
   }
   return changes;

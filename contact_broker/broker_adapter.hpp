@@ -4,7 +4,8 @@
 // second side) and its normal multipliers lambda, computes the dual mortar coupling and weighted
 // gaps, applies the complementarity update of eq:w_KKT,
 //     lambda <- f_n + max(0, lambda - f_n - c_n g),
-// and writes lambda back (it reads its own multipliers: the coupling accelerates them with the
+// and, for a poro layer as the slave, its pore pressure (the offset f_n of eq:w_KKT, integrated
+// over the contacting part of the surface), and writes lambda back (it reads its own multipliers: the coupling accelerates them with the
 // rest), the consistent nodal contact forces of both bodies and, where asked, the active-set
 // flags. An active-set change is a topology change for the coupling (the accelerator drops the
 // secants spanning it). Its "solve" is that update; it has no field output.
@@ -62,8 +63,11 @@ class BrokerAdapter {
     Side slave, master;
     std::string lambda;        // data of the multipliers (on the slave mesh)
     std::string active_flags;  // optional: 1 on active slave nodes (a poro layer's no-outflow terms)
+    std::string pore_pressure;  // optional: the slave layer's pore pressure, for the offset f_n
     double c_n = 0, search = 0.1;
     std::vector<double> multipliers;  // as read, then updated
+    std::vector<double> pressure;     // the slave's pore pressure as read (empty: a dry pair)
+    std::vector<double> offset;       // f_n of the last update
     std::vector<double> slave_forces, master_forces;
     std::vector<char> active;
     std::vector<double> restored;   // a restart's multipliers, for the first update

@@ -155,6 +155,33 @@ std::array<int, 2> self_intersection(const Surface& s) {
   return {-1, -1};
 }
 
+std::vector<double> pore_pressure_offset(const Surface& slave, const std::vector<Vec2>& nodal_normal,
+                                         const std::vector<double>& pressure, const std::vector<char>& active) {
+  const size_t ns = slave.x.size();
+  std::vector<Vec2> f(ns, Vec2::Zero());
+  std::vector<double> weight(ns, 0.0), fn(ns, 0.0);
+  if (active.size() != ns || pressure.size() != ns) return fn;
+  const double g = 1 / std::sqrt(3.0);
+  for (const auto& seg : slave.segments) {
+    const size_t a = size_t(seg[0]), b = size_t(seg[1]);
+    const Vec2 t = slave.x[b] - slave.x[a];
+    const double len = t.norm();
+    const Vec2 n = len > 0 ? Vec2(Vec2(t.y(), -t.x()) / len) : Vec2(Vec2::Zero());
+    weight[a] += 0.5 * len, weight[b] += 0.5 * len;
+    if (!active[a] && !active[b]) continue;
+    for (double xi : {-g, g}) {
+      const double Na = 0.5 * (1 - xi), Nb = 0.5 * (1 + xi);
+      const double chi = Na * double(active[a]) + Nb * double(active[b]);
+      const double p = Na * pressure[a] + Nb * pressure[b];
+      f[a] += 0.5 * len * Na * chi * p * n;
+      f[b] += 0.5 * len * Nb * chi * p * n;
+    }
+  }
+  for (size_t j = 0; j < ns; ++j)
+    if (weight[j] > 0) fn[j] = f[j].dot(nodal_normal[j]) / weight[j];
+  return fn;
+}
+
 int update_multipliers(const MortarCoupling& mc, double c_n, const std::vector<double>& f_n,
                        std::vector<double>& lambda, std::vector<char>& active) {
   int changes = 0;

@@ -55,6 +55,15 @@ void contact_forces(const MortarCoupling& mc, const std::vector<double>& lambda,
 int update_multipliers(const MortarCoupling& mc, double c_n, const std::vector<double>& f_n,
                        std::vector<double>& lambda, std::vector<char>& active);
 
+// The pore-pressure offset of eq:w_KKT, the f^j formula after it: per slave node
+//   f^j = int_{active} N^j p n ds / int N^j ds,   f_n^j = f^j . n_j,
+// with p the layer's nodal pore pressure interpolated along the slave surface and "active" the
+// part of the surface in contact: the nodal flags interpolated linearly along each segment (the
+// same weight the layer gives its no-outflow terms, PoroField::cell_parts), so f^j is non-zero
+// only at nodes next to contacting segments. Exact (2-point Gauss for the cubic integrand).
+std::vector<double> pore_pressure_offset(const Surface& slave, const std::vector<Vec2>& nodal_normal,
+                                         const std::vector<double>& pressure, const std::vector<char>& active);
+
 // Index pair of two non-adjacent segments of `s` that intersect, or {-1, -1}.
 std::array<int, 2> self_intersection(const Surface& s);
 

@@ -231,8 +231,8 @@ void facet_point(const PoroMaterial& m, const CellUnknowns<T>& u, const double (
     const double Na = ps.N[a];
     if (Na == 0) continue;
     if (fc.has_pressure) {
-      G[5 * a + 2] += (Na * fc.pressure) * nda.x;
-      G[5 * a + 3] += (Na * fc.pressure) * nda.y;
+      G[5 * a + 2] += ((1 - chi) * Na * fc.pressure) * nda.x;  // contact replaces it
+      G[5 * a + 3] += ((1 - chi) * Na * fc.pressure) * nda.y;
     }
     G[5 * a + 4] += ((1 - chi) * Na) * flux;
     if (chi > 0) {

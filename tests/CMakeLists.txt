@@ -60,3 +60,4 @@ add_test(NAME coupling_python_participant_equals_cpp
 add_test(NAME layers_link_what_they_promise
   COMMAND ${ASPERITY_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/install/check_layers.py ${CMAKE_BINARY_DIR})
 add_subdirectory(fpi)
+add_subdirectory(wet)

@@ -163,3 +163,37 @@ TEST(Mortar, TinySegmentsStillProject) {
   }
   EXPECT_NEAR(length, 1.0, 1e-10);
 }
+
+// The pore-pressure offset f_n (the f^j formula after eq:w_KKT): the pressure integrated over
+// the contacting part of the slave surface, weighted by the interpolated nodal flags.
+TEST(Mortar, PorePressureOffsetIntegratesOverTheContactingPart) {
+  const Surface slave = lower_top(4, 0.0);  // nodes at x = 1, 0.75, 0.5, 0.25, 0
+  const std::vector<Vec2> n = nodal_normals(slave);
+  const double L = 0.25;
+  // All in contact, uniform pressure: f_n = p at every node, the ends included.
+  std::vector<double> p(5, 2.0);
+  for (double f : pore_pressure_offset(slave, n, p, std::vector<char>(5, 1))) EXPECT_NEAR(f, 2.0, 1e-14);
+  // Nodes 0 and 1 in contact, a linear pressure p = 1 + x. Node 1 sees segment 0-1 wholly and
+  // segment 1-2 with the weight N_1; node 2 (not in contact) only the latter; nodes 3, 4 none.
+  for (size_t j = 0; j < 5; ++j) p[j] = 1 + slave.x[j].x();
+  const std::vector<char> act = {1, 1, 0, 0, 0};
+  const std::vector<double> f = pore_pressure_offset(slave, n, p, act);
+  // Exact integrals on a segment of length L in xi in [0, 1] from node a to node b:
+  // int N_a N_b p = L (p_a + p_b) / 12, int N_a N_a p = L (3 p_a + p_b) / 12.
+  const double p0 = p[0], p1 = p[1], p2 = p[2];
+  EXPECT_NEAR(f[0], (L * (3 * p0 + p1) / 12 + L * (p0 + p1) / 12) / (L / 2), 1e-14);
+  EXPECT_NEAR(f[1], (L * (3 * p1 + p0) / 12 + L * (p0 + p1) / 12 + L * (3 * p1 + p2) / 12) / L, 1e-14);
+  EXPECT_NEAR(f[2], (L * (p1 + p2) / 12) / L, 1e-14);
+  EXPECT_EQ(f[3], 0.0);
+  EXPECT_EQ(f[4], 0.0);
+  // The update leaves the node next to the contact zone at lambda = f (eq:w_alambda).
+  const Surface master = upper_bottom(3, [](double x) { return x < 0.6 ? 0.01 : -0.001; });
+  MortarCoupling mc = mortar_coupling(slave, master, 0.2);
+  std::vector<double> lambda(5, 0.0);
+  std::vector<char> active = act;
+  update_multipliers(mc, 100.0, f, lambda, active);
+  for (size_t j = 0; j < 5; ++j)
+    if (!active[j]) {
+      EXPECT_DOUBLE_EQ(lambda[j], f[j]) << j;
+    }
+}

@@ -1,0 +1,13 @@
+# Wet contact (issue 23): contact through the poroelastic roughness layer, the pore-pressure
+# offset of eq:w_KKT and the no-outflow terms of eq:w_contact_f on the broker's active set.
+set(orch $<TARGET_FILE:orchestrator>)
+set(check ${ASPERITY_PYTHON} ${ASP_TOOLS}/check_run.py ${orch})
+# Steady state of the drained patch: uniform contact stress sigma, pore-pressure offset p_a (the
+# contact zone is impermeable: without the broker's flags the offset is 1.5 instead of 200).
+add_test(NAME wet_patch_drained COMMAND ${check} ${ASP_CASES}/verify/wet_patch_drained.yaml ${ASP_RUNS}/wet_patch_drained
+  --participants layer,block,contact
+  --expect "summary['metrics']['contact_pressure_spread'] <= 1e-6"
+  --expect "summary['metrics']['contact_stress_rel_err'] <= 1e-6"
+  --expect "summary['metrics']['pore_offset_rel_err'] <= 1e-6"
+  --expect "summary['metrics']['effective_stress_rel_err'] <= 1e-6"
+  --expect "abs(summary['metrics']['pore_offset_before_ambient']) <= 1e-3 * 500")
