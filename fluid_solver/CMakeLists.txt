@@ -2,7 +2,7 @@
 # (geometry engine, kernels, field, the case's fluid) and the app library (monitors, the coupling
 # adapter, the standalone run); the executable links the app library.
 find_package(Boost REQUIRED)
-add_library(asperity_fluid body_motion.cpp cut_geometry.cpp cut_topology.cpp fluid_case.cpp fluid_field.cpp fluid_field_results.cpp fluid_restart.cpp
+add_library(asperity_fluid body_motion.cpp contact_closure.cpp cut_geometry.cpp cut_topology.cpp fluid_case.cpp fluid_field.cpp fluid_field_results.cpp fluid_restart.cpp
             manufactured.cpp)
 target_include_directories(asperity_fluid PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(asperity_fluid PUBLIC asperity_fem asperity_config Boost::headers)

@@ -9,6 +9,7 @@
 
 #include "app/coupled_field.hpp"
 #include "base/log.hpp"
+#include "fluid_solver/contact_closure.hpp"
 #include "fluid_solver/fluid_field.hpp"
 #include "fluid_solver/monitors.hpp"
 
@@ -57,9 +58,19 @@ class FluidAdapter {
     std::vector<Vec2> seepage;          // a poro layer's (fpi)
     std::vector<double> permeability;
   };
+  // Gaps of a wetted contact pair below this share of the smallest fluid cell are closed for the
+  // fluid before the broker reports them active (contact_closure.hpp): 1e-4 let films open and
+  // shut between the wet patch test's first iterates; 2e-2 does not. An active end of a contact
+  // boundary goes kEndOverlap into the master: the patch's errors scale with it (contact stress
+  // 2.8e-7, 3.0e-8, 4.7e-9 for 1e-5, 1e-6, 1e-7; docs/wet-contact.md).
+  static constexpr double kClosingGap = 2e-2;
+  static constexpr double kEndOverlap = 1e-6;
+  void find_contact_closures();
+  std::vector<ContactClosure> closures_;
+  const app::Participant* participant_ = nullptr;
   void drive(int body);
   // Vertices of two wetted bodies at the same reference point are one glued material point (a
-  // solid tied to a layer on matching nodes): the fluid moves both with the mean of the two
+  // solid tied to a layer on matching nodes; bodies in contact only are not): the fluid moves both with the mean of the two
   // bodies' iterates, so that no sliver of fluid opens between them while the tie converges,
   // and moves b's copy 1e-3 cell sizes into a (into_a): the bodies then overlap along their
   // glued edges instead of sharing them exactly, which the polygon Booleans cannot resolve.

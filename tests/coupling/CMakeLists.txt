@@ -82,3 +82,7 @@ asperity_failure_test(coupling_bad_robin_on_layer 2
 asperity_failure_test(coupling_bad_read_back_without_robin 2
   "read_back_without_robin.yaml:[0-9]+:[0-9]+: error: data 'top_displacement' lists its writer 's1' among its readers"
   $<TARGET_FILE:orchestrator> validate ${ASP_CASES}/bad/coupling/read_back_without_robin.yaml)
+# A fluid reads only the broker's active flags from a contact pair (they close active zones).
+asperity_failure_test(coupling_bad_fluid_reads_contact_force 1
+  "coupling data 'block_force' on contact interface 'touch' goes to fluid 'fluid': a fluid reads only the broker's active flags there"
+  $<TARGET_FILE:fluid_solver> ${ASP_CASES}/bad/coupling/fluid_reads_contact_force.yaml --participant fluid)
