@@ -221,6 +221,8 @@ void check_scene_without_variants(const CaseFile& c) {
     }
     const bool a_curve = dtype == "at_times" && root["curves"] && root["curves"][of];
     if (dtype == "at_times" && !d["times"]) c.fail(d, "an at_times metric needs 'times: [t1, t2, ...]'");
+    if (dtype == "first_time" && bool(d["below"]) == bool(d["above"]))
+      c.fail(d, "a first_time metric needs one of 'below: LEVEL' or 'above: LEVEL'");
     if (!metric_names.count(of) && !a_curve) {
       std::vector<std::string> names(metric_names.begin(), metric_names.end());
       c.fail(d["of"], "metric '" + d["name"].as<std::string>() + "' is computed from '" + of +

@@ -278,6 +278,11 @@ SchemaPtr interface_schema() {
                 "contact: complementarity constant of eq:w_KKT (default: the smaller Young's "
                 "modulus of the two bodies over the mean slave segment length)"),
        with_default("search_distance", positive("m"), "0.1", "contact: surfaces farther apart are not paired"),
+       optional("closing_gap", positive("m"),
+                "contact: where the surfaces are closer than this (or in contact) the fluid has no film: "
+                "the broker carries the layer's pore pressure there (f_n of eq:w_KKT), the layer is "
+                "impermeable and the fluid's outline is closed (docs/wet-contact.md; default: 2e-2 of "
+                "the mean slave segment length)"),
        with_default("alpha_bj", positive(""), "1",
                     "fpi: the Beavers-Joseph constant of eq: bjcoeff, kappa = sqrt(K) / (alpha_bj mu) with K "
                     "the layer's current material permeability"),
@@ -332,12 +337,14 @@ SchemaPtr metric_schema() {
       {required("name", string(), "metric name in summary.json"),
        required("type",
                 choice({"final", "max", "min", "max_abs", "amplitude", "period", "relative_drift", "relative_error",
-                        "at_time", "at_times", "max_of", "expression", "roughness", "spread", "median_spread"}),
+                        "at_time", "at_times", "first_time", "max_of", "expression", "roughness", "spread",
+                        "median_spread"}),
                 "final/max/min/max_abs (largest |value|)/amplitude of a monitor; period: mean period from upward zero "
                 "crossings about the mean; relative_drift: max |m(t) - m(0)| / |m(0)|; "
                 "relative_error: |value - reference| / |reference| of a metric or monitor; "
                 "at_time: a monitor's value at `time` (linear interpolation); at_times: a list, a monitor's or a "
-                "case curve's values at `times`; max_of: the largest "
+                "case curve's values at `times`; first_time: the first time a monitor is `below` or `above` a level "
+                "(linear interpolation between samples; NaN if never); max_of: the largest "
                 "of this run's metrics matching the pattern `of` (a * wildcard); expression: `of` is "
                 "an expression of the metrics defined before it and the parameters; roughness: the "
                 "largest second difference of a monitor over its range (spikes in a smooth history); "
@@ -348,6 +355,8 @@ SchemaPtr metric_schema() {
        optional("reference", expression({}), "reference value (relative_error)"),
        optional("time", number("s"), "time of an at_time metric"),
        optional("times", list(number("s")), "times of an at_times metric"),
+       optional("below", number(""), "first_time: the level the monitor falls below"),
+       optional("above", number(""), "first_time: the level the monitor rises above"),
        optional("from", number("s"), "monitor metrics: use only the history from this time on")},
       "A derived metric.");
 }

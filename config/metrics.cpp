@@ -151,6 +151,22 @@ void derive_case_metrics(const cfg::CaseFile& c, const std::vector<std::pair<std
       metrics[name] = value_at(s, t);
       continue;
     }
+    if (type == "first_time") {
+      // The first time the monitor is below (or above) the level, interpolated linearly between
+      // the last sample that was not and the first that is; NaN if it never is.
+      const bool below = bool(d["below"]);
+      if (below == bool(d["above"])) c.fail(d, "a first_time metric needs one of 'below' or 'above'");
+      const double level = c.number(below ? d["below"] : d["above"]);
+      auto holds = [&](double v) { return below ? v < level : v > level; };
+      double t = std::nan("");
+      for (size_t k = 0; k < s.v.size() && std::isnan(t); ++k) {
+        if (!holds(s.v[k])) continue;
+        if (k == 0) t = s.t[0];
+        else t = s.t[k - 1] + (s.t[k] - s.t[k - 1]) * (level - s.v[k - 1]) / (s.v[k] - s.v[k - 1]);
+      }
+      metrics[name] = t;
+      continue;
+    }
     if (type == "roughness") {
       // Largest second difference relative to the range: spikes stand out against a smooth signal.
       double r = 0;

@@ -7,6 +7,7 @@
 
 #include "base/run_context.hpp"
 #include "config/case_mesh.hpp"
+#include "config/contact_gap.hpp"
 #include "config/contact_monitors.hpp"
 
 namespace asperity::contact {
@@ -99,6 +100,7 @@ void BrokerAdapter::read_pairs(const app::ParticipantContext& ctx) {
     if (p.lambda.empty())
       throw UserError("interface '" + p.name + "': the broker needs a 'multiplier' data set on mesh '" + p.slave.mesh +
                       "' written and read by '" + name + "'");
+    p.closing = cfg::contact_closing_gap(ctx.c, in);
     p.c_n = in["c_n"] ? in["c_n"].as<double>() : default_c_n(ctx.c, p.slave.body, p.slave.boundary, p.master.body);
     // What the broker exchanges, as bindings on the pair's sides (values in mesh order).
     const std::string slave = side_key(p.name, true), master = side_key(p.name, false);
@@ -129,6 +131,12 @@ void BrokerAdapter::start(double t0, const std::optional<StateFile>& restart) {
     if (flags.size() != p.restored.size()) restart->damaged(key + ".active", "does not match the multipliers");
     p.active.assign(flags.size(), 0);
     for (size_t j = 0; j < flags.size(); ++j) p.active[j] = flags[j] > 0.5;
+    p.closed = p.active;
+    if (restart->has(key + ".closed")) {
+      const std::vector<double>& closed = restart->grouped(key + ".closed", 1);
+      if (closed.size() != flags.size()) restart->damaged(key + ".closed", "does not match the multipliers");
+      for (size_t j = 0; j < closed.size(); ++j) p.closed[j] = closed[j] > 0.5;
+    }
   }
 }
 
@@ -197,8 +205,8 @@ std::vector<double> BrokerAdapter::write(const app::BodyBinding& b) const {
     if (!slave && b.boundary != side_key(p.name, false)) continue;
     if (b.quantity == Quantity::multiplier) return p.multipliers;
     if (b.quantity == Quantity::force) return slave ? p.slave_forces : p.master_forces;
-    std::vector<double> flags(p.active.size());  // active
-    for (size_t j = 0; j < flags.size(); ++j) flags[j] = p.active[j] ? 1.0 : 0.0;
+    std::vector<double> flags(p.closed.size());  // active: where the fluid has no film
+    for (size_t j = 0; j < flags.size(); ++j) flags[j] = p.closed[j] ? 1.0 : 0.0;
     return flags;
   }
   throw UserError("the broker has no data '" + b.data + "'");
@@ -210,8 +218,10 @@ NewtonReport BrokerAdapter::solve_step(double t) {
   for (Pair& p : pairs_) {
     const int ch = update(p, *participant_);
     if (RunContext::get().contact_trace)
-      std::fprintf(stderr, "trace window %d iteration %d: %d active, %d changed\n", participant_->window() + 1,
-                   participant_->iteration() + 1, int(std::count(p.active.begin(), p.active.end(), 1)), ch);
+      std::fprintf(stderr, "trace window %d iteration %d: %d active, %d closed, %d changed\n",
+                   participant_->window() + 1, participant_->iteration() + 1,
+                   int(std::count(p.active.begin(), p.active.end(), 1)),
+                   int(std::count(p.closed.begin(), p.closed.end(), 1)), ch);
     changes += ch;
   }
   changed_ = changes > 0;
@@ -232,13 +242,17 @@ int BrokerAdapter::update(Pair& p, const app::Participant& part) {
     p.restored.clear();
   }
   MortarCoupling mc = mortar_coupling(surface(ms, p.slave.x), surface(mm, p.master.x), p.search);
-  // The pore-pressure offset on the part in contact as it stands (the active set of the last
-  // update): zero for a dry pair.
+  // The pore-pressure offset on the closed part as it stands (from the last update): zero for a
+  // dry pair. Closed but not active (opening, or not yet touching) the multiplier is f: the pore
+  // pressure acts where the fluid has no film (eq:int_dyneq), so the load passes on continuously.
   const Surface slave = surface(ms, p.slave.x);
   p.active.resize(p.multipliers.size(), 0);
+  p.closed.resize(p.multipliers.size(), 0);
   p.offset = p.pressure.empty() ? std::vector<double>(p.multipliers.size(), 0.0)
-                                : pore_pressure_offset(slave, mc.normal, p.pressure, p.active);
+                                : pore_pressure_offset(slave, mc.normal, p.pressure, p.closed);
   const int changes = update_multipliers(mc, p.c_n, p.offset, p.multipliers, p.active);
+  for (size_t j = 0; j < p.closed.size(); ++j)
+    p.closed[j] = p.active[j] || (mc.projected[j] && mc.D[j] > 0 && mc.gap[j] / mc.D[j] < p.closing);
   contact_forces(mc, p.multipliers, p.slave_forces, p.master_forces, mm.n_nodes());
   // Monitored (config/contact_monitors.hpp): force, peak, active nodes and extent, spread, offset,
   // effective force.
@@ -259,11 +273,12 @@ int BrokerAdapter::update(Pair& p, const app::Participant& part) {
   p.monitored = {force, peak, double(active), active ? xmax - xmin : 0.0,
                  active ? (hi - lo) / std::max(1e-300, 0.5 * (hi + lo)) : 0.0,
                  active_weight > 0 ? offset / active_weight : 0.0, effective};
-  p.state_csv = "x,y,lambda,active,weight,offset,gap\n";
+  p.state_csv = "x,y,lambda,active,weight,offset,gap,closed\n";
   for (size_t j = 0; j < lambda.size(); ++j) {
     char row[200];
-    std::snprintf(row, sizeof row, "%.12g,%.12g,%.12g,%d,%.12g,%.12g,%.12g\n", xs[2 * j], xs[2 * j + 1], lambda[j],
-                  int(p.active[j]), mc.D[j], p.offset[j], mc.D[j] > 0 ? mc.gap[j] / mc.D[j] : 0.0);
+    std::snprintf(row, sizeof row, "%.12g,%.12g,%.12g,%d,%.12g,%.12g,%.12g,%d\n", xs[2 * j], xs[2 * j + 1],
+                  lambda[j], int(p.active[j]), mc.D[j], p.offset[j], mc.D[j] > 0 ? mc.gap[j] / mc.D[j] : 0.0,
+                  int(p.closed[j]));
     p.state_csv += row;
   }
   return changes;
@@ -276,6 +291,8 @@ void BrokerAdapter::save_state(StateFile& s) const {
     std::vector<double> flags(p.active.size());
     for (size_t j = 0; j < flags.size(); ++j) flags[j] = p.active[j] ? 1.0 : 0.0;
     s.put("pair." + p.name + ".active", flags);
+    for (size_t j = 0; j < flags.size(); ++j) flags[j] = p.closed[j] ? 1.0 : 0.0;
+    s.put("pair." + p.name + ".closed", flags);
   }
 }
 

@@ -70,6 +70,10 @@ class BrokerAdapter {
     std::vector<double> offset;       // f_n of the last update
     std::vector<double> slave_forces, master_forces;
     std::vector<char> active;
+    // Closed: active, or closer than `closing` (no fluid film there): where f_n is integrated,
+    // what the layer makes impermeable and the fluid closes (the flags written).
+    std::vector<char> closed;
+    double closing = 0;
     std::vector<double> restored;   // a restart's multipliers, for the first update
     std::vector<double> monitored;  // force, peak_pressure, active_nodes, active_width, pressure_spread
     std::string state_csv;          // the last update, per slave node

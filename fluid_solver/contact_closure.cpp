@@ -54,6 +54,9 @@ void close_contact_gap(const ContactClosure& c, std::vector<Vec2>& slave_x, cons
     if (segments == 0 || normal.norm() == 0) continue;
     normal.normalize();
     const bool active = !c.active.empty() && c.active[size_t(k)];
+    // Flags known: the broker decides what is closed (it carries the pore pressure there); an
+    // open node is wetted where it is, so that no gap is left where neither pushes.
+    if (c.flags_known && !active) continue;
     const double g = signed_distance(x[size_t(k)], master_x);
     const double by = active ? c.reach : std::clamp(c.reach - g, 0.0, c.reach);
     if (segments == 1) {

@@ -24,6 +24,7 @@ struct ContactClosure {
   double reach = 0;           // gaps below this are closed
   double end_overlap = 0;     // how far an active end of the contact boundary goes into the master
   std::vector<char> active;   // per slave outline vertex, the broker's flag (empty: none read)
+  bool flags_known = false;   // the broker has reported (until then every vertex is closed by gap)
   std::vector<int> vertex_of_node;  // the flags' mesh node -> slave outline vertex (-1: none)
 };
 

@@ -7,6 +7,7 @@
 
 #include "coupling_lib/binding/body_binding.hpp"
 #include "config/case_mesh.hpp"
+#include "config/contact_gap.hpp"
 #include "fluid_solver/fluid_case.hpp"
 
 namespace asperity::fluid {
@@ -202,7 +203,7 @@ void FluidAdapter::find_contact_closures() {
     ContactClosure cc;
     cc.interface = in["name"].as<std::string>();
     cc.slave = embedded_of.at(slave), cc.master = embedded_of.at(master);
-    cc.reach = kClosingGap * setup_.grid.min_h();
+    cc.reach = cfg::contact_closing_gap(ctx_.c, in);
     cc.end_overlap = kEndOverlap * setup_.grid.min_h();
     YAML::Node body;
     for (const YAML::Node& b : ctx_.c.root()["bodies"])
@@ -265,6 +266,7 @@ void FluidAdapter::read(const app::BodyBinding& b, std::span<const double> value
   if (b.quantity == Quantity::active) {
     for (ContactClosure& cc : closures_) {
       if (b.boundary != "contact:" + cc.interface) continue;
+      cc.flags_known = true;
       for (size_t j = 0; j < values.size() && j < cc.vertex_of_node.size(); ++j)
         if (cc.vertex_of_node[j] >= 0) cc.active[size_t(cc.vertex_of_node[j])] = values[j] > 0.5;
     }

@@ -58,12 +58,9 @@ class FluidAdapter {
     std::vector<Vec2> seepage;          // a poro layer's (fpi)
     std::vector<double> permeability;
   };
-  // Gaps of a wetted contact pair below this share of the smallest fluid cell are closed for the
-  // fluid before the broker reports them active (contact_closure.hpp): 1e-4 let films open and
-  // shut between the wet patch test's first iterates; 2e-2 does not. An active end of a contact
-  // boundary goes kEndOverlap into the master: the patch's errors scale with it (contact stress
-  // 2.8e-7, 3.0e-8, 4.7e-9 for 1e-5, 1e-6, 1e-7; docs/wet-contact.md).
-  static constexpr double kClosingGap = 2e-2;
+  // A closed end of a contact boundary goes kEndOverlap (of the smallest fluid cell) into the
+  // master: the wet patch's errors scale with it (contact stress 2.8e-7, 3.0e-8, 4.7e-9 for 1e-5,
+  // 1e-6, 1e-7; docs/wet-contact.md). The closing gap itself is the case's (cfg::contact_gap).
   static constexpr double kEndOverlap = 1e-6;
   void find_contact_closures();
   std::vector<ContactClosure> closures_;

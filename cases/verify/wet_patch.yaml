@@ -3,7 +3,9 @@
 # roughness layer on a rigid foundation; the fluid around them carries the ambient pressure p_a
 # (its side boundaries) to the block's sides and the layer's ends, where it enters the layer
 # (fpi). Block and layer are confined laterally (rollers), so the exact state is uniform:
-# contact stress sigma, and once drained, the pore pressure under the block equals p_a.
+# contact stress sigma, and once drained, the pore pressure under the block equals p_a. Then the
+# ambient pressure rises slowly past sigma (10 Pa/s): the block must lift off, everywhere at once,
+# when the pore pressure under it passes sigma (lambda - f_n < 0 at every node).
 # Five fields in four processes: fluid_solver, poro_solver, solid_solver, contact_broker.
 name: wet_patch
 description: block on a coated foundation in a fluid; contact stress, pore-pressure offset
@@ -13,8 +15,8 @@ parameters:
   rho: 1000
 curves:
   load: {table: [[0, 0], [1, 1], [100, 1]]}
-  ambient: {table: [[0, 0], [2, 0], [3, 1], [100, 1]]}
-time: {mode: dynamic, end: 8.0, step: 0.1, theta: 1.0}
+  ambient: {table: [[0, 0], [2, 0], [3, 1], [8, 1], [10, 2.25], [17, 2.6]]}  # times p_a: 450 Pa at 10 s, + 10 Pa/s
+time: {mode: dynamic, end: 15.6, step: 0.1, theta: 1.0}
 bodies:
   - name: fluid
     type: fluid
@@ -53,12 +55,20 @@ monitors:
   - {name: pore_pressure_top, type: point, body: layer, point: [0.5, 0.1], quantity: pressure}
   - {name: fluid_pressure_side, type: point, body: fluid, point: [-0.15, 0.2], quantity: pressure}
 metrics:
-  - {name: contact_pressure_spread, type: final, of: touch_pressure_spread}
-  - {name: contact_force, type: final, of: touch_force}
+  # The drained steady state at p_a (t = 8).
+  - {name: contact_pressure_spread, type: at_time, of: touch_pressure_spread, time: 8}
+  - {name: contact_force, type: at_time, of: touch_force, time: 8}
   - {name: contact_stress_rel_err, type: relative_error, of: contact_force, reference: sigma}
-  - {name: pore_offset, type: final, of: touch_pore_offset}
+  - {name: pore_offset, type: at_time, of: touch_pore_offset, time: 8}
   - {name: pore_offset_rel_err, type: relative_error, of: pore_offset, reference: p_a}
-  - {name: effective_stress_rel_err, type: relative_error, of: touch_effective_force, reference: sigma - p_a}
+  - {name: effective_force, type: at_time, of: touch_effective_force, time: 8}
+  - {name: effective_stress_rel_err, type: relative_error, of: effective_force, reference: sigma - p_a}
+  # Lift-off: when the last node leaves the active set, and the ambient pressure then.
+  - {name: liftoff_time, type: first_time, of: touch_active_nodes, below: 0.5, from: 10}
+  - {name: first_release_time, type: first_time, of: touch_active_nodes, below: 5.5, from: 10}
+  - {name: liftoff_pressure, type: expression, of: "p_a*(2.25 + 0.05*(liftoff_time - 10))"}
+  - {name: liftoff_pressure_rel_err, type: relative_error, of: liftoff_pressure, reference: sigma}
+  - {name: liftoff_spread_time, type: expression, of: liftoff_time - first_release_time}
 coupling:
   participants: [fluid, layer, block, contact]
   scheme: multi

@@ -12,11 +12,15 @@ add_test(NAME wet_patch_drained COMMAND ${check} ${ASP_CASES}/verify/wet_patch_d
   --expect "summary['metrics']['effective_stress_rel_err'] <= 1e-6"
   --expect "abs(summary['metrics']['pore_offset_before_ambient']) <= 1e-3 * 500")
 # The same patch in a fluid: the ambient pressure comes from the fluid's traction sides through
-# fpi into the layer's ends; the active zone is closed for the fluid (contact_closure.hpp). The
+# fpi into the layer's ends; the closed zone is closed for the fluid (contact_closure.hpp). The
 # errors scale with the closure's end overlap (1e-6 of a cell): 1.6e-7 spread, 3e-8 stress.
+# Then the ambient pressure rises past sigma at 10 Pa/s: lift-off at 500.9 Pa (0.18 %), every
+# node in the same window.
 add_test(NAME wet_patch_in_fluid COMMAND ${check} ${ASP_CASES}/verify/wet_patch.yaml ${ASP_RUNS}/wet_patch
   --participants fluid,layer,block,contact
   --expect "summary['metrics']['contact_pressure_spread'] <= 1e-6"
   --expect "summary['metrics']['contact_stress_rel_err'] <= 1e-6"
   --expect "summary['metrics']['pore_offset_rel_err'] <= 1e-6"
-  --expect "summary['metrics']['effective_stress_rel_err'] <= 1e-6")
+  --expect "summary['metrics']['effective_stress_rel_err'] <= 1e-6"
+  --expect "summary['metrics']['liftoff_pressure_rel_err'] <= 0.01"
+  --expect "summary['metrics']['liftoff_spread_time'] < 0.1")

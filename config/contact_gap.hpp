@@ -1,0 +1,13 @@
+#pragma once
+// The closing gap of a contact pair (docs/wet-contact.md): where the surfaces are closer than
+// this, or in contact, the fluid has no film. The broker and the fluid both need it and must agree.
+#include <yaml-cpp/yaml.h>
+
+#include "config/case_file.hpp"
+
+namespace asperity::cfg {
+
+// The interface's `closing_gap`, or 2e-2 of the slave boundary's mean segment length.
+double contact_closing_gap(const CaseFile& c, const YAML::Node& interface);
+
+}  // namespace asperity::cfg
