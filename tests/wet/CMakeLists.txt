@@ -24,3 +24,12 @@ add_test(NAME wet_patch_in_fluid COMMAND ${check} ${ASP_CASES}/verify/wet_patch.
   --expect "summary['metrics']['effective_stress_rel_err'] <= 1e-6"
   --expect "summary['metrics']['liftoff_pressure_rel_err'] <= 0.01"
   --expect "summary['metrics']['liftoff_spread_time'] < 0.1")
+# The no-collision paradox on a smooth wall: a block pushed by a constant force through a viscous
+# film. The rate of 1/(2 h^2) over F/(mu L^3), measured over two intervals and extrapolated to
+# h -> 0, is the lubrication limit 1 (1.043 on this grid, 1.014 on the twice finer one); the gap
+# falls as t^(-1/2) and stays open (0.0366 at t = 4 from 0.1).
+add_test(NAME wet_no_collision_smooth_wall COMMAND ${check} ${ASP_CASES}/verify/no_collision_smooth.yaml
+  ${ASP_RUNS}/no_collision_smooth --participants fluid,block
+  --expect "summary['metrics']['lubrication_limit_error'] <= 0.05"
+  --expect "summary['metrics']['k_early'] < summary['metrics']['k_late'] < 1"
+  --expect "summary['metrics']['gap_end'] > 0")
