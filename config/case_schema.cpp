@@ -286,6 +286,11 @@ SchemaPtr interface_schema() {
        with_default("alpha_bj", positive(""), "1",
                     "fpi: the Beavers-Joseph constant of eq: bjcoeff, kappa = sqrt(K) / (alpha_bj mu) with K "
                     "the layer's current material permeability"),
+       with_default("robin_resistance", number("Pa s/m"), "0",
+                    "fpi: Robin weight beta of the layer's pore-pressure condition, p + beta w.n = p_f + beta "
+                    "(u - v_s).n (w the seepage, u the fluid velocity; the fixed point is unchanged). 0: the "
+                    "Dirichlet-Neumann split. Thin films over a permeable layer need beta of the film's "
+                    "resistance ~ mu L^2 / h^3 (docs/wet-contact.md)"),
        with_default("saffman", boolean(), "false",
                     "fpi: drop the seepage from the tangential condition eq:fpi_bj (Saffman 1971)"),
        with_default("beyond_box", boolean(), "false",

@@ -214,6 +214,7 @@ FluidSetup fluid_setup_from_case(const cfg::CaseFile& c, const YAML::Node& body)
         EmbeddedBody::Porous pb;
         pb.alpha_bj = in["alpha_bj"].as<double>();
         pb.saffman = in["saffman"].as<bool>();
+        pb.robin = in["robin_resistance"].as<double>();
         pb.nitsche_tangential = in["nitsche_tangential"] ? in["nitsche_tangential"].as<double>() : s.stabilisation.nitsche;
         b.porous = pb;
       }

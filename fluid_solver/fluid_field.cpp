@@ -203,6 +203,7 @@ kernels::PorousData FluidField::porous_data(const cut::InterfacePiece& piece, co
   if (!pb.seepage.empty()) d.seepage = (1 - s) * pb.seepage[k] + s * pb.seepage[k1];
   const double K = pb.permeability.empty() ? 0.0 : (1 - s) * pb.permeability[k] + s * pb.permeability[k1];
   d.kappa = std::sqrt(std::max(K, 0.0)) / (pb.alpha_bj * setup_.flow.mu);
+  d.robin = pb.robin;
   d.saffman = pb.saffman;
   d.nitsche_tangential = pb.nitsche_tangential;
   return d;

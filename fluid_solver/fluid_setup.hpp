@@ -51,6 +51,7 @@ struct EmbeddedBody {
     double alpha_bj = 1;
     bool saffman = false;  // drop the seepage from the tangential condition (Saffman 1971)
     double nitsche_tangential = 10;  // 1/gamma_t
+    double robin = 0;                // the layer's Robin weight beta (robin_resistance)
     std::vector<Vec2> seepage;
     std::vector<double> permeability;
   };

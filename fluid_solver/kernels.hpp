@@ -175,6 +175,7 @@ struct PorousData {
   double kappa = 0;
   bool saffman = false;
   double nitsche_tangential = 10;  // 1/gamma_t
+  double robin = 0;                // the layer's Robin weight beta: its anchor goes with the pressure
 };
 
 // The two conditions of eq:w_fpi at a point, and their Nitsche weights: the normal mismatch
@@ -252,6 +253,10 @@ inline PorousTraction porous_traction(const Flow& fl, const Stabilisation& st, c
     out.skeleton[i] = -e.sn[i] + e.pen_n * e.rn * n[i] + e.pen_t * e.rt * e.t[i];
     out.fluid[i] = (-snn + e.pen_n * e.rn) * n[i];
   }
+  // The Robin anchor of the layer's pressure condition, beta (u - v_s) . n n: the layer adds
+  // -beta (w . n) n itself, so at the fixed point (mass balance) the two cancel.
+  const double un = (F.u[0] - pd.vs.x()) * n.x() + (F.u[1] - pd.vs.y()) * n.y();
+  for (int i = 0; i < 2; ++i) out.fluid[i] += pd.robin * un * n[i];
   return out;
 }
 

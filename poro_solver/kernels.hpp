@@ -208,6 +208,7 @@ struct FacetConditions {
   double pressure = 0;    // prescribed fluid pressure (traction -p n)
   double no_outflow = 0;  // weight chi in [0, 1] of the no-outflow Nitsche terms (eq:w_contact_f)
   double inv_gamma = 0;   // Nitsche penalty 1 / gamma_P (Pa s / m)
+  double robin = 0;       // Robin weight beta of a coupled pore-pressure condition (Pa s / m)
 };
 
 // Facet terms at one facet point of face `face` (vertices face and face + 1 of the cell):
@@ -235,6 +236,12 @@ void facet_point(const PoroMaterial& m, const CellUnknowns<T>& u, const double (
       G[5 * a + 3] += ((1 - chi) * Na * fc.pressure) * nda.y;
     }
     G[5 * a + 4] += ((1 - chi) * Na) * flux;
+    if (fc.robin > 0) {
+      // Robin part of the coupled pressure condition: + beta <dv, (w . n) n>, w . n = flux / da.
+      const T r = ((1 - chi) * Na * fc.robin) * flux / da;
+      G[5 * a + 2] += r * nda.x;
+      G[5 * a + 3] += r * nda.y;
+    }
     if (chi > 0) {
       // Consistency <dv, p n>, penalty (1/gamma) <(dv - dd) . n, (v - v_s) . n>.
       const T pen = (chi * Na * fc.inv_gamma) * normal_rel;

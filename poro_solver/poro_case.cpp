@@ -63,6 +63,13 @@ PoroSetup poro_setup_from_case(const cfg::CaseFile& c, const YAML::Node& body) {
     pc.curve = cfg::curve_from_case(c, bc);
     s.pressures.push_back(std::move(pc));
   }
+  // A Robin weight on the pore-pressure condition of an fpi boundary (docs/wet-contact.md).
+  for (const YAML::Node& in : c.root()["interfaces"]) {
+    if (in["type"].as<std::string>() != "fpi" || in["robin_resistance"].as<double>() <= 0) continue;
+    const std::string side = in["between"][1].as<std::string>();
+    if (side.substr(0, side.find('.')) == s.name)
+      s.fluid_robin[side.substr(side.find('.') + 1)] = in["robin_resistance"].as<double>();
+  }
   // A boundary tied to a solid is impermeable (eq:psci_nopen: the solid takes no fluid): no
   // outflow there unless the case says so already.
   for (const YAML::Node& in : c.root()["interfaces"]) {

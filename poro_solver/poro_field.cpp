@@ -27,6 +27,7 @@ struct PoroField::FacetRef {
   std::array<int, 2> nodes{};       // mesh nodes of the face
   std::array<double, 2> contact{};  // contact flags at the face's two nodes (coupling input)
   double inv_gamma = 0;
+  double robin = 0;  // the pore-pressure condition's Robin weight (fpi boundaries)
 };
 
 struct PoroField::CellGeometry {
@@ -173,6 +174,8 @@ void PoroField::precompute() {
     for (const auto& f : mesh.boundary(setup_.pressures[k].boundary)) facet_of(f).pressures.push_back(int(k));
   for (const std::string& b : setup_.no_outflow)
     for (const auto& f : mesh.boundary(b)) facet_of(f).no_outflow = true;
+  for (const auto& [b, beta] : setup_.fluid_robin)
+    for (const auto& f : mesh.boundary(b)) facet_of(f).robin = beta;
 
   // Sections: clip the segment against every cell; pieces along a cell edge shared by two cells
   // count half from each side.
@@ -360,6 +363,7 @@ void PoroField::cell_parts(int c, const T* x, double t, T* rate, T* G) const {
       const double flag = ps.N[fr.face] * fr.contact[0] + ps.N[(fr.face + 1) % 4] * fr.contact[1];
       fc.no_outflow = fr.no_outflow ? 1.0 : std::clamp(flag, 0.0, 1.0);
       fc.inv_gamma = fr.inv_gamma;
+      fc.robin = fr.robin;
       kernels::facet_point(setup_.material, u, g.X, fr.face, ps, fc, c, 100 + k, G);
     }
   }

@@ -61,6 +61,9 @@ struct PoroSetup {
   std::vector<LoadCondition> loads;  // nominal tractions on the mixture
   std::vector<PressureCondition> pressures;
   std::vector<std::string> no_outflow;  // boundaries with the no-outflow terms always on
+  // Robin weight beta of the pore-pressure condition per fpi boundary (robin_resistance): the
+  // layer adds beta <dv, (w . n) n>, the fluid sends beta (u - v_s) . n n with its pressure.
+  std::map<std::string, double> fluid_robin;
   std::vector<Section> sections;
   std::optional<Manufactured> manufactured;
   Stabilisation stabilisation;

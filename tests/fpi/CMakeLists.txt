@@ -30,6 +30,13 @@ endforeach()
 add_test(NAME fpi_porous_plug COMMAND ${check} ${ASP_CASES}/verify/fpi_plug.yaml ${ASP_RUNS}/fpi_plug
   --participants fluid,plug --expect "summary['metrics']['flux_rel_error'] <= 0.005"
   --expect "abs(summary['metrics']['p_left'] - 1) <= 0.005 and abs(summary['metrics']['p_right']) <= 0.005")
+# A Robin weight on the layer's pore-pressure condition leaves the fixed point where it was (the
+# two Robin parts cancel by mass balance): the plug's flux is still exact; 6 iterations instead of
+# 3 at this beta (38 at 1e6: docs/wet-contact.md).
+add_test(NAME fpi_porous_plug_robin COMMAND ${check} ${ASP_CASES}/verify/fpi_plug.yaml ${ASP_RUNS}/fpi_plug_robin
+  --participants fluid,plug --set interfaces.faces.robin_resistance=1e4
+  --expect "summary['metrics']['flux_rel_error'] <= 1e-8"
+  --expect "abs(summary['metrics']['p_left'] - 1) <= 0.005 and abs(summary['metrics']['p_right']) <= 0.005")
 # Bad input: an fpi interface against a solid, a Beavers-Joseph constant <= 0, a layer the fluid
 # never meets.
 asperity_failure_test(fpi_bad_against_solid 2 "against_solid.yaml:[0-9]+:[0-9]+: error: interface 'faces' is of type fpi, which couples the fluid with a poro layer. 'plug' is a solid body"

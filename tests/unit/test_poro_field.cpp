@@ -117,6 +117,19 @@ TEST(PoroTangent, MatchesFiniteDifferencesWithInertiaAndContactFlags) {
   EXPECT_LT(jacobian_error(f, 2), 1e-6);
 }
 
+// The Robin part of a coupled pore-pressure condition (robin_resistance on an fpi boundary), on
+// the drained right end and on the top under partial contact flags.
+TEST(PoroTangent, MatchesFiniteDifferencesWithARobinPressureCondition) {
+  PoroSetup s = small_layer(false, false);
+  s.no_outflow.clear();
+  s.fluid_robin = {{"right", 3e9}, {"top", 1e9}};
+  PoroField f(s);
+  f.initialize(0);
+  f.begin_step(0.1);
+  f.set_contact_flags("top", std::vector<double>{0, 1, 0.5, 0});
+  EXPECT_LT(jacobian_error(f, 4), 1e-6);
+}
+
 TEST(PoroTangent, MatchesFiniteDifferencesSteady) {
   PoroField f(small_layer(false, true));
   f.initialize(0);
