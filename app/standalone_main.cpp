@@ -10,6 +10,7 @@
 #include "base/log.hpp"
 #include "base/run_context.hpp"
 #include "base/text.hpp"
+#include "base/version.hpp"
 #include "config/case_schema.hpp"
 #include "config/metrics.hpp"
 
@@ -32,7 +33,7 @@ void usage(std::ostream& o, const SolverProgram& p) {
 struct CommandLine {
   std::string case_path, out, participant, report;
   std::vector<std::string> overrides;
-  bool quiet = false, help = false;
+  bool quiet = false, help = false, version = false;
 };
 
 // The command line, or the exit code of a usage error (after the message).
@@ -42,6 +43,10 @@ std::optional<int> parse(int argc, char** argv, const SolverProgram& program, Co
     std::string a = argv[i];
     if (a == "--help" || a == "-h") {
       cl.help = true;
+      continue;
+    }
+    if (a == "--version") {
+      cl.version = true;
       continue;
     }
     if ((a == "--out" || a == "--set" || a == "--participant" || a == "--report") && i + 1 >= argc) {
@@ -54,7 +59,7 @@ std::optional<int> parse(int argc, char** argv, const SolverProgram& program, Co
     else if (a == "--participant") cl.participant = argv[++i];
     else if (a == "--report") cl.report = argv[++i];
     else if (!a.empty() && a[0] == '-') {
-      std::vector<std::string> known = {"--set", "--quiet", "--help", "--participant", "--report"};
+      std::vector<std::string> known = {"--set", "--quiet", "--help", "--version", "--participant", "--report"};
       if (program.simulate) known.push_back("--out");
       std::cerr << me << ": unknown option '" << a << "'" << did_you_mean(a, known) << "\n";
       return usage(std::cerr, program), 2;
@@ -225,6 +230,7 @@ int program_main(int argc, char** argv, const SolverProgram& program) {
     CommandLine cl;
     if (std::optional<int> code = parse(argc, argv, program, cl)) return *code;
     if (cl.help) return usage(std::cout, program), 0;
+    if (cl.version) return std::cout << program.name << " (" << version_string() << ")\n", 0;
     if (cl.quiet) LogSinks::set_stderr_level(LogLevel::warn);
     if (!cl.participant.empty() && !cl.case_path.empty())
       return program.participant({cl.case_path, cl.participant, cl.report, cl.overrides});

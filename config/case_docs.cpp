@@ -1,9 +1,11 @@
 // Prints the case-file reference generated from the schema (docs/case-format.md).
 #include <iostream>
 
+#include "base/cli.hpp"
 #include "config/case_schema.hpp"
 
-int main() {
+int main(int argc, char** argv) {
+  if (asperity::answered_help_or_version(argc, argv, "case_docs", "usage: case_docs\n  prints the case-file reference generated from the schema (docs/case-format.md)\n")) return 0;
   std::cout << asperity::cfg::markdown(asperity::cfg::case_schema(), "Case file format") << R"doc(
 ## Scene layout and what comes next
 

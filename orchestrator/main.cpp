@@ -5,6 +5,7 @@
 
 #include "base/errors.hpp"
 #include "base/text.hpp"
+#include "base/version.hpp"
 #include "config/case_schema.hpp"
 #include "orchestrator/plan.hpp"
 #include "orchestrator/run.hpp"
@@ -15,7 +16,7 @@ using namespace asperity::orchestrator;
 
 namespace {
 const char* kUsage =
-    "usage: orchestrator COMMAND ...\n"
+    "usage: orchestrator COMMAND ...   (--help, --version)\n"
     "  validate CASE [--set key=value]...     check a case; nothing is launched\n"
     "  plan CASE [--set key=value]...         the participants the scene needs (JSON)\n"
     "  run CASE [--out DIR] [--set key=value]... [--restart-from RUN_DIR]\n"
@@ -58,7 +59,16 @@ int main(int argc, char** argv) {
     std::cout << kUsage;
     return argc < 2 ? 2 : 0;
   }
+  if (std::string(argv[1]) == "--version" || std::string(argv[1]) == "version") {
+    std::cout << "orchestrator (" << version_string() << ")\n";
+    return 0;
+  }
   const std::string cmd = argv[1];
+  for (int i = 2; i < argc; ++i)  // `orchestrator run --help`: the usage, whatever the command
+    if (std::string(argv[i]) == "--help" || std::string(argv[i]) == "-h") {
+      std::cout << kUsage;
+      return 0;
+    }
   try {
     Args a = parse(argc, argv, 2);
     auto need_case = [&] {

@@ -4,9 +4,11 @@
 #include <string>
 #include <vector>
 
+#include "base/cli.hpp"
 #include "verification/contact_monolithic.hpp"
 
 int main(int argc, char** argv) {
+  if (asperity::answered_help_or_version(argc, argv, "contact_monolithic", "usage: contact_monolithic CASE.yaml --out DIR [--set key=value]...\n  the in-process monolithic semi-smooth Newton reference of a two-body contact case\n")) return 0;
   std::string case_path, out;
   std::vector<std::string> sets;
   for (int i = 1; i < argc; ++i) {

@@ -4,13 +4,15 @@
 #include <cmath>
 #include <cstdio>
 
+#include "base/cli.hpp"
 #include "contact_broker/mortar.hpp"
 #include "contact_broker/search.hpp"
 
 using namespace asperity::contact;
 using Clock = std::chrono::steady_clock;
 
-int main() {
+int main(int argc, char** argv) {
+  if (asperity::answered_help_or_version(argc, argv, "bench_contact", "usage: bench_contact\n  times the dual mortar coupling and the contact search (bench/README.md)\n")) return 0;
   std::printf(
       "dual mortar coupling of two wavy surfaces (slave n segments, master 1.3 n; gap and\n"
       "waviness below a segment length, search distance 2 segment lengths)\n");

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "base/cli.hpp"
 #include "coupling_lib/core/acceleration.hpp"
 #include "coupling_lib/core/codec.hpp"
 #include "coupling_lib/core/transport.hpp"
@@ -19,7 +20,8 @@ using namespace asperity::coupling;
 namespace wire = asperity::wire;
 using Clock = std::chrono::steady_clock;
 
-int main() {
+int main(int argc, char** argv) {
+  if (asperity::answered_help_or_version(argc, argv, "bench_coupling", "usage: bench_coupling\n  times the coupling exchange between two processes (bench/README.md)\n")) return 0;
   // Exchange round trips: the child echoes every message back on its own connection.
   int pipe_fd[2];
   if (pipe(pipe_fd) != 0) return 1;

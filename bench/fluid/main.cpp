@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <string>
 
+#include "base/cli.hpp"
 #include "base/log.hpp"
 #include "config/case_schema.hpp"
 #include "fluid_solver/run_case.hpp"
@@ -26,6 +27,7 @@ std::vector<std::string> grid_overrides(int n) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (asperity::answered_help_or_version(argc, argv, "bench_fluid", "usage: bench_fluid [options]\n  times the CutFEM fluid on Schaefer-Turek 2D-1 (bench/README.md)\n")) return 0;
   const std::string case_path = argc > 1 ? argv[1] : "cases/verify/schaefer_turek_2d1.yaml";
   const int max_n = argc > 2 ? std::atoi(argv[2]) : 160;
   LogSinks::set_stderr_level(LogLevel::warn);

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <string>
 
+#include "base/cli.hpp"
 #include "base/log.hpp"
 #include "config/case_schema.hpp"
 #include "fem/structured_mesh.hpp"
@@ -40,6 +41,7 @@ static PoroSetup leakage_layer(int nx, int ny) {
 }
 
 int main(int argc, char** argv) {
+  if (asperity::answered_help_or_version(argc, argv, "bench_poro", "usage: bench_poro [options]\n  times the poro layer's assembly and solve (bench/README.md)\n")) return 0;
   const std::string case_path = argc > 1 ? argv[1] : "cases/verify/layer_squeeze.yaml";
   const int repeats = argc > 2 ? std::atoi(argv[2]) : 5;
   LogSinks::set_stderr_level(LogLevel::warn);

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "base/cli.hpp"
 #include "fem/structured_mesh.hpp"
 #include "solid_solver/solid_field.hpp"
 
@@ -14,6 +15,7 @@ using Clock = std::chrono::steady_clock;
 static double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 int main(int argc, char** argv) {
+  if (asperity::answered_help_or_version(argc, argv, "bench_solid_assembly", "usage: bench_solid_assembly [options]\n  times the solid's assembly (bench/README.md)\n")) return 0;
   const int n = argc > 1 ? std::atoi(argv[1]) : 256;
   const int repeats = argc > 2 ? std::atoi(argv[2]) : 5;
   std::printf("solid assembly benchmark: %d x %d Q1 cells, Neo-Hookean, plane strain, 2x2 Gauss\n", n, n);

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <iostream>
 
+#include "base/cli.hpp"
 #include "base/run_context.hpp"
 #include "config/case_schema.hpp"
 #include "coupling_lib/binding/case_config.hpp"
@@ -22,6 +23,10 @@ std::string results_dir() {
 
 int run_example(int argc, char** argv, const std::string& program,
                 const std::function<void(const cfg::CaseFile&, Participant&, nlohmann::json&)>& body) {
+  if (answered_help_or_version(argc, argv, program,
+                               "usage: " + program + " CASE.yaml --participant NAME [--report FILE] [--set k=v]...\n"
+                               "  a coupling-library example participant (started by the orchestrator)\n"))
+    return 0;
   ExampleArgs a;
   for (int i = 1; i < argc; ++i) {
     std::string s = argv[i];

@@ -8,6 +8,7 @@
 #include <iostream>
 #include <vector>
 
+#include "base/cli.hpp"
 #include "config/case_schema.hpp"
 #include "coupling_lib/binding/case_config.hpp"
 #include "coupling_lib/binding/progress_observer.hpp"
@@ -16,6 +17,7 @@
 using namespace asperity;
 
 int main(int argc, char** argv) {
+  if (asperity::answered_help_or_version(argc, argv, "tube_solid_alt", "usage: tube_solid_alt CASE.yaml --participant NAME [--set key=value]...\n  an alternative solid of the elastic tube example (started by the orchestrator)\n")) return 0;
   std::string case_path, name = "solid";
   std::vector<std::string> sets;
   for (int i = 1; i < argc; ++i) {
