@@ -22,6 +22,13 @@ class RunDirectory {
   std::string root_;
 };
 
+// The directory a new run (or sweep) writes to, created here. Without `requested` it is
+// `base`-STAMP (to the second), with -2, -3, ... appended when that exists already (two runs
+// started in the same second get two directories). An existing `requested` directory that is not
+// empty is refused (it holds another run's results) unless `force`; then its contents are removed,
+// but only if it looks like a run directory (summary.json, case.yaml, progress.jsonl, sweep.csv).
+std::string claim_run_directory(const std::string& requested, const std::string& base, bool force);
+
 // CSV time series flushed after every row, so a failed run keeps what it computed.
 class TimeSeriesWriter {
  public:

@@ -19,17 +19,20 @@ const char* kUsage =
     "usage: orchestrator COMMAND ...   (--help, --version)\n"
     "  validate CASE [--set key=value]...     check a case; nothing is launched\n"
     "  plan CASE [--set key=value]...         the participants the scene needs (JSON)\n"
-    "  run CASE [--out DIR] [--set key=value]... [--restart-from RUN_DIR]\n"
+    "  run CASE [--out DIR [--force]] [--set key=value]... [--restart-from RUN_DIR]\n"
     "                                         run it; results, logs, plots in DIR; a coupled run\n"
     "                                         continues from the last restart state of RUN_DIR\n"
-    "                                         (the fluid's grid may differ: it is interpolated)\n"
+    "                                         (the fluid's grid may differ: it is interpolated);\n"
+    "                                         without --out a new runs/NAME-TIME; an existing run\n"
+    "                                         directory as --out only with --force (replaced)\n"
     "  plot DIR                               (re)draw the plots and results.xdmf of a run\n"
-    "  sweep CASE --set key=v1,v2,... [--set key2=a,b] [--fix key=value]... [--metric NAME] [--out DIR]\n"
+    "  sweep CASE --set key=v1,v2,... [--set key2=a,b] [--fix key=value]... [--metric NAME] [--out DIR [--force]]\n"
     "                                         run every combination, collect sweep.csv, plot\n";
 
 struct Args {
   std::vector<std::string> positional, sets, fixed;
   std::string out, metric, restart_from;
+  bool force = false;
 };
 
 Args parse(int argc, char** argv, int from) {
@@ -45,9 +48,10 @@ Args parse(int argc, char** argv, int from) {
     else if (s == "--out") a.out = value();
     else if (s == "--metric") a.metric = value();
     else if (s == "--restart-from") a.restart_from = value();
+    else if (s == "--force") a.force = true;
     else if (!s.empty() && s[0] == '-')
       throw UserError("unknown option '" + s + "'" +
-                      did_you_mean(s, {"--set", "--out", "--fix", "--metric", "--restart-from"}));
+                      did_you_mean(s, {"--set", "--out", "--fix", "--metric", "--restart-from", "--force"}));
     else a.positional.push_back(s);
   }
   return a;
@@ -97,13 +101,14 @@ int main(int argc, char** argv) {
       o.out = a.out;
       o.overrides = a.sets;
       o.restart_from = a.restart_from;
+      o.force = a.force;
       return run_case(o).exit_code;
     }
     if (cmd == "plot") {
       if (a.positional.size() != 1) throw UserError("plot needs a run directory");
       return post_process(a.positional.front());
     }
-    if (cmd == "sweep") return sweep(need_case(), a.sets, a.fixed, a.metric, a.out);
+    if (cmd == "sweep") return sweep(need_case(), a.sets, a.fixed, a.metric, a.out, a.force);
     std::cerr << "orchestrator: unknown command '" << cmd << "'"
               << did_you_mean(cmd, {"validate", "plan", "run", "plot", "sweep"}) << "\n"
               << kUsage;

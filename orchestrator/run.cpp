@@ -48,12 +48,9 @@ std::string random_id() {
   return buf;
 }
 
-std::string default_out(const cfg::CaseFile& c) {
+std::string default_out_base(const cfg::CaseFile& c) {
   std::string name = c.root()["name"] ? c.root()["name"].as<std::string>() : fs::path(c.path()).stem().string();
-  char stamp[32];
-  std::time_t t = std::time(nullptr);
-  std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", std::localtime(&t));
-  return "runs/" + name + "-" + stamp;
+  return "runs/" + name;
 }
 
 std::vector<std::string> last_lines(const std::string& path, size_t n) {
@@ -198,10 +195,10 @@ std::optional<int> load_scene(Run& r) {
 
 // The run directory, the case as run, and what every participant finds in its environment.
 std::optional<int> prepare_run_directory(Run& r, RunOutcome& out) {
-  r.dir = fs::absolute(r.o.out.empty() ? default_out(r.c) : r.o.out).lexically_normal().string();
+  r.dir = r.o.out.empty() ? "" : fs::absolute(r.o.out).lexically_normal().string();
   std::string env_restart;
   if (!r.o.restart_from.empty()) {
-    if (fs::path(r.restart.checkpoint_dir).parent_path() == fs::path(r.dir)) {
+    if (!r.dir.empty() && fs::path(r.restart.checkpoint_dir).parent_path() == fs::path(r.dir)) {
       std::cerr << "orchestrator: --restart-from " << r.o.restart_from
                 << " and --out are the same directory; the "
                    "restarted run writes a new one (give --out another directory)\n";
@@ -209,6 +206,12 @@ std::optional<int> prepare_run_directory(Run& r, RunOutcome& out) {
     }
     env_restart = r.restart.checkpoint_dir;
     std::cout << "asperity: restarting at t = " << r.restart.t << " from " << r.restart.checkpoint_dir << "\n";
+  }
+  try {
+    r.dir = fs::absolute(claim_run_directory(r.dir, default_out_base(r.c), r.o.force)).lexically_normal().string();
+  } catch (const UserError& e) {
+    std::cerr << "orchestrator: " << e.what() << "\n";
+    return 2;
   }
   RunDirectory run(r.dir);
   fs::create_directories(r.dir + "/reports");

@@ -12,6 +12,7 @@ struct RunOptions {
   std::vector<std::string> overrides;
   bool post_process = true;  // plots and the combined XDMF
   std::string restart_from;  // a run directory whose checkpoint/ the run starts from
+  bool force = false;        // --out may be an existing run directory: its contents are replaced
 };
 
 struct RunOutcome {

@@ -6,6 +6,7 @@
 #include <set>
 
 #include "base/errors.hpp"
+#include "config/run_dir.hpp"
 #include "orchestrator/run.hpp"
 
 #ifndef ASPERITY_SOURCE_DIR
@@ -55,7 +56,7 @@ std::string safe(const std::string& s) {
 }  // namespace
 
 int sweep(const std::string& case_path, const std::vector<std::string>& sets, const std::vector<std::string>& fixed,
-          const std::string& metric, const std::string& out_dir) {
+          const std::string& metric, const std::string& out_dir, bool force) {
   std::vector<Axis> axes;
   for (const auto& s : sets) {
     auto eq = s.find('=');
@@ -80,8 +81,7 @@ int sweep(const std::string& case_path, const std::vector<std::string>& sets, co
     o.insert(o.end(), c.begin(), c.end());
     if (!validate_case(case_path, o)) return 2;
   }
-  const std::string dir = out_dir.empty() ? "runs/sweep-" + fs::path(case_path).stem().string() : out_dir;
-  fs::create_directories(dir);
+  const std::string dir = claim_run_directory(out_dir, "runs/sweep-" + fs::path(case_path).stem().string(), force);
   std::vector<nlohmann::json> summaries;
   std::set<std::string> metric_names;
   for (size_t k = 0; k < combos.size(); ++k) {

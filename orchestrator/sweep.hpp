@@ -8,6 +8,7 @@
 namespace asperity::orchestrator {
 
 int sweep(const std::string& case_path, const std::vector<std::string>& sets,
-          const std::vector<std::string>& fixed_overrides, const std::string& metric, const std::string& out);
+          const std::vector<std::string>& fixed_overrides, const std::string& metric, const std::string& out,
+          bool force = false);
 
 }  // namespace asperity::orchestrator

@@ -86,7 +86,7 @@ def main():
         h = 0.00625 / r
         for k in [0, 2, 4, 6, 8]:
             run = os.path.join(a.out, f"fsi1_r{r}_shift{k}")
-            subprocess.run([os.path.join(BIN, "orchestrator"), "run", FSI1, "--out", run, "--set", f"parameters.r={r}",
+            subprocess.run([os.path.join(BIN, "orchestrator"), "run", FSI1, "--out", run, "--force", "--set", f"parameters.r={r}",
                             "--set", y_grid(r, 0.1 * k * h)], capture_output=True)
             s = json.load(open(os.path.join(run, "summary.json")))
             m = s["metrics"]

@@ -45,7 +45,7 @@ def main():
     for ratio in RATIOS:
         for method in METHODS:
             out = os.path.join(a.out, f"ratio{ratio}_{method}")
-            cmd = [ORCH, "run", CASE, "--out", out, "--set", "parameters.r=0.5", "--set", "parameters.dt=0.01",
+            cmd = [ORCH, "run", CASE, "--out", out, "--force", "--set", "parameters.r=0.5", "--set", "parameters.dt=0.01",
                    "--set", f"time.end={0.01 * a.windows}", "--set", f"parameters.rho_s={1000 * ratio}",
                    "--set", f"coupling.acceleration.type={method}",
                    "--set", f"coupling.acceleration.initial_relaxation={a.omega}"]

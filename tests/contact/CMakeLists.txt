@@ -35,7 +35,7 @@ add_test(NAME contact_monolithic_hertz_against_theory
   COMMAND ${ASPERITY_PYTHON} ${ASP_TOOLS}/check_hertz.py ${ASP_RUNS}/contact_monolithic_hertz 1000 0.3 1000 0.3 1)
 set_tests_properties(contact_monolithic_hertz_against_theory PROPERTIES FIXTURES_REQUIRED hertz_mono)
 asperity_failure_test(contact_bad_interpenetrating 1 "interface 'touch': 'lower' and 'upper' interpenetrate at the start by up to 0.02"
-  ${orch} run ${ASP_CASES}/bad/contact/interpenetrating.yaml --out ${ASP_RUNS}/contact_bad_interpenetrating)
+  ${orch} run ${ASP_CASES}/bad/contact/interpenetrating.yaml --out ${ASP_RUNS}/contact_bad_interpenetrating --force)
 # The broker restarts like every participant: lift-off continued from its state at full load
 # (t = 1, contact active) gives the uninterrupted run's contact force and active width.
 add_test(NAME contact_restart_equals_straight_run

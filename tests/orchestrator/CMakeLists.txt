@@ -32,7 +32,7 @@ add_test(NAME orchestrator_sweep
   COMMAND ${ASPERITY_PYTHON} ${ASP_TOOLS}/check_sweep.py ${orch} ${ASP_CASES}/coupling/membranes.yaml
           ${ASP_RUNS}/orch_sweep)
 asperity_failure_test(orchestrator_coupled_scene_needs_coupling 2 "this scene couples upper \\(solid_solver\\), lower \\(solid_solver\\), contact \\(contact_broker\\). it needs a 'coupling:' section"
-  ${orch} run ${ASP_CASES}/plan/blocks_in_contact.yaml --out ${ASP_RUNS}/orch_needs_coupling)
+  ${orch} run ${ASP_CASES}/plan/blocks_in_contact.yaml --out ${ASP_RUNS}/orch_needs_coupling --force)
 asperity_failure_test(orchestrator_unknown_command 2 "unknown command 'rnu'. did you mean 'run'"
   ${orch} rnu x.yaml)
 # Every verification case validates, also those only bench/ runs (CFD3, 2D-2, the long FSI states).
@@ -49,3 +49,7 @@ add_test(NAME every_executable_answers_help_and_version
           $<TARGET_FILE:tube_participant> $<TARGET_FILE:tube_solid_alt> $<TARGET_FILE:bench_contact>
           $<TARGET_FILE:bench_coupling> $<TARGET_FILE:bench_fluid> $<TARGET_FILE:bench_poro>
           $<TARGET_FILE:bench_solid_assembly> ${CMAKE_SOURCE_DIR}/asperity)
+# Run directories (issue 25, item 2): unique default names, an existing run directory only with
+# --force, and --force never empties a directory that is not a run's.
+add_test(NAME orchestrator_run_directories
+  COMMAND ${ASPERITY_PYTHON} ${ASP_TOOLS}/check_run_dirs.py ${orch} ${ASP_CASES}/coupling/membranes.yaml)

@@ -39,7 +39,7 @@ def main():
     rows, failures = [], []
     for tol in ["1e-4", "1e-6", "1e-8"]:
         d = f"{out}/partitioned_{tol}"
-        cmd = [orch, "run", case, "--out", d, "--set", f"coupling.convergence=[{{data: lambda, relative: {tol}}}]"] + sets
+        cmd = [orch, "run", case, "--out", d, "--force", "--set", f"coupling.convergence=[{{data: lambda, relative: {tol}}}]"] + sets
         p = subprocess.run(cmd, capture_output=True, text=True)
         if p.returncode:
             print(p.stdout[-2000:], p.stderr[-1000:])

@@ -31,7 +31,7 @@ def main():
     errors = []
     for n in cells:
         out = os.path.join(a.out, f"n{n}")
-        cmd = [a.orchestrator, "run", a.case, "--out", out, "--set", f"bodies.fluid.grid.cells=[{n},{n}]",
+        cmd = [a.orchestrator, "run", a.case, "--out", out, "--force", "--set", f"bodies.fluid.grid.cells=[{n},{n}]",
                "--set", f"bodies.layer.mesh.cells=[{n},{n // 2}]"]
         for s in a.set:
             cmd += ["--set", s]

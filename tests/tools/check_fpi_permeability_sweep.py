@@ -36,7 +36,7 @@ def main():
         for acc in accs:
             out = os.path.join(a.out, f"K{k:g}_{acc}")
             shutil.rmtree(out, ignore_errors=True)
-            cmd = [a.orchestrator, "run", a.case, "--out", out, "--set", f"parameters.K={k!r}",
+            cmd = [a.orchestrator, "run", a.case, "--out", out, "--force", "--set", f"parameters.K={k!r}",
                    "--set", f"coupling.acceleration.type={acc}", "--set", "coupling.max_iterations=60"]
             p = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
             summary = {}

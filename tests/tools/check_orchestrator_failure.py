@@ -30,7 +30,7 @@ def main():
     orch, case, out, mode = sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4]
     victim = sys.argv[5] if mode == "--kill" else None
     shutil.rmtree(out, ignore_errors=True)
-    p = subprocess.Popen([orch, "run", case, "--out", out, "--set", "time.end=60"],
+    p = subprocess.Popen([orch, "run", case, "--out", out, "--force", "--set", "time.end=60"],
                          stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     deadline = time.time() + 60
     participants = None
