@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -51,6 +52,7 @@ std::string Launcher::find_executable(const std::string& name) {
 void Launcher::start(const std::string& name, const std::string& executable, const std::vector<std::string>& args,
                      const std::map<std::string, std::string>& env, const std::string& log) {
   const std::string exe = find_executable(executable);
+  const pid_t parent = getpid();
   pid_t pid = fork();
   if (pid < 0) throw UserError("cannot start '" + name + "': " + std::strerror(errno));
   if (pid == 0) {
@@ -60,7 +62,12 @@ void Launcher::start(const std::string& name, const std::string& executable, con
       dup2(fd, 2);
       close(fd);
     }
-    signal(SIGINT, SIG_IGN);  // Ctrl-C reaches the orchestrator, which stops everyone in order
+    // Ctrl-C and a hang-up reach the orchestrator, which stops everyone in order; if it dies
+    // without doing so (killed), its participants get SIGTERM from the kernel.
+    signal(SIGINT, SIG_IGN);
+    signal(SIGHUP, SIG_IGN);
+    prctl(PR_SET_PDEATHSIG, SIGTERM);
+    if (getppid() != parent) _exit(1);  // it died before the line above
     for (const auto& [k, v] : env) setenv(k.c_str(), v.c_str(), 1);
     std::vector<char*> argv;
     argv.push_back(const_cast<char*>(exe.c_str()));

@@ -214,6 +214,11 @@ std::optional<int> prepare_run_directory(Run& r, RunOutcome& out) {
     return 2;
   }
   RunDirectory run(r.dir);
+  // What the run directory says if the orchestrator dies without a word (killed): replaced by
+  // the real summary at the end.
+  run.write_summary({{"status", "interrupted"},
+                     {"case", r.o.case_path},
+                     {"reason", "the orchestrator ended before the run did (killed?); its participants got SIGTERM"}});
   fs::create_directories(r.dir + "/reports");
   run.write_text("case.yaml", r.c.resolved_yaml());
   r.progress = r.dir + "/progress.jsonl";
@@ -283,14 +288,14 @@ void follow(Run& r, Launcher& launcher, ProgressView& view) {
   view.finish();
 }
 
-// The status of the run: ok, or failed with who, why and the end of its log.
+// The status of the run: ok, interrupted (a signal), or failed with who, why and the end of its log.
 void summarize_status(Run& r, const Launcher& launcher) {
   if (!r.plan.coupled && fs::exists(r.dir + "/summary.json")) {
     std::ifstream(r.dir + "/summary.json") >> r.summary;  // the standalone solver wrote it
     r.summary["case"] = r.o.case_path;
   }
   if (!r.failed.empty()) {
-    r.summary["status"] = "failed";
+    r.summary["status"] = r.failed == "orchestrator" ? "interrupted" : "failed";  // a signal stopped it
     std::string why = r.reason;
     if (r.summary.contains("reason") && r.failed != "orchestrator")
       why += ": " + r.summary["reason"].get<std::string>();
@@ -363,11 +368,13 @@ RunOutcome run_case(const RunOptions& o) {
   r.summary["case"] = o.case_path;
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
+  std::signal(SIGHUP, on_signal);  // a closed terminal stops the run like Ctrl-C
   launch(r, launcher);
   ProgressView view(r.progress, isatty(STDOUT_FILENO));
   follow(r, launcher, view);
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
+  std::signal(SIGHUP, SIG_DFL);
   summarize_status(r, launcher);
   if (r.plan.coupled) summarize_coupled(r, launcher, view);
   r.summary["wall_s"] = now_s() - t0;

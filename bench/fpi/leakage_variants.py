@@ -21,7 +21,7 @@ for name, case in cases.items():
     run = os.path.join(out, name)
     shutil.rmtree(run, ignore_errors=True)
     t0 = time.time()
-    p = subprocess.run([orch, "run", os.path.join(root, "cases", "paper", case), "--out", run], "--force",
+    p = subprocess.run([orch, "run", os.path.join(root, "cases", "paper", case), "--out", run, "--force"],
                        capture_output=True, text=True)
     wall = time.time() - t0
     with open(os.path.join(run, "summary.json")) as f:

@@ -20,7 +20,7 @@ ORCH = os.path.join(ROOT, "build", "bin", "orchestrator")
 
 
 def run(case, out, sets):
-    cmd = [ORCH, "run", os.path.join(ROOT, "cases", "verify", case), "--out", out], "--force"
+    cmd = [ORCH, "run", os.path.join(ROOT, "cases", "verify", case), "--out", out, "--force"]
     for s in sets:
         cmd += ["--set", s]
     p = subprocess.run(cmd, capture_output=True, text=True)

@@ -28,6 +28,13 @@ endforeach()
 add_test(NAME orchestrator_interrupted
   COMMAND ${ASPERITY_PYTHON} ${ASP_TOOLS}/check_orchestrator_failure.py ${orch}
           ${ASP_CASES}/coupling/elastic_tube.yaml ${ASP_RUNS}/orch_interrupt --interrupt)
+# A hang-up is an interrupt; the orchestrator killed takes its participants with it (issue 25, 3).
+add_test(NAME orchestrator_hangup
+  COMMAND ${ASPERITY_PYTHON} ${ASP_TOOLS}/check_orchestrator_failure.py ${orch}
+          ${ASP_CASES}/coupling/elastic_tube.yaml ${ASP_RUNS}/orch_hangup --hangup)
+add_test(NAME orchestrator_killed_takes_participants_along
+  COMMAND ${ASPERITY_PYTHON} ${ASP_TOOLS}/check_orchestrator_failure.py ${orch}
+          ${ASP_CASES}/coupling/elastic_tube.yaml ${ASP_RUNS}/orch_killed --kill-orchestrator)
 add_test(NAME orchestrator_sweep
   COMMAND ${ASPERITY_PYTHON} ${ASP_TOOLS}/check_sweep.py ${orch} ${ASP_CASES}/coupling/membranes.yaml
           ${ASP_RUNS}/orch_sweep)

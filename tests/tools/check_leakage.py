@@ -22,7 +22,7 @@ import sys
 
 def run(orch, case, out, sets):
     shutil.rmtree(out, ignore_errors=True)
-    cmd = [orch, "run", case, "--out", out], "--force"
+    cmd = [orch, "run", case, "--out", out, "--force"]
     for s in sets:
         cmd += ["--set", s]
     p = subprocess.run(cmd, capture_output=True, text=True, timeout=1200)

@@ -1,11 +1,13 @@
 #!/usr/bin/env python3
-"""Failure handling of `orchestrator run`: a participant killed mid-run, or Ctrl-C.
+"""Failure handling of `orchestrator run`: a participant killed mid-run, Ctrl-C, a hang-up, or the
+orchestrator itself killed.
 
-  check_orchestrator_failure.py ORCHESTRATOR CASE OUT --kill NAME | --interrupt
+  check_orchestrator_failure.py ORCHESTRATOR CASE OUT --kill NAME | --interrupt | --hangup | --kill-orchestrator
 
-Checks: the orchestrator exits non-zero (1, or 130 for an interrupt) within 10 s, stopping the
-others; summary.json says failed and names the participant; every participant process is gone;
-the HDF5 written so far opens and holds the last written step.
+Checks: the orchestrator exits non-zero (1, or 130 for an interrupt or hang-up) within 10 s,
+stopping the others; summary.json says failed and names the participant (or says interrupted);
+every participant process is gone (when the orchestrator is killed: within 5 s, by their
+parent-death signal); the HDF5 written so far opens and holds the last written step.
 """
 import json
 import os
@@ -29,6 +31,7 @@ def alive(pid):
 def main():
     orch, case, out, mode = sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4]
     victim = sys.argv[5] if mode == "--kill" else None
+    killed_orchestrator = mode == "--kill-orchestrator"
     shutil.rmtree(out, ignore_errors=True)
     p = subprocess.Popen([orch, "run", case, "--out", out, "--force", "--set", "time.end=60"],
                          stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
@@ -51,8 +54,10 @@ def main():
     if victim:
         pid = next(x["pid"] for x in participants if x["name"] == victim)
         os.kill(pid, signal.SIGKILL)
+    elif killed_orchestrator:
+        p.send_signal(signal.SIGKILL)
     else:
-        p.send_signal(signal.SIGINT)
+        p.send_signal(signal.SIGHUP if mode == "--hangup" else signal.SIGINT)
     try:
         text, _ = p.communicate(timeout=30)
     except subprocess.TimeoutExpired:
@@ -62,14 +67,34 @@ def main():
     took = time.time() - t0
     print(text[-2000:])
     failures = []
+    if killed_orchestrator:
+        # Nobody is left to stop the participants in order: their parent-death signal does.
+        until = time.time() + 5
+        while time.time() < until and any(alive(x["pid"]) for x in participants):
+            time.sleep(0.05)
+        left = [x["name"] for x in participants if alive(x["pid"])]
+        if left:
+            failures.append(f"participants still running 5 s after the orchestrator died: {left}")
+            for x in participants:
+                if alive(x["pid"]):
+                    os.kill(x["pid"], signal.SIGKILL)
+        s = json.load(open(os.path.join(out, "summary.json")))
+        if s.get("status") != "interrupted":
+            failures.append(f"summary status {s.get('status')}, expected interrupted")
+        print(f"participants gone {time.time() - t0:.2f} s after the orchestrator was killed; summary: "
+              f"{s.get('status')}: {s.get('reason')}")
+        for f in failures:
+            print("FAIL:", f)
+        return 1 if failures else 0
     want = 1 if victim else 130
     if p.returncode != want:
         failures.append(f"exit code {p.returncode}, expected {want}")
     if took > 10:
         failures.append(f"stopping took {took:.1f} s")
     s = json.load(open(os.path.join(out, "summary.json")))
-    if s.get("status") != "failed":
-        failures.append(f"summary status {s.get('status')}")
+    status = "failed" if victim else "interrupted"
+    if s.get("status") != status:
+        failures.append(f"summary status {s.get('status')}, expected {status}")
     named = victim or "orchestrator"
     if s.get("failed_participant") != named:
         failures.append(f"failed_participant {s.get('failed_participant')}, expected {named}")

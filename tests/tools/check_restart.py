@@ -23,7 +23,7 @@ import sys
 
 
 def run(orch, case, out, sets, restart=None):
-    cmd = [orch, "run", case, "--out", out], "--force"
+    cmd = [orch, "run", case, "--out", out, "--force"]
     for s in sets:
         cmd += ["--set", s]
     if restart:

@@ -31,7 +31,7 @@ def main():
     ap.add_argument("--plots", default="")
     a = ap.parse_args()
     shutil.rmtree(a.out, ignore_errors=True)
-    cmd = [a.orchestrator, "run", a.case, "--out", a.out], "--force"
+    cmd = [a.orchestrator, "run", a.case, "--out", a.out, "--force"]
     for s in a.set:
         cmd += ["--set", s]
     p = subprocess.run(cmd, capture_output=True, text=True, timeout=600)

@@ -33,7 +33,7 @@ def main():
     rows = []
     for tol in TOLS:
         run = os.path.join(a.out, f"tol_{tol:.0e}")
-        cmd = [a.orchestrator, "run", a.case, "--out", run], "--force"
+        cmd = [a.orchestrator, "run", a.case, "--out", run, "--force"]
         for s in a.set:
             cmd += ["--set", s]
         for k in range(a.data):
