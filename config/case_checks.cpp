@@ -103,6 +103,13 @@ void check_body(const CaseFile& c, const YAML::Node& body, std::map<std::string,
       if (bc["curve"]) require_curve(c, bc);
     return;
   }
+  // A dynamic run needs the body's mass (the solvers refuse it as well; validate says so first).
+  if (c.root()["time"]["mode"].as<std::string>() == "dynamic" && body["material"] &&
+      !(body["material"]["density"] && c.number(body["material"]["density"]) > 0))
+    c.fail(body["material"],
+           std::string(body["type"].as<std::string>() == "poro" ? "layer '" : "body '") + name +
+               "': a dynamic run needs material.density > 0",
+           "set material.density, or time.mode: static");
   Mesh<2> mesh = mesh_from_case(c, body["mesh"]);
   if (body["type"].as<std::string>() == "solid") {
     for (const YAML::Node& bc : body["boundary_conditions"]) {

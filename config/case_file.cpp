@@ -19,14 +19,14 @@ std::vector<std::string> split(const std::string& s, char sep) {
 }
 }  // namespace
 
-void apply_override(YAML::Node root, const std::string& assignment) {
+void apply_override(YAML::Node root, const std::string& assignment, int index) {
   auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0)
     throw UserError("--set '" + assignment + "': expected key.path=value (e.g. time.step=0.01)");
   std::string key = assignment.substr(0, eq), text = assignment.substr(eq + 1);
   YAML::Node value;
   try {
-    value = YAML::Load(text);
+    value = YAML::Load(std::string(size_t(kSetLine) * size_t(index + 1), '\n') + text);
   } catch (const YAML::Exception& e) {
     throw UserError("--set '" + assignment + "': the value is not valid YAML (" + e.msg + ")");
   }
@@ -81,7 +81,8 @@ CaseFile CaseFile::load(const std::string& path, const std::vector<std::string>&
                      "check indentation and that lists use '- ' and mappings 'key: value'");
   }
   if (!c.root_.IsMap()) throw InputError(path, 1, 1, "a case file must be a mapping of top-level keys");
-  for (const auto& o : overrides) apply_override(c.root_, o);
+  c.overrides_ = overrides;
+  for (size_t k = 0; k < overrides.size(); ++k) apply_override(c.root_, overrides[k], int(k));
   // Parameters first: numbers, or expressions of the parameters above them.
   if (YAML::Node params = c.root_["parameters"]) {
     if (!params.IsMap()) c.fail(params, "parameters must be a mapping of name: value");
@@ -100,7 +101,7 @@ CaseFile CaseFile::load(const std::string& path, const std::vector<std::string>&
       c.parameters_[name] = v;
     }
   }
-  validate(c.root_, schema, path, c.parameters_);
+  validate(c.root_, schema, path, c.parameters_, c.overrides_);
   return c;
 }
 
@@ -125,6 +126,7 @@ double CaseFile::number(const YAML::Node& node) const { return expression(node, 
 void CaseFile::fail(const YAML::Node& at, const std::string& what, const std::string& hint) const {
   int line = at.Mark().line >= 0 ? at.Mark().line + 1 : 0;
   int col = at.Mark().column >= 0 ? at.Mark().column + 1 : 0;
+  if (line > kSetLine) throw UserError(located_error(path_, line, col, what, hint, overrides_));
   throw InputError(path_, line, col, what, hint);
 }
 

@@ -32,11 +32,13 @@ class CaseFile {
 
  private:
   std::string path_, dir_;
+  std::vector<std::string> overrides_;  // the --set arguments, for errors at their nodes
   YAML::Node root_;
   std::map<std::string, double> parameters_;
 };
 
-// Applies "a.b.c=value" to a YAML tree. List items are addressed by their `name` or index.
-void apply_override(YAML::Node root, const std::string& assignment);
+// Applies "a.b.c=value" to a YAML tree. List items are addressed by their `name` or index; the
+// value's nodes carry lines from kSetLine * (index + 1) on (schema.hpp).
+void apply_override(YAML::Node root, const std::string& assignment, int index = 0);
 
 }  // namespace asperity::cfg

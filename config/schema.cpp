@@ -131,8 +131,9 @@ std::string range_text(const Schema& s) {
 
 class Validator {
  public:
-  Validator(const std::string& file, const std::map<std::string, double>& constants)
-      : file_(file), constants_(constants) {}
+  Validator(const std::string& file, const std::map<std::string, double>& constants,
+            const std::vector<std::string>& overrides)
+      : file_(file), constants_(constants), overrides_(overrides) {}
 
   void check(YAML::Node node, const Schema& s, const std::string& path) {
     switch (s.kind) {
@@ -187,7 +188,7 @@ class Validator {
   void error_at(const YAML::Mark& mark, const std::string& what, const std::string& hint = "") {
     int line = mark.line >= 0 ? mark.line + 1 : 0;
     int col = mark.column >= 0 ? mark.column + 1 : 0;
-    errors_.push_back(InputError(file_, line, col, what, hint).what());
+    errors_.push_back(located_error(file_, line, col, what, hint, overrides_));
   }
 
   void check_number(YAML::Node node, const Schema& s, const std::string& path) {
@@ -302,6 +303,7 @@ class Validator {
 
   std::string file_;
   const std::map<std::string, double>& constants_;
+  const std::vector<std::string>& overrides_;
   std::vector<std::string> errors_;
 };
 
@@ -346,9 +348,16 @@ void markdown_object(std::ostringstream& out, const Schema& s, const std::string
 
 }  // namespace
 
+std::string located_error(const std::string& file, int line, int column, const std::string& what,
+                          const std::string& hint, const std::vector<std::string>& overrides) {
+  const size_t k = line > kSetLine ? size_t((line - 1) / kSetLine - 1) : overrides.size();
+  if (k >= overrides.size()) return InputError(file, line, column, what, hint).what();
+  return "--set '" + overrides[k] + "': error: " + what + (hint.empty() ? "" : "\n  hint: " + hint);
+}
+
 void validate(YAML::Node node, const Schema& schema, const std::string& file,
-              const std::map<std::string, double>& constants) {
-  Validator v(file, constants);
+              const std::map<std::string, double>& constants, const std::vector<std::string>& overrides) {
+  Validator v(file, constants, overrides);
   v.check(node, schema, "case");
   v.finish();
 }

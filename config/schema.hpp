@@ -71,7 +71,14 @@ Field with_default(std::string key, SchemaPtr s, std::string default_yaml, std::
 // Validates `node` (and fills defaults into it). `constants` are the case's parameters, which
 // numbers and expressions may use. Throws InputError listing every problem found.
 void validate(YAML::Node node, const Schema& schema, const std::string& file,
-              const std::map<std::string, double>& constants);
+              const std::map<std::string, double>& constants, const std::vector<std::string>& overrides = {});
+
+// Nodes given by `--set` are parsed with kSetLine * (k + 1) blank lines before them (k the
+// override's index), so that an error at one of them names the --set argument instead of a line
+// of the file: the message for an error at (line, column).
+inline constexpr int kSetLine = 100000;
+std::string located_error(const std::string& file, int line, int column, const std::string& what,
+                          const std::string& hint, const std::vector<std::string>& overrides);
 
 // Markdown reference of a schema: one table per object, keys with type, unit, default, range.
 std::string markdown(const Schema& schema, const std::string& title);

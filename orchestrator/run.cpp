@@ -65,13 +65,26 @@ cfg::CaseFile load_checked(const std::string& path, const std::vector<std::strin
   cfg::CaseFile c = cfg::CaseFile::load(path, overrides, cfg::case_schema());
   cfg::check_scene(c, overrides);
   if (c.root()["coupling"]) coupling::coupling_config_from_case(c);
-  make_plan(c);
+  const Plan plan = make_plan(c);
+  // Every program the run would start exists (run checks it too; validate must not pass less).
+  for (const auto& p : plan.participants) {
+    try {
+      Launcher::find_executable(p.executable);
+    } catch (const UserError& e) {
+      const YAML::Node given = c.root()["participants"] && c.root()["participants"][p.name]
+                                   ? c.root()["participants"][p.name]["executable"]
+                                   : YAML::Node();
+      if (given) c.fail(given, "participant '" + p.name + "': " + e.what());
+      throw;
+    }
+  }
   return c;
 }
 
 void print_summary(const json& s, const std::string& dir, const cfg::CaseFile& c) {
   std::cout << "\n"
-            << (s.value("status", "") == "ok" ? "done" : "FAILED") << ": " << s.value("case", "") << "  ("
+            << (s.value("status", "") == "ok" ? "done" : s.value("status", "") == "interrupted" ? "INTERRUPTED" : "FAILED")
+            << ": " << s.value("case", "") << "  ("
             << s.value("wall_s", 0.0) << " s)\n";
   if (s.contains("reason")) std::cout << "  reason: " << s["reason"].get<std::string>() << "\n";
   if (s.contains("last_log_lines")) {

@@ -60,3 +60,14 @@ add_test(NAME every_executable_answers_help_and_version
 # --force, and --force never empties a directory that is not a run's.
 add_test(NAME orchestrator_run_directories
   COMMAND ${ASPERITY_PYTHON} ${ASP_TOOLS}/check_run_dirs.py ${orch} ${ASP_CASES}/coupling/membranes.yaml)
+# validate runs the checks run does (issue 25, item 7), and an error in a --set value names the
+# --set argument, not a line of the file.
+asperity_failure_test(validate_set_value_error 2
+  "^--set 'bodies.beam.material.E=abc': error: case.bodies\\[beam\\].material.E must be a number"
+  ${orch} validate ${ASP_CASES}/verify/beam_vibration.yaml --set bodies.beam.material.E=abc)
+asperity_failure_test(validate_dynamic_without_density 2
+  "beam_vibration.yaml:[0-9]+:[0-9]+: error: body 'beam': a dynamic run needs material.density > 0"
+  ${orch} validate ${ASP_CASES}/verify/beam_vibration.yaml --set bodies.beam.material.density=0)
+asperity_failure_test(validate_misspelt_executable 2
+  "^--set 'participants.solid.executable=tube_participnt': error: participant 'solid': program 'tube_participnt' was not found"
+  ${orch} validate ${ASP_CASES}/coupling/elastic_tube.yaml --set participants.solid.executable=tube_participnt)
