@@ -183,6 +183,7 @@ std::optional<int> load_scene(Run& r) {
       std::vector<std::string> names;
       for (const auto& q : r.plan.participants) names.push_back(q.name);
       r.restart = find_restart(r.o.restart_from, names);
+      check_restart_scene(r.o.restart_from, r.c);
       char buf[64];
       std::snprintf(buf, sizeof buf, "coupling.start=%.17g", r.restart.t);
       r.overrides.push_back(buf);
@@ -227,6 +228,10 @@ std::optional<int> prepare_run_directory(Run& r, RunOutcome& out) {
     return 2;
   }
   RunDirectory run(r.dir);
+  if (r.plan.coupled) {  // what the restart states of this run belong to
+    fs::create_directories(r.dir + "/checkpoint");
+    std::ofstream(r.dir + "/checkpoint/scene.json") << scene_fingerprint(r.c).dump(2) << "\n";
+  }
   // What the run directory says if the orchestrator dies without a word (killed): replaced by
   // the real summary at the end.
   run.write_summary({{"status", "interrupted"},

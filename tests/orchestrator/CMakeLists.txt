@@ -71,3 +71,7 @@ asperity_failure_test(validate_dynamic_without_density 2
 asperity_failure_test(validate_misspelt_executable 2
   "^--set 'participants.solid.executable=tube_participnt': error: participant 'solid': program 'tube_participnt' was not found"
   ${orch} validate ${ASP_CASES}/coupling/elastic_tube.yaml --set participants.solid.executable=tube_participnt)
+# A restart from a run of another scene is refused with what differs (issue 25, item 5).
+add_test(NAME orchestrator_restart_of_another_scene_refused
+  COMMAND ${ASPERITY_PYTHON} ${ASP_TOOLS}/check_restart_fingerprint.py ${orch}
+          ${ASP_CASES}/coupling/tied_blocks.yaml ${ASP_RUNS}/restart_fingerprint)

@@ -70,7 +70,7 @@ def main():
     expect(straight.returncode == 0 and first.returncode == 0, "the straight run and the first part run")
     ck = d("first/checkpoint")
     names = sorted(os.listdir(ck)) if os.path.isdir(ck) else []
-    expect(names == ["flag.previous.state", "flag.state", "fluid.previous.state", "fluid.state"],
+    expect(names == ["flag.previous.state", "flag.state", "fluid.previous.state", "fluid.state", "scene.json"],
            f"restart states written: {names}")
     second = run(a.orchestrator, a.case, d("second"), sets + [f"time.end={a.t2}"], d("first"))
     expect(second.returncode == 0 and f"restarting at t = {a.t1:g}" in second.stdout,
