@@ -77,9 +77,19 @@ CaseFile CaseFile::load(const std::string& path, const std::vector<std::string>&
   try {
     c.root_ = YAML::LoadFile(path);
   } catch (const YAML::ParserException& e) {
+    // A tab in the indentation is the usual cause, and YAML's own message does not say so.
+    std::ifstream in(path);
+    std::string line;
+    for (int n = 1; std::getline(in, line); ++n) {
+      const size_t tab = line.find('\t');
+      if (tab != std::string::npos && line.find_first_not_of(" \t") >= tab)
+        throw InputError(path, n, int(tab) + 1, "a tab character in the indentation",
+                         "YAML indents with spaces only: replace the tab by spaces");
+    }
     throw InputError(path, e.mark.line + 1, e.mark.column + 1, "YAML syntax error: " + e.msg,
                      "check indentation and that lists use '- ' and mappings 'key: value'");
   }
+  if (c.root_.IsNull()) throw InputError(path, 0, 0, "the case file is empty", "a case needs at least 'bodies:'");
   if (!c.root_.IsMap()) throw InputError(path, 1, 1, "a case file must be a mapping of top-level keys");
   c.overrides_ = overrides;
   for (size_t k = 0; k < overrides.size(); ++k) apply_override(c.root_, overrides[k], int(k));

@@ -52,15 +52,16 @@ std::string claim_run_directory(const std::string& requested, const std::string&
     throw UserError("--out '" + requested + "' is a file, not a directory");
   if (fs::is_directory(requested) && !fs::is_empty(requested)) {
     const bool a_run = fs::exists(requested + "/summary.json") || fs::exists(requested + "/case.yaml") ||
-                       fs::exists(requested + "/progress.jsonl") || fs::exists(requested + "/sweep.csv");
+                       fs::exists(requested + "/progress.jsonl") || fs::exists(requested + "/sweep.csv") ||
+                       fs::exists(requested + "/sweep.json");
     if (!force)
       throw UserError("run directory '" + requested + "' exists and is not empty" +
                       (a_run ? std::string(" (it holds another run's results)") : std::string()) +
                       ": give another --out, or add --force to replace " + (a_run ? "that run" : "its contents"));
     if (!a_run)
       throw UserError("--force: '" + requested +
-                      "' does not look like a run directory (no summary.json, case.yaml, progress.jsonl or "
-                      "sweep.csv); not deleting its contents: give another --out");
+                      "' does not look like a run directory (no summary.json, case.yaml, progress.jsonl, "
+                      "sweep.csv or sweep.json); not deleting its contents: give another --out");
     for (const auto& entry : fs::directory_iterator(requested)) fs::remove_all(entry.path());
   }
   fs::create_directories(requested, ec);

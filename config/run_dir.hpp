@@ -26,7 +26,8 @@ class RunDirectory {
 // `base`-STAMP (to the second), with -2, -3, ... appended when that exists already (two runs
 // started in the same second get two directories). An existing `requested` directory that is not
 // empty is refused (it holds another run's results) unless `force`; then its contents are removed,
-// but only if it looks like a run directory (summary.json, case.yaml, progress.jsonl, sweep.csv).
+// but only if it looks like a run directory (summary.json, case.yaml, progress.jsonl, sweep.csv
+// or sweep.json).
 std::string claim_run_directory(const std::string& requested, const std::string& base, bool force);
 
 // CSV time series flushed after every row, so a failed run keeps what it computed.

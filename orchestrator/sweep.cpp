@@ -6,6 +6,7 @@
 #include <set>
 
 #include "base/errors.hpp"
+#include "base/text.hpp"
 #include "config/run_dir.hpp"
 #include "orchestrator/run.hpp"
 
@@ -82,6 +83,11 @@ int sweep(const std::string& case_path, const std::vector<std::string>& sets, co
     if (!validate_case(case_path, o)) return 2;
   }
   const std::string dir = claim_run_directory(out_dir, "runs/sweep-" + fs::path(case_path).stem().string(), force);
+  {  // what the sweep is, from its start (it also marks the directory as a sweep's)
+    nlohmann::json what = {{"case", case_path}, {"fixed", fixed}, {"metric", metric}};
+    for (const auto& a : axes) what["axes"][a.key] = a.values;
+    std::ofstream(dir + "/sweep.json") << what.dump(2) << "\n";
+  }
   std::vector<nlohmann::json> summaries;
   std::set<std::string> metric_names;
   for (size_t k = 0; k < combos.size(); ++k) {
@@ -100,6 +106,13 @@ int sweep(const std::string& case_path, const std::vector<std::string>& sets, co
     if (r.summary.contains("metrics"))
       for (auto it = r.summary["metrics"].begin(); it != r.summary["metrics"].end(); ++it)
         metric_names.insert(it.key());
+    // --metric must name one of the run's metrics: said after the first variant that has any,
+    // before the others run.
+    if (!metric.empty() && !metric_names.empty() && !metric_names.count(metric)) {
+      std::vector<std::string> names(metric_names.begin(), metric_names.end());
+      throw UserError("sweep --metric '" + metric + "': the runs have no such metric" + did_you_mean(metric, names) +
+                      " (metrics: " + join(names) + ")");
+    }
   }
   std::ofstream csv(dir + "/sweep.csv");
   for (const auto& a : axes) csv << csv_escape(a.key) << ",";

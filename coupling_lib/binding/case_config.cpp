@@ -15,6 +15,11 @@ CouplingConfig coupling_config_from_case(const cfg::CaseFile& c) {
   k.window_size = n["window"].as<double>();
   if (n["start"]) k.start_time = n["start"].as<double>();
   k.end_time = n["end"] ? n["end"].as<double>() : c.root()["time"]["end"].as<double>();
+  if (n["start"] && !(k.start_time < k.end_time))  // at the key that says it (a restart sets it)
+    c.fail(n["start"],
+           "coupling.start = " + std::to_string(k.start_time) + " is not before the end time " +
+               std::to_string(k.end_time),
+           "a run continued from t = start needs a later end (time.end or coupling.end)");
   k.min_iterations = n["min_iterations"].as<int>();
   k.max_iterations = n["max_iterations"].as<int>();
   k.allow_unconverged = n["allow_unconverged"].as<bool>();

@@ -75,3 +75,8 @@ asperity_failure_test(validate_misspelt_executable 2
 add_test(NAME orchestrator_restart_of_another_scene_refused
   COMMAND ${ASPERITY_PYTHON} ${ASP_TOOLS}/check_restart_fingerprint.py ${orch}
           ${ASP_CASES}/coupling/tied_blocks.yaml ${ASP_RUNS}/restart_fingerprint)
+# sweep --metric of a metric the runs do not have is an error, before the other variants run.
+asperity_failure_test(sweep_unknown_metric 2
+  "sweep --metric 'nonexist': the runs have no such metric .metrics: "
+  ${orch} sweep ${ASP_CASES}/coupling/tied_blocks.yaml --set time.end=1,1.5 --metric nonexist
+  --out ${ASP_RUNS}/sweep_unknown_metric --force)

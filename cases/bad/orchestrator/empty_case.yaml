@@ -1,0 +1,2 @@
+# expect: error: the case file is empty
+# Only comments: an empty case, said so.
