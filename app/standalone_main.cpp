@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <new>
 #include <nlohmann/json.hpp>
 
 #include "base/log.hpp"
@@ -220,6 +221,10 @@ int run_standalone(const CommandLine& cl, const SolverProgram& program) {
     return fail(e.what(), 2);
   } catch (const UserError& e) {
     return fail(e.what(), 1);
+  } catch (const std::bad_alloc&) {
+    return fail("out of memory (the machine, or a limit set on this process, has no more to give): use a coarser "
+                "mesh or grid; `orchestrator validate CASE` shows what each body needs",
+                4);
   }
 }
 
@@ -242,6 +247,11 @@ int program_main(int argc, char** argv, const SolverProgram& program) {
     }
     if (cl.case_path.empty() || cl.out.empty()) return usage(std::cerr, program), 2;
     return run_standalone(cl, program);
+  } catch (const std::bad_alloc&) {
+    std::cerr << program.name
+              << ": error: out of memory (the machine, or a limit set on this process, has no more to give): "
+                 "use a coarser mesh or grid; `orchestrator validate CASE` shows what each body needs\n";
+    return 4;
   } catch (const std::exception& e) {
     std::cerr << program.name << ": internal error: " << e.what() << "\n";
     return 3;

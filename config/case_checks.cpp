@@ -9,6 +9,7 @@
 #include "config/case_mesh.hpp"
 #include "config/case_schema.hpp"
 #include "config/contact_monitors.hpp"
+#include "config/resources.hpp"
 
 namespace asperity::cfg {
 
@@ -193,6 +194,7 @@ void check_monitor_point(const CaseFile& c, const YAML::Node& monitor, const YAM
 
 void check_scene_without_variants(const CaseFile& c) {
   const YAML::Node root = c.root();
+  check_resources(c);  // before any mesh is built: a huge one would take the memory first
   std::map<std::string, Mesh<2>> meshes;
   std::set<std::string> body_names;
   for (const YAML::Node& b : root["bodies"]) {

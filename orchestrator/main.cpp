@@ -1,4 +1,5 @@
 // orchestrator: the user's entry point. validate / plan / run / plot / sweep a case.
+#include <cmath>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -7,6 +8,7 @@
 #include "base/text.hpp"
 #include "base/version.hpp"
 #include "config/case_schema.hpp"
+#include "config/resources.hpp"
 #include "orchestrator/plan.hpp"
 #include "orchestrator/run.hpp"
 #include "orchestrator/sweep.hpp"
@@ -83,6 +85,11 @@ int main(int argc, char** argv) {
       std::string path = need_case();
       if (!validate_case(path, a.sets)) return 2;
       std::cout << path << ": ok\n";
+      const cfg::CaseFile c = cfg::CaseFile::load(path, a.sets, cfg::case_schema());
+      for (const cfg::ResourceEstimate& e : cfg::estimate_resources(c))
+        std::cout << "  " << e.body << ": " << std::llround(e.cells) << " cells, " << std::llround(e.unknowns)
+                  << " unknowns, ~" << cfg::human_bytes(e.bytes) << "\n";
+      std::cout << "  (a run may use " << cfg::human_bytes(cfg::memory_limit_bytes()) << " here)\n";
       return 0;
     }
     if (cmd == "plan") {
@@ -92,6 +99,11 @@ int main(int argc, char** argv) {
       nlohmann::json j = {{"coupled", p.coupled}, {"participants", nlohmann::json::array()}};
       for (const auto& q : p.participants)
         j["participants"].push_back({{"name", q.name}, {"executable", q.executable}, {"role", q.role}});
+      const cfg::CaseFile c = cfg::CaseFile::load(path, a.sets, cfg::case_schema());
+      for (const cfg::ResourceEstimate& e : cfg::estimate_resources(c))
+        j["estimate"][e.body] = {{"cells", std::llround(e.cells)}, {"unknowns", std::llround(e.unknowns)},
+                                 {"memory_bytes", e.bytes}};
+      j["memory_limit_bytes"] = cfg::memory_limit_bytes();
       std::cout << j.dump(2) << "\n";
       return 0;
     }

@@ -160,3 +160,7 @@ add_test(NAME fsi_restart COMMAND ${ASPERITY_PYTHON} ${ASP_TOOLS}/check_restart.
 add_test(NAME fsi_restart_theta COMMAND ${ASPERITY_PYTHON} ${ASP_TOOLS}/check_restart.py ${orch}
   ${ASP_CASES}/verify/turek_hron_fsi3.yaml ${ASP_RUNS}/fsi_restart_theta --set parameters.r=0.5 --set parameters.dt=0.01
   --set bodies.flag.time_scheme=theta --t1 0.06 --t2 0.12 --monitor uy_A)
+# Out of memory is said as such, with what to do, and the run directory keeps its summary (issue
+# 25, item 1): the fluid under a 600 MB address-space limit.
+asperity_failure_test(fluid_out_of_memory 4 "out of memory .* use a coarser mesh or grid"
+  sh -c "ulimit -v 600000 && exec $<TARGET_FILE:fluid_solver> ${ASP_CASES}/verify/fluid_mms_fitted.yaml --out ${ASP_RUNS}/fluid_oom --quiet --set 'study.refinement.cells=[[600,600],[1200,1200]]'")
