@@ -96,6 +96,43 @@ void check_wetted_interface(const CaseFile& c, const YAML::Node& in, const std::
   }
 }
 
+// In a static or steady run a solid (or a layer's skeleton) needs displacement conditions that
+// hold it in x and in y; without them its first Newton step solves a singular system (a residual
+// of 5e11 and a hint about the time step). Held means: a displacement condition with those
+// components, or a coupling that gives it displacements (a tie) or springs (robin_stiffness).
+// Rotations are not judged here.
+void check_rigid_motion(const CaseFile& c, const YAML::Node& body) {
+  const YAML::Node& root = c.root();
+  const std::string name = body["name"].as<std::string>();
+  const std::string mode = root["time"]["mode"].as<std::string>();
+  if (mode == "dynamic") return;  // inertia holds it
+  bool x = false, y = false;
+  for (const YAML::Node& bc : body["boundary_conditions"]) {
+    if (bc["type"].as<std::string>() != "displacement") continue;
+    const std::string comp = bc["components"] ? bc["components"].as<std::string>() : "all";
+    x = x || comp == "all" || comp == "x" || comp == "normal";
+    y = y || comp == "all" || comp == "y" || comp == "normal";
+  }
+  if (root["coupling"])
+    for (const YAML::Node& d : root["coupling"]["data"]) {
+      bool reads = false;
+      for (const YAML::Node& r : d["to"]) reads = reads || r.as<std::string>() == name;
+      const std::string q = d["quantity"] ? d["quantity"].as<std::string>() : "";
+      if (reads && q == "displacement" && d["from"].as<std::string>() != name) x = y = true;
+    }
+  for (const YAML::Node& in : root["interfaces"])
+    if (in["robin_stiffness"])
+      for (const YAML::Node& side : in["between"])
+        if (side.as<std::string>().substr(0, side.as<std::string>().find('.')) == name) x = y = true;
+  if (x && y) return;
+  const std::string what = !x && !y ? "in x nor in y" : !x ? "in x" : "in y";
+  c.fail(body["name"],
+         "body '" + name + "': no displacement condition holds it " + what + ": a " + mode +
+             " run then solves a singular system (a rigid motion)",
+         "add one, e.g. {boundary: bottom, type: displacement, value: [0, 0]}, or run it dynamic (time.mode: dynamic "
+         "and a density)");
+}
+
 void check_body(const CaseFile& c, const YAML::Node& body, std::map<std::string, Mesh<2>>& meshes) {
   const std::string name = body["name"].as<std::string>();
   if (body["type"].as<std::string>() == "fluid") {
@@ -111,6 +148,7 @@ void check_body(const CaseFile& c, const YAML::Node& body, std::map<std::string,
            std::string(body["type"].as<std::string>() == "poro" ? "layer '" : "body '") + name +
                "': a dynamic run needs material.density > 0",
            "set material.density, or time.mode: static");
+  check_rigid_motion(c, body);
   Mesh<2> mesh = mesh_from_case(c, body["mesh"]);
   if (body["type"].as<std::string>() == "solid") {
     for (const YAML::Node& bc : body["boundary_conditions"]) {

@@ -6,9 +6,13 @@ bodies:
     type: solid
     mesh: {rectangle: {origin: [0, 1], size: [1, 1]}, cells: [2, 2]}
     material: {E: 1.0e6, nu: 0.3}
+    boundary_conditions:
+      - {boundary: top, type: displacement, value: [0, 0]}
   - name: lower
     type: solid
     mesh: {rectangle: {origin: [0, 0], size: [1, 1]}, cells: [2, 2]}
     material: {E: 1.0e6, nu: 0.3}
+    boundary_conditions:
+      - {boundary: bottom, type: displacement, value: [0, 0]}
 interfaces:
   - {name: touch, type: contact, between: [lower.top, upper.bottom]}
