@@ -148,7 +148,6 @@ void check_body(const CaseFile& c, const YAML::Node& body, std::map<std::string,
            std::string(body["type"].as<std::string>() == "poro" ? "layer '" : "body '") + name +
                "': a dynamic run needs material.density > 0",
            "set material.density, or time.mode: static");
-  check_rigid_motion(c, body);
   Mesh<2> mesh = mesh_from_case(c, body["mesh"]);
   if (body["type"].as<std::string>() == "solid") {
     for (const YAML::Node& bc : body["boundary_conditions"]) {
@@ -322,6 +321,9 @@ void check_scene_without_variants(const CaseFile& c) {
                                : "coupling participants: " + join(coupled));
     }
   }
+  // Last: a coupling error (a missing Robin tie, ...) is the more specific message.
+  for (const YAML::Node& b : root["bodies"])
+    if (b["type"].as<std::string>() != "fluid") check_rigid_motion(c, b);
 }
 
 }  // namespace

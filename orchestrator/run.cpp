@@ -81,11 +81,20 @@ cfg::CaseFile load_checked(const std::string& path, const std::vector<std::strin
   return c;
 }
 
+// "0.25 s", "12.3 s", "4 min 05 s", "2 h 03 min".
+std::string duration_text(double s) {
+  char buf[32];
+  if (s < 10) std::snprintf(buf, sizeof buf, "%.2g s", s);
+  else if (s < 60) std::snprintf(buf, sizeof buf, "%.1f s", s);
+  else if (s < 3600) std::snprintf(buf, sizeof buf, "%d min %02d s", int(s) / 60, int(s) % 60);
+  else std::snprintf(buf, sizeof buf, "%d h %02d min", int(s) / 3600, (int(s) % 3600) / 60);
+  return buf;
+}
+
 void print_summary(const json& s, const std::string& dir, const cfg::CaseFile& c) {
   std::cout << "\n"
             << (s.value("status", "") == "ok" ? "done" : s.value("status", "") == "interrupted" ? "INTERRUPTED" : "FAILED")
-            << ": " << s.value("case", "") << "  ("
-            << s.value("wall_s", 0.0) << " s)\n";
+            << ": " << s.value("case", "") << "  (" << duration_text(s.value("wall_s", 0.0)) << ")\n";
   if (s.contains("reason")) std::cout << "  reason: " << s["reason"].get<std::string>() << "\n";
   if (s.contains("last_log_lines")) {
     std::cout << "  last lines of logs/" << s.value("failed_participant", "") << ".log:\n";
@@ -94,17 +103,23 @@ void print_summary(const json& s, const std::string& dir, const cfg::CaseFile& c
   if (s.contains("coupling") && s["coupling"].value("scheme", "none") != "none")
     std::cout << "  coupling: " << s["coupling"].value("scheme", "") << ", "
               << s["coupling"].value("converged_windows", 0) << " windows, iterations mean "
-              << s["coupling"].value("iterations_mean", 0.0) << " max " << s["coupling"].value("iterations_max", 0)
-              << "\n";
+              << std::round(10 * s["coupling"].value("iterations_mean", 0.0)) / 10 << " max "
+              << s["coupling"].value("iterations_max", 0) << "\n";
   if (s.contains("coupling") && s["coupling"].contains("solve_s") && s["coupling"].value("wall_s", 0.0) > 0) {
-    const double wall = s["coupling"]["wall_s"].get<double>();
+    // Shares of the solvers' summed time (they add up to 100 %; parallel participants overlap in
+    // the wall time), and the coupling's overhead as a share of the wall time.
+    double solving = 0;
+    for (auto it = s["coupling"]["solve_s"].begin(); it != s["coupling"]["solve_s"].end(); ++it)
+      solving += it.value().get<double>();
     char buf[96];
-    std::cout << "  time:";
+    std::cout << "  solver time " << duration_text(solving) << ":";
     for (auto it = s["coupling"]["solve_s"].begin(); it != s["coupling"]["solve_s"].end(); ++it) {
-      std::snprintf(buf, sizeof buf, " %s %.1f %%,", it.key().c_str(), 100 * it.value().get<double>() / wall);
+      std::snprintf(buf, sizeof buf, " %s %.0f %%%s", it.key().c_str(),
+                    solving > 0 ? 100 * it.value().get<double>() / solving : 0.0,
+                    std::next(it) == s["coupling"]["solve_s"].end() ? "" : ",");
       std::cout << buf;
     }
-    std::snprintf(buf, sizeof buf, " coupling overhead %.2f %% (see coupling_windows.csv)\n",
+    std::snprintf(buf, sizeof buf, "; coupling overhead %.0f %% of the wall time (coupling_windows.csv)\n",
                   100 * s["coupling"].value("overhead_share", 0.0));
     std::cout << buf;
   }
@@ -135,7 +150,12 @@ void print_summary(const json& s, const std::string& dir, const cfg::CaseFile& c
     }
     if (int(s["metrics"].size()) > shown) std::cout << "  (" << s["metrics"].size() << " metrics in summary.json)\n";
   }
-  std::cout << "  results: " << dir << "/  (summary.json, results.xdmf for ParaView, plots/, logs/)\n";
+  // Only what is there: a failed run may have no results.xdmf or plots.
+  std::string what = "summary.json";
+  if (fs::exists(dir + "/results.xdmf")) what += ", results.xdmf for ParaView";
+  if (fs::is_directory(dir + "/plots") && !fs::is_empty(dir + "/plots")) what += ", plots/";
+  what += ", logs/";
+  std::cout << "  results: " << dir << "/  (" << what << ")\n";
 }
 
 }  // namespace
