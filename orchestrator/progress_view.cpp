@@ -16,6 +16,14 @@ std::string clock_text(double s) {
 }
 }  // namespace
 
+double remaining_seconds(const nlohmann::json& line, double elapsed) {
+  const double t = line.value("t", 0.0), end = line.value("end", 1.0);
+  const int step = line.value("step", 0), steps = line.value("steps", 0);
+  double done = end > 0 ? std::min(1.0, t / end) : 0;
+  if (line.value("kind", "") == "step" && steps > 0 && step > 0) done = std::min(1.0, double(step) / steps);
+  return done > 0 ? elapsed * (1 - done) / done : 0;
+}
+
 ProgressView::ProgressView(std::string path, bool terminal)
     : path_(std::move(path)), terminal_(terminal), start_(now_s()) {}
 
@@ -42,7 +50,7 @@ void ProgressView::show(const nlohmann::json& j) {
   const double t = j.value("t", 0.0), end = j.value("end", 1.0);
   const double frac = end > 0 ? std::min(1.0, t / end) : 0;
   const double elapsed = now_s() - start_;
-  const double eta = frac > 0 ? elapsed * (1 - frac) / frac : 0;
+  const double eta = remaining_seconds(j, elapsed);
   std::string res;
   if (j.contains("residuals"))
     for (auto it = j["residuals"].begin(); it != j["residuals"].end(); ++it) {

@@ -10,6 +10,11 @@
 
 namespace asperity::orchestrator {
 
+// The wall time a run still needs after `elapsed` seconds, from a progress line: by the step
+// count where the solver knows it (steps that grow make the time fraction a poor measure: a
+// Terzaghi run showed "ETA 3 h 59 min" for 1.7 s), else by the simulated time.
+double remaining_seconds(const nlohmann::json& line, double elapsed);
+
 class ProgressView {
  public:
   ProgressView(std::string path, bool terminal);

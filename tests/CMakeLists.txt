@@ -15,7 +15,11 @@ target_link_libraries(asperity_fluid_tests PRIVATE asperity_fluid GTest::gtest_m
 gtest_discover_tests(asperity_fluid_tests DISCOVERY_TIMEOUT 60)
 add_executable(asperity_coupling_tests unit/test_coupling_math.cpp unit/test_coupling_inproc.cpp)
 target_link_libraries(asperity_coupling_tests PRIVATE asperity_coupling_toys asperity_coupling_wire GTest::gtest_main)
+add_executable(asperity_orchestrator_tests unit/test_progress_view.cpp ${CMAKE_SOURCE_DIR}/orchestrator/progress_view.cpp)
+target_include_directories(asperity_orchestrator_tests PRIVATE ${CMAKE_SOURCE_DIR})
+target_link_libraries(asperity_orchestrator_tests PRIVATE asperity::json GTest::gtest_main)
 include(GoogleTest)
+gtest_discover_tests(asperity_orchestrator_tests DISCOVERY_TIMEOUT 60)
 gtest_discover_tests(asperity_unit_tests DISCOVERY_TIMEOUT 60)
 gtest_discover_tests(asperity_coupling_tests DISCOVERY_TIMEOUT 60)
 
