@@ -61,16 +61,18 @@ double value_at(const TimeSeries& s, double t) {
 }  // namespace
 
 void derive_case_metrics(const cfg::CaseFile& c, const std::vector<std::pair<std::string, const TimeSeries*>>& series,
-                         std::map<std::string, double>& metrics, ListMetrics* lists) {
+                         std::map<std::string, double>& metrics, ListMetrics* lists,
+                         std::vector<std::string>* skipped) {
   std::vector<std::string> names;
   for (const auto& [name, s] : series) {
     metrics[name] = series_final(*s);
     names.push_back(name);
   }
-  for (const YAML::Node& d : c.root()["metrics"]) {
+  // One metric; a run that stopped early (skipped != nullptr) keeps the metrics it can compute.
+  auto derive_one = [&](const YAML::Node& d) {
     std::string name = d["name"].as<std::string>(), type = d["type"].as<std::string>();
     std::string of = d["of"].as<std::string>();
-    if (type == "spread" || type == "median_spread") continue;  // over runs: derive_study_metrics
+    if (type == "spread" || type == "median_spread") return;  // over runs: derive_study_metrics
     if (type == "expression") {
       // `of` is an expression of the metrics defined so far (and the case parameters).
       std::vector<std::string> vars;
@@ -84,7 +86,7 @@ void derive_case_metrics(const cfg::CaseFile& c, const std::vector<std::pair<std
         c.fail(d["of"], "metric '" + name + "': " + err.what(), "use metrics defined before it and parameters");
       }
       metrics[name] = e(std::span<const double>(vals));
-      continue;
+      return;
     }
     if (type == "max_of") {
       double m = -std::numeric_limits<double>::infinity();
@@ -93,7 +95,7 @@ void derive_case_metrics(const cfg::CaseFile& c, const std::vector<std::pair<std
         if (glob_match(of, k) && k != name) m = std::max(m, x), ++n;
       if (n == 0) c.fail(d["of"], "metric '" + name + "': pattern '" + of + "' matches no metric defined before it");
       metrics[name] = m;
-      continue;
+      return;
     }
     if (type == "relative_error") {
       if (!d["reference"]) c.fail(d, "a relative_error metric needs 'reference'");
@@ -103,7 +105,7 @@ void derive_case_metrics(const cfg::CaseFile& c, const std::vector<std::pair<std
                "metric '" + name + "' refers to '" + of + "', which is not a metric" + did_you_mean(of, names));
       double ref = c.number(d["reference"]);
       metrics[name] = std::abs(it->second - ref) / std::abs(ref);
-      continue;
+      return;
     }
     const TimeSeries* mon = nullptr;
     for (const auto& [n, s] : series)
@@ -128,7 +130,7 @@ void derive_case_metrics(const cfg::CaseFile& c, const std::vector<std::pair<std
         values.push_back(is_curve ? curve(t) : value_at(*mon, t));
       }
       if (lists) (*lists)[name] = values;
-      continue;
+      return;
     }
     if (!mon)
       c.fail(d["of"],
@@ -149,7 +151,7 @@ void derive_case_metrics(const cfg::CaseFile& c, const std::vector<std::pair<std
       if (s.t.empty() || t < s.t.front() - 1e-12 || t > s.t.back() + 1e-12)
         c.fail(d["time"], "metric '" + name + "': time " + std::to_string(t) + " is outside the run");
       metrics[name] = value_at(s, t);
-      continue;
+      return;
     }
     if (type == "first_time") {
       // The first time the monitor is below (or above) the level, interpolated linearly between
@@ -160,12 +162,12 @@ void derive_case_metrics(const cfg::CaseFile& c, const std::vector<std::pair<std
       auto holds = [&](double v) { return below ? v < level : v > level; };
       double t = std::nan("");
       for (size_t k = 0; k < s.v.size() && std::isnan(t); ++k) {
-        if (!holds(s.v[k])) continue;
+        if (!holds(s.v[k])) return;
         if (k == 0) t = s.t[0];
         else t = s.t[k - 1] + (s.t[k] - s.t[k - 1]) * (level - s.v[k - 1]) / (s.v[k] - s.v[k - 1]);
       }
       metrics[name] = t;
-      continue;
+      return;
     }
     if (type == "roughness") {
       // Largest second difference relative to the range: spikes stand out against a smooth signal.
@@ -173,13 +175,13 @@ void derive_case_metrics(const cfg::CaseFile& c, const std::vector<std::pair<std
       for (size_t k = 1; k + 1 < s.v.size(); ++k) r = std::max(r, std::abs(s.v[k + 1] - 2 * s.v[k] + s.v[k - 1]));
       const double range = series_max(s) - series_min(s);
       metrics[name] = range > 0 ? r / range : 0.0;
-      continue;
+      return;
     }
     if (type == "max_abs") {
       double m = 0;
       for (double v : s.v) m = std::max(m, std::abs(v));
       metrics[name] = s.v.empty() ? std::nan("") : m;
-      continue;
+      return;
     }
     metrics[name] = type == "final"       ? series_final(s)
                     : type == "max"       ? series_max(s)
@@ -187,6 +189,17 @@ void derive_case_metrics(const cfg::CaseFile& c, const std::vector<std::pair<std
                     : type == "amplitude" ? series_amplitude(s)
                     : type == "period"    ? series_period(s)
                                           : series_relative_drift(s);
+  };
+  for (const YAML::Node& d : c.root()["metrics"]) {
+    if (!skipped) {
+      derive_one(d);
+      continue;
+    }
+    try {
+      derive_one(d);
+    } catch (const UserError& e) {
+      skipped->push_back(d["name"].as<std::string>() + ": " + e.what());
+    }
   }
 }
 

@@ -26,10 +26,13 @@ double series_relative_drift(const TimeSeries& s);  // max |v - v0| / |v0|
 double observed_rate(double h_coarse, double e_coarse, double h_fine, double e_fine);
 
 // Final values of the named series and the case's `metrics` section derived from them; list
-// metrics (at_times) go into `lists` (skipped when it is null).
+// metrics (at_times) go into `lists` (skipped when it is null). With `skipped`, a metric that
+// cannot be computed (a run that stopped before its time) is left out and its reason listed
+// there, instead of stopping at the first.
 using ListMetrics = std::map<std::string, std::vector<double>>;
 void derive_case_metrics(const cfg::CaseFile& c, const std::vector<std::pair<std::string, const TimeSeries*>>& series,
-                         std::map<std::string, double>& metrics, ListMetrics* lists = nullptr);
+                         std::map<std::string, double>& metrics, ListMetrics* lists = nullptr,
+                         std::vector<std::string>* skipped = nullptr);
 
 // Metrics over several runs of one invocation (spread, median_spread over study variants).
 void derive_study_metrics(const cfg::CaseFile& c, std::map<std::string, double>& metrics);

@@ -92,7 +92,7 @@ json write_coupling_tables(const std::string& dir, bool serial) {
 }
 
 json monitor_metrics(const cfg::CaseFile& c, const std::string& dir, const std::vector<std::string>& participants,
-                     std::string& error) {
+                     std::string& error, std::vector<std::string>* skipped) {
   std::vector<std::pair<std::string, TimeSeries>> owned;
   for (const auto& p : participants) {
     std::ifstream in(dir + "/" + p + "_monitors.csv");
@@ -117,7 +117,7 @@ json monitor_metrics(const cfg::CaseFile& c, const std::string& dir, const std::
   std::map<std::string, double> m;
   ListMetrics lists;
   try {
-    derive_case_metrics(c, series, m, &lists);
+    derive_case_metrics(c, series, m, &lists, skipped);
   } catch (const std::exception& e) {
     error = e.what();
   }

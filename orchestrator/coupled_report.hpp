@@ -20,6 +20,7 @@ nlohmann::json write_coupling_tables(const std::string& dir, bool serial);
 // The monitors of DIR/<participant>_monitors.csv (final values) and the case's `metrics` derived
 // from them. A metric that cannot be computed is reported in `error` and skipped.
 nlohmann::json monitor_metrics(const cfg::CaseFile& c, const std::string& dir,
-                               const std::vector<std::string>& participants, std::string& error);
+                               const std::vector<std::string>& participants, std::string& error,
+                               std::vector<std::string>* skipped = nullptr);
 
 }  // namespace asperity::orchestrator

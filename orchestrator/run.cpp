@@ -386,7 +386,13 @@ void summarize_coupled(Run& r, const Launcher& launcher, const ProgressView& vie
   std::vector<std::string> names;
   for (const auto& ch : launcher.children()) names.push_back(ch.name);
   std::string metrics_error;
-  if (r.failed.empty()) metrics.update(monitor_metrics(r.c, r.dir, names, metrics_error));
+  if (r.failed.empty()) {
+    metrics.update(monitor_metrics(r.c, r.dir, names, metrics_error));
+  } else {  // what was computed before the run stopped; the rest listed as skipped
+    std::vector<std::string> skipped;
+    metrics.update(monitor_metrics(r.c, r.dir, names, metrics_error, &skipped));
+    if (!skipped.empty()) r.summary["metrics_skipped"] = skipped;
+  }
   if (!metrics_error.empty()) {
     r.summary["metrics_error"] = metrics_error;
     std::cerr << "asperity: case metrics: " << metrics_error << "\n";

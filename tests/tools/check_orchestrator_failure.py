@@ -105,6 +105,11 @@ def main():
     left = [x["name"] for x in participants if alive(x["pid"])]
     if left:
         failures.append(f"participants still running: {left}")
+    # What was computed before the stop is kept (issue 25, item 9): the monitors' last values.
+    if not s.get("metrics"):
+        failures.append("the summary kept no metrics of what was computed")
+    else:
+        print(f"summary keeps {len(s['metrics'])} metrics; skipped: {s.get('metrics_skipped', [])}")
     h5 = os.path.join(out, "results", "fluid.h5")
     with h5py.File(h5, "r") as f:
         steps = sorted(k for k in f if k.startswith("step_"))
