@@ -1,6 +1,7 @@
 #include "config/case_checks.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <map>
 #include <set>
 #include <sstream>
@@ -10,6 +11,7 @@
 #include "config/case_schema.hpp"
 #include "config/contact_monitors.hpp"
 #include "config/resources.hpp"
+#include "config/time_grid.hpp"
 
 namespace asperity::cfg {
 
@@ -232,6 +234,15 @@ void check_monitor_point(const CaseFile& c, const YAML::Node& monitor, const YAM
 void check_scene_without_variants(const CaseFile& c) {
   const YAML::Node root = c.root();
   check_resources(c);  // before any mesh is built: a huge one would take the memory first
+  // A run of more steps than anyone waits for (time.end = 1e308) is a typo, refused before the
+  // step list takes the memory.
+  constexpr long kMaxSteps = 10000000;
+  if (root["time"] && time_step_count(time_grid_spec(root["time"]), kMaxSteps) > kMaxSteps) {
+    char what[160];
+    std::snprintf(what, sizeof what, "the run would take more than %ld time steps (end %g, step %g)", kMaxSteps,
+                  root["time"]["end"].as<double>(), root["time"]["step"].as<double>());
+    c.fail(root["time"]["end"], what, "check time.end and time.step (or let the steps grow: time.step_growth)");
+  }
   std::map<std::string, Mesh<2>> meshes;
   std::set<std::string> body_names;
   for (const YAML::Node& b : root["bodies"]) {

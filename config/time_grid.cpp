@@ -16,8 +16,10 @@ TimeGridSpec time_grid_spec(const YAML::Node& time) {
   return s;
 }
 
-std::vector<double> time_grid(const TimeGridSpec& s) {
-  std::vector<double> out;
+namespace {
+// Walks the step times, calling visit(t) for each; stops early when visit returns false.
+template <class Visit>
+void walk_time_grid(const TimeGridSpec& s, Visit visit) {
   double t = 0, dt = s.step;
   auto hit = s.hit.begin();
   while (t < s.end * (1 - 1e-12)) {
@@ -25,11 +27,26 @@ std::vector<double> time_grid(const TimeGridSpec& s) {
     while (hit != s.hit.end() && *hit <= t + 1e-9 * dt) ++hit;  // passed (or reached) already
     if (hit != s.hit.end() && *hit < next - 1e-9 * dt) next = *hit;
     if (next > s.end - 1e-9 * dt) next = s.end;
-    out.push_back(next);
+    if (!visit(next)) return;
     t = next;
     dt *= s.growth;
     if (s.max_step > 0) dt = std::min(dt, s.max_step);
   }
+}
+}  // namespace
+
+long time_step_count(const TimeGridSpec& spec, long cap) {
+  long n = 0;
+  walk_time_grid(spec, [&](double) { return ++n <= cap; });
+  return n;
+}
+
+std::vector<double> time_grid(const TimeGridSpec& s) {
+  std::vector<double> out;
+  walk_time_grid(s, [&](double t) {
+    out.push_back(t);
+    return true;
+  });
   return out;
 }
 

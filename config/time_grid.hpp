@@ -15,5 +15,7 @@ struct TimeGridSpec {
 TimeGridSpec time_grid_spec(const YAML::Node& time);
 // Times t_1 < t_2 < ... < t_n = end (t_0 = 0 is not included).
 std::vector<double> time_grid(const TimeGridSpec& spec);
+// How many steps time_grid would give, counted up to `cap` (cap + 1 means more).
+long time_step_count(const TimeGridSpec& spec, long cap);
 
 }  // namespace asperity::cfg

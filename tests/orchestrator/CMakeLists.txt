@@ -80,3 +80,8 @@ asperity_failure_test(sweep_unknown_metric 2
   "sweep --metric 'nonexist': the runs have no such metric .metrics: "
   ${orch} sweep ${ASP_CASES}/coupling/tied_blocks.yaml --set time.end=1,1.5 --metric nonexist
   --out ${ASP_RUNS}/sweep_unknown_metric --force)
+# The case-file fuzzer (issue 25; bench/robustness/fuzz_cases.py runs >= 1000): mutants of every
+# case through validate, each answered with ok or a message, none crashing or hanging.
+add_test(NAME validate_survives_fuzzed_cases
+  COMMAND ${ASPERITY_PYTHON} ${CMAKE_SOURCE_DIR}/bench/robustness/fuzz_cases.py ${orch} --count 200 --seed 3
+          --out ${ASP_RUNS}/fuzz)
