@@ -85,3 +85,10 @@ asperity_failure_test(sweep_unknown_metric 2
 add_test(NAME validate_survives_fuzzed_cases
   COMMAND ${ASPERITY_PYTHON} ${CMAKE_SOURCE_DIR}/bench/robustness/fuzz_cases.py ${orch} --count 200 --seed 3
           --out ${ASP_RUNS}/fuzz)
+# Kill trials (issue 25; bench/robustness/kill_trials.py runs 20): a random participant of a
+# three-process run killed by TERM or KILL at a random time; everyone gone within 5 s, the
+# summary names it, the HDF5 files read, the last restart state continues.
+add_test(NAME orchestrator_kill_trials
+  COMMAND ${ASPERITY_PYTHON} ${CMAKE_SOURCE_DIR}/bench/robustness/kill_trials.py ${orch}
+          ${ASP_CASES}/verify/wet_patch_drained.yaml --trials 3 --seed 2 --out ${ASP_RUNS}/kill_trials
+          --end 30 --restart-end 40 --window-s 2.5)
