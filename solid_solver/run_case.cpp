@@ -37,6 +37,11 @@ class SolidBodies final : public app::SteppedBodies<SolidField, Monitor> {
   }
 
  private:
+  static std::string fmt_ratio(double r) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.0e", r);
+    return b;
+  }
   std::string newton_failure(const SolidField& f, int step, double t, const NewtonReport& rep) const override {
     char head[256];
     std::snprintf(head, sizeof head,
@@ -45,8 +50,19 @@ class SolidBodies final : public app::SteppedBodies<SolidField, Monitor> {
     // The watchdog's full steps ran into a wall and backtracking did no better either
     // (SolidField::solve_step tried both).
     const bool both_searches = rep.failure.find("also with line_search: residual") != std::string::npos;
+    // A residual that jumps by many orders in one step: the tangent is (nearly) singular, which
+    // in a static run means a rigid motion is free (validation catches a body held in neither
+    // direction; a rotation about one held point shows only here).
+    double worst = 0;
+    for (double r : rep.residuals)
+      if (!rep.residuals.empty() && rep.residuals.front() > 0) worst = std::max(worst, r / rep.residuals.front());
+    const bool singular = worst > 1e8;
     return std::string(head) + rep.failure + "\n" + rep.history() + "  hint: " +
-           (both_searches ? "neither line search finds its way to the solution from this start: reduce time.step "
+           (singular ? "the residual grew " + fmt_ratio(worst) +
+                           "-fold in one step: the stiffness is (nearly) singular, so a rigid motion is free "
+                           "(a rotation about a single held point, or a direction nothing holds): hold body '" +
+                           f.setup().name + "' along a boundary or at two points"
+            : both_searches ? "neither line search finds its way to the solution from this start: reduce time.step "
                             "(the predictor then starts each step closer), and for a nearly incompressible "
                             "material use element: fbar"
             : inverted     ? "the load step deforms elements past inversion: reduce time.step (smaller "

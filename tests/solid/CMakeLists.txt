@@ -59,3 +59,8 @@ asperity_failure_test(solid_bad_cli 2 "unknown option '--ot'. did you mean '--ou
   $<TARGET_FILE:solid_solver> ${bad}/negative_E.yaml --ot x)
 asperity_failure_test(solid_bad_inverted_initial_state 1 "the initial state is inverted: element [0-9]+ is inverted.*ramp them in with a curve"
   $<TARGET_FILE:solid_solver> ${bad}/inverted_initial_state.yaml --out ${ASP_RUNS}/bad_inverted_initial)
+# A rotation left free (one corner held): the solve says the stiffness is singular and names the
+# body (issue 25, item 6), instead of suggesting a smaller time step.
+asperity_failure_test(solid_bad_rotation_free 1
+  "hint: the residual grew .*-fold in one step: the stiffness is \\(nearly\\) singular, so a rigid motion is free .* hold body 'block'"
+  $<TARGET_FILE:solid_solver> ${bad}/rotation_free.yaml --out ${ASP_RUNS}/solid_bad_rotation_free)
