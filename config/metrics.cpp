@@ -162,7 +162,7 @@ void derive_case_metrics(const cfg::CaseFile& c, const std::vector<std::pair<std
       auto holds = [&](double v) { return below ? v < level : v > level; };
       double t = std::nan("");
       for (size_t k = 0; k < s.v.size() && std::isnan(t); ++k) {
-        if (!holds(s.v[k])) return;
+        if (!holds(s.v[k])) continue;
         if (k == 0) t = s.t[0];
         else t = s.t[k - 1] + (s.t[k] - s.t[k - 1]) * (level - s.v[k - 1]) / (s.v[k] - s.v[k - 1]);
       }
