@@ -3,6 +3,7 @@
 // and Jacobian over the free unknowns.
 #include <petscmat.h>
 
+#include <algorithm>
 #include <span>
 #include <string>
 #include <vector>
@@ -67,6 +68,14 @@ struct NewtonReport {
   std::string failure;  // why it stopped, if not converged
   double assemble_s = 0, solve_s = 0;
   std::string history() const;  // table for error messages and logs
+  // The largest residual over the first: 1e8 and more means a (nearly) singular tangent, in a
+  // static run a free rigid motion.
+  double largest_growth() const {
+    double g = 0;
+    if (!residuals.empty() && residuals.front() > 0)
+      for (double r : residuals) g = std::max(g, r / residuals.front());
+    return g;
+  }
 };
 
 NewtonReport solve_newton(NonlinearProblem& problem, LinearSolver& solver, const NewtonOptions& options,

@@ -68,8 +68,16 @@ class PoroLayers final : public app::SteppedBodies<PoroField, Monitor> {
     const bool local = rep.failure.find("porosity") != std::string::npos ||
                        rep.failure.find("inverted") != std::string::npos ||
                        rep.failure.find("J phi") != std::string::npos;
+    // A residual that jumps by many orders (or to infinity) in one step: a singular tangent, in a
+    // static run a free rigid motion of the skeleton (validation catches a layer held in neither
+    // direction; a rotation about one held point shows only here).
+    const bool singular = rep.largest_growth() > 1e8;
     return std::string(head) + rep.failure + "\n" + rep.history() + "  hint: " +
-           (local ? "the load squeezes the layer past an admissible state (pores closed or cells "
+           (singular ? "the first Newton step ran far away (the residual grew more than 1e8-fold): the stiffness is "
+                       "(nearly) singular, so a rigid motion of the skeleton is free (a rotation about a single "
+                       "held point, or a direction nothing holds): hold layer '" +
+                           f.setup().name + "' along a boundary or at two points"
+            : local ? "the load squeezes the layer past an admissible state (pores closed or cells "
                     "inverted): reduce the load or time.step, or keep material.eta > 0 so the "
                     "porosity stays positive"
                   : "reduce time.step, raise time.newton.max_iterations, or check the loads and units");

@@ -53,9 +53,7 @@ class SolidBodies final : public app::SteppedBodies<SolidField, Monitor> {
     // A residual that jumps by many orders in one step: the tangent is (nearly) singular, which
     // in a static run means a rigid motion is free (validation catches a body held in neither
     // direction; a rotation about one held point shows only here).
-    double worst = 0;
-    for (double r : rep.residuals)
-      if (!rep.residuals.empty() && rep.residuals.front() > 0) worst = std::max(worst, r / rep.residuals.front());
+    const double worst = rep.largest_growth();
     const bool singular = worst > 1e8;
     return std::string(head) + rep.failure + "\n" + rep.history() + "  hint: " +
            (singular ? "the residual grew " + fmt_ratio(worst) +

@@ -33,6 +33,9 @@ asperity_failure_test(poro_bad_permeability 2 "negative_permeability.yaml:[0-9]+
   ${poro} ${bad}/negative_permeability.yaml --out ${ASP_RUNS}/poro_bad_permeability)
 asperity_failure_test(poro_bad_pores_close 1 "Newton did not converge.*no porosity in \\(0, 1\\) carries pore pressure.*eta = 0 removes the penalty.*hint: .*keep material.eta > 0"
   ${poro} ${bad}/pores_close.yaml --out ${ASP_RUNS}/poro_bad_pores_close)
+# A layer held at one corner only: the solve says the stiffness is singular and names the layer.
+asperity_failure_test(poro_bad_rotation_free 1 "hint: the first Newton step ran far away .* hold layer 'layer' along a boundary"
+  ${poro} ${bad}/rotation_free.yaml --out ${ASP_RUNS}/poro_bad_rotation_free)
 asperity_failure_test(poro_bad_no_outflow_value 2 "no_outflow_with_value.yaml:[0-9]+:[0-9]+: error: a no_outflow condition takes no value"
   ${poro} ${bad}/no_outflow_with_value.yaml --out ${ASP_RUNS}/poro_bad_no_outflow)
 asperity_failure_test(poro_bad_pressure_values 2 "pressure_two_values.yaml:[0-9]+:[0-9]+: error: a fluid_pressure condition needs one value, got 2"
