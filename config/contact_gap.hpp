@@ -3,9 +3,15 @@
 // this, or in contact, the fluid has no film. The broker and the fluid both need it and must agree.
 #include <yaml-cpp/yaml.h>
 
+#include <string>
+
 #include "config/case_file.hpp"
 
 namespace asperity::cfg {
+
+// The mean segment length of a body's boundary in the case's mesh (0 if it has none): the
+// length scale of a contact pair's slave side (its default c_n and closing gap).
+double mean_boundary_segment(const CaseFile& c, const std::string& body, const std::string& boundary);
 
 // The interface's `closing_gap`, or 2e-2 of the slave boundary's mean segment length.
 double contact_closing_gap(const CaseFile& c, const YAML::Node& interface);

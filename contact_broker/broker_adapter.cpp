@@ -6,7 +6,6 @@
 #include <fstream>
 
 #include "base/run_context.hpp"
-#include "config/case_mesh.hpp"
 #include "config/contact_gap.hpp"
 #include "config/contact_monitors.hpp"
 
@@ -31,19 +30,11 @@ std::string side_key(const std::string& pair, bool slave) { return pair + (slave
 double default_c_n(const cfg::CaseFile& c, const std::string& slave_body, const std::string& slave_boundary,
                    const std::string& master_body) {
   double E = 1e300;
-  Mesh<2> mesh;
   for (const YAML::Node& b : c.root()["bodies"]) {
     const std::string bn = b["name"].as<std::string>();
     if ((bn == slave_body || bn == master_body) && b["material"]["E"]) E = std::min(E, b["material"]["E"].as<double>());
-    if (bn == slave_body) mesh = cfg::mesh_from_case(c, b["mesh"]);
   }
-  double len = 0;
-  const auto& facets = mesh.boundary(slave_boundary);
-  for (const auto& f : facets) {
-    auto fn = mesh.facet_nodes(f);
-    len += (mesh.nodes[size_t(fn[1])] - mesh.nodes[size_t(fn[0])]).norm();
-  }
-  return E / (len / double(facets.size()));
+  return E / cfg::mean_boundary_segment(c, slave_body, slave_boundary);
 }
 
 }  // namespace

@@ -131,7 +131,6 @@ void FluidAdapter::start(double t0, const std::optional<StateFile>& restart) {
 }
 
 void FluidAdapter::connect(app::Participant& p) {
-  participant_ = &p;
   for (app::BodyBinding& b : bindings_) {
     if (b.quantity == Quantity::active) {
       b.to_mesh.resize(size_t(p.mesh(b.mesh).n_nodes()));
@@ -152,7 +151,7 @@ void FluidAdapter::connect(app::Participant& p) {
     d.permeability.assign(d.loop.size(), 0.0);
   }
   find_shared_vertices();
-  find_contact_closures();
+  find_contact_closures(p);
   field_ = std::make_unique<FluidField>(std::move(setup_));
   field_->retain_cells_within_step(true);
   field_->set_motion_limit(2);
@@ -190,7 +189,7 @@ void FluidAdapter::find_shared_vertices() {
 
 // Contact pairs of two wetted bodies: the slave's contact-boundary vertices strictly inside the
 // boundary (matched to the case mesh by reference position), closed toward the master.
-void FluidAdapter::find_contact_closures() {
+void FluidAdapter::find_contact_closures(const app::Participant& p) {
   const WettedPairs pairs(ctx_.c, ctx_.name);
   std::map<std::string, int> embedded_of;  // case body -> embedded body index
   for (const auto& [e, body] : pairs.solid_of)
@@ -222,7 +221,7 @@ void FluidAdapter::find_contact_closures() {
     // The broker's flags, if the fluid reads them: their mesh's nodes on the slave's outline.
     for (const app::BodyBinding& b : bindings_) {
       if (b.boundary != "contact:" + cc.interface) continue;
-      const coupling::MeshView& m = participant_->mesh(b.mesh);
+      const coupling::MeshView& m = p.mesh(b.mesh);
       cc.vertex_of_node.assign(size_t(m.n_nodes()), -1);
       for (int j = 0; j < m.n_nodes(); ++j)
         for (size_t k = 0; k < ref.size(); ++k)

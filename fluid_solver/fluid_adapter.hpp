@@ -62,9 +62,8 @@ class FluidAdapter {
   // master: the wet patch's errors scale with it (contact stress 2.8e-7, 3.0e-8, 4.7e-9 for 1e-5,
   // 1e-6, 1e-7; docs/wet-contact.md). The closing gap itself is the case's (cfg::contact_gap).
   static constexpr double kEndOverlap = 1e-6;
-  void find_contact_closures();
+  void find_contact_closures(const app::Participant& p);
   std::vector<ContactClosure> closures_;
-  const app::Participant* participant_ = nullptr;
   void drive(int body);
   // Vertices of two wetted bodies at the same reference point are one glued material point (a
   // solid tied to a layer on matching nodes; bodies in contact only are not): the fluid moves both with the mean of the two
