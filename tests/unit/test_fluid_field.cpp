@@ -6,6 +6,7 @@
 #include <functional>
 #include <random>
 
+#include "temp_path.hpp"
 #include "fem/errors.hpp"
 #include "fluid_solver/fluid_field.hpp"
 #include "fluid_solver/manufactured.hpp"
@@ -444,7 +445,7 @@ TEST(FluidRestart, TheSameGridResumesTheRunExactly) {
     s.steady = false;
     return s;
   };
-  const std::string path = ::testing::TempDir() + "/fluid_restart.state";
+  const std::string path = test_temp_path("fluid_restart.state");
   auto step = [](FluidField& f, int k) {
     std::vector<Vec2> v = block(0.52 - 0.004 * k), w(v.size(), Vec2(0, -0.4));
     f.drive_body(0, v, w);

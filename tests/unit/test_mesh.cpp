@@ -3,6 +3,7 @@
 #include <cmath>
 #include <fstream>
 
+#include "temp_path.hpp"
 #include "fem/errors.hpp"
 #include "fem/gmsh_reader.hpp"
 #include "fem/q1.hpp"
@@ -77,7 +78,7 @@ TEST(StructuredMesh, NormalsPointOutward) {
 
 namespace {
 std::string write(const std::string& name, const std::string& text) {
-  std::string path = testing::TempDir() + name;
+  std::string path = test_temp_path(name);
   std::ofstream(path) << text;
   return path;
 }
@@ -167,7 +168,7 @@ TEST(GmshReader, ClearErrors) {
   EXPECT_NE(message(v2).find(":2:"), std::string::npos) << message(v2);
   EXPECT_NE(message("hello").find("not a Gmsh"), std::string::npos);
   try {
-    read_gmsh(testing::TempDir() + "does_not_exist.msh");
+    read_gmsh(test_temp_path("does_not_exist.msh"));
     FAIL();
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("cannot open mesh file"), std::string::npos);

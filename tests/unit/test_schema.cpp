@@ -2,6 +2,7 @@
 
 #include <fstream>
 
+#include "temp_path.hpp"
 #include "config/case_file.hpp"
 #include "config/case_schema.hpp"
 #include "config/schema.hpp"
@@ -11,7 +12,7 @@ using namespace asperity;
 
 namespace {
 std::string write_case(const std::string& name, const std::string& text) {
-  std::string path = testing::TempDir() + name;
+  std::string path = test_temp_path(name);
   std::ofstream(path) << text;
   return path;
 }

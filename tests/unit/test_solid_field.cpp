@@ -7,6 +7,7 @@
 #include <fstream>
 #include <functional>
 
+#include "temp_path.hpp"
 #include "fem/structured_mesh.hpp"
 #include "solid_solver/solid_field.hpp"
 #include "solid_solver/state_transfer.hpp"
@@ -142,7 +143,7 @@ TEST(SolidRestart, AStateFileResumesTheRunExactly) {
     run(a, 1, 3);
     StateFile s;
     a.save_state(s);
-    const std::string path = ::testing::TempDir() + "/solid_restart.state";
+    const std::string path = test_temp_path("solid_restart.state");
     s.write(path);
     run(a, 4, 6);
     b.initialize(0.03);
@@ -296,12 +297,11 @@ TEST(SolidRestart, ADamagedOrMismatchedStateIsRefusedSayingWhy) {
 }
 
 TEST(StateFile, RoundTripsAndRefusesMissingForeignAndTruncatedFiles) {
-  const std::string dir = ::testing::TempDir();
   StateFile s;
   s.put("t", 1.25);
   s.put("x", std::vector<double>{1, -2.5, 1e-300, 3});
-  s.write(dir + "/ok.state");
-  const StateFile r = StateFile::read(dir + "/ok.state");
+  s.write(test_temp_path("ok.state"));
+  const StateFile r = StateFile::read(test_temp_path("ok.state"));
   EXPECT_EQ(r.scalar("t"), 1.25);
   EXPECT_EQ(r.get("x"), (std::vector<double>{1, -2.5, 1e-300, 3}));
   auto message = [](const std::function<void()>& f) {
@@ -314,13 +314,13 @@ TEST(StateFile, RoundTripsAndRefusesMissingForeignAndTruncatedFiles) {
   };
   EXPECT_NE(message([&] { r.get("y"); }).find("has no entry 'y'"), std::string::npos);
   EXPECT_NE(message([&] { r.scalar("x"); }).find("holds 4 values, expected one"), std::string::npos);
-  EXPECT_NE(message([&] { StateFile::read(dir + "/none.state"); }).find("not found"), std::string::npos);
-  std::ofstream(dir + "/foreign.state") << "key: value\n";
-  EXPECT_NE(message([&] { StateFile::read(dir + "/foreign.state"); }).find("not an asperity state file"),
+  EXPECT_NE(message([&] { StateFile::read(test_temp_path("none.state")); }).find("not found"), std::string::npos);
+  std::ofstream(test_temp_path("foreign.state")) << "key: value\n";
+  EXPECT_NE(message([&] { StateFile::read(test_temp_path("foreign.state")); }).find("not an asperity state file"),
             std::string::npos);
-  std::filesystem::copy_file(dir + "/ok.state", dir + "/cut.state", std::filesystem::copy_options::overwrite_existing);
-  std::filesystem::resize_file(dir + "/cut.state", std::filesystem::file_size(dir + "/cut.state") - 8);
-  EXPECT_NE(message([&] { StateFile::read(dir + "/cut.state"); }).find("truncated (entry 'x')"), std::string::npos);
+  std::filesystem::copy_file(test_temp_path("ok.state"), test_temp_path("cut.state"), std::filesystem::copy_options::overwrite_existing);
+  std::filesystem::resize_file(test_temp_path("cut.state"), std::filesystem::file_size(test_temp_path("cut.state")) - 8);
+  EXPECT_NE(message([&] { StateFile::read(test_temp_path("cut.state")); }).find("truncated (entry 'x')"), std::string::npos);
 }
 
 TEST(StateTransfer, BilinearFieldsAndBoundaryForcesGoOverAndAMissedBodyIsReported) {
