@@ -104,10 +104,11 @@ int run_participant(const ParticipantArgs& args) {
     A a(ctx);
     slot = std::make_unique<Participant>(ctx.name, ctx.config);
     Participant& p = *slot;
-    coupling::report_progress(p);
     a.define_meshes(p);
     coupling::RestartFiles restart(ctx.c, ctx.name);
     const std::optional<StateFile> state = restart.restart_state();
+    restart.continue_count(coupling::RestartFiles::windows_before(state));
+    coupling::report_progress(p, coupling::RestartFiles::windows_before(state));
     a.start(ctx.config.start_time, state);
     if (state) {  // the peers start from this participant's restored interface: its initial data
       p.set_restart_values(coupling::coupling_values(*state));

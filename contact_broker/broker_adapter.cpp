@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 
 #include "base/run_context.hpp"
@@ -128,6 +129,8 @@ void BrokerAdapter::start(double t0, const std::optional<StateFile>& restart) {
       if (closed.size() != flags.size()) restart->damaged(key + ".closed", "does not match the multipliers");
       for (size_t j = 0; j < closed.size(); ++j) p.closed[j] = closed[j] > 0.5;
     }
+    // The output's reference surface goes on, so that a joined series shows one displacement.
+    if (restart->has(key + ".reference")) p.x0 = restart->grouped(key + ".reference", 2);
   }
 }
 
@@ -186,7 +189,10 @@ void BrokerAdapter::read(const app::BodyBinding& b, std::span<const double> valu
     if (!slave && b.boundary != side_key(p.name, false)) continue;
     if (b.quantity == Quantity::multiplier) p.multipliers.assign(values.begin(), values.end());
     else if (b.quantity == Quantity::pressure) p.pressure.assign(values.begin(), values.end());
-    else (slave ? p.slave : p.master).x.assign(values.begin(), values.end());
+    else {
+      (slave ? p.slave : p.master).x.assign(values.begin(), values.end());
+      if (slave && p.x0.empty()) p.x0 = p.slave.x;  // the window's start: the output's reference
+    }
   }
 }
 
@@ -264,12 +270,13 @@ int BrokerAdapter::update(Pair& p, const app::Participant& part) {
   p.monitored = {force, peak, double(active), active ? xmax - xmin : 0.0,
                  active ? (hi - lo) / std::max(1e-300, 0.5 * (hi + lo)) : 0.0,
                  active_weight > 0 ? offset / active_weight : 0.0, effective};
+  p.gap.assign(lambda.size(), 0.0);
+  for (size_t j = 0; j < lambda.size(); ++j) p.gap[j] = mc.D[j] > 0 ? mc.gap[j] / mc.D[j] : 0.0;
   p.state_csv = "x,y,lambda,active,weight,offset,gap,closed\n";
   for (size_t j = 0; j < lambda.size(); ++j) {
     char row[200];
     std::snprintf(row, sizeof row, "%.12g,%.12g,%.12g,%d,%.12g,%.12g,%.12g,%d\n", xs[2 * j], xs[2 * j + 1],
-                  lambda[j], int(p.active[j]), mc.D[j], p.offset[j], mc.D[j] > 0 ? mc.gap[j] / mc.D[j] : 0.0,
-                  int(p.closed[j]));
+                  lambda[j], int(p.active[j]), mc.D[j], p.offset[j], p.gap[j], int(p.closed[j]));
     p.state_csv += row;
   }
   return changes;
@@ -284,6 +291,7 @@ void BrokerAdapter::save_state(StateFile& s) const {
     s.put("pair." + p.name + ".active", flags);
     for (size_t j = 0; j < flags.size(); ++j) flags[j] = p.closed[j] ? 1.0 : 0.0;
     s.put("pair." + p.name + ".closed", flags);
+    if (!p.x0.empty()) s.put("pair." + p.name + ".reference", p.x0);
   }
 }
 
@@ -308,7 +316,36 @@ std::vector<double> BrokerAdapter::monitor_values() const {
 
 void BrokerAdapter::on_iteration(int, int) {}
 
+void BrokerAdapter::write_interface_fields(Pair& p) {
+  const size_t n = p.multipliers.size();
+  if (p.gap.size() != n || p.slave.x.size() != 2 * n || p.x0.size() != 2 * n) return;  // no update yet
+  if (!p.out) {
+    const std::string dir = RunContext::get().path("results");
+    if (dir.empty()) return;
+    std::filesystem::create_directories(dir);
+    const Surface s = surface(participant_->mesh(p.slave.mesh), p.x0);
+    const std::string base = dir + "/contact_" + p.name;
+    std::vector<Vec2> x0;
+    for (size_t j = 0; j < n; ++j) x0.emplace_back(p.x0[2 * j], p.x0[2 * j + 1]);
+    p.out = std::make_unique<XdmfWriter>(base + ".h5", base + ".xdmf", x0, s.segments, "contact_" + p.name);
+  }
+  auto scalar = [&](const std::string& name, auto value) {
+    OutputField f{name, OutputField::Center::node, 1, std::vector<double>(n)};
+    for (size_t j = 0; j < n; ++j) f.values[j] = double(value(j));
+    return f;
+  };
+  OutputField u{"displacement", OutputField::Center::node, 3, std::vector<double>(3 * n, 0.0)};
+  for (size_t j = 0; j < n; ++j)
+    for (int d = 0; d < 2; ++d) u.values[3 * j + d] = p.slave.x[2 * j + d] - p.x0[2 * j + d];
+  p.out->write_step(t_, {scalar("contact_pressure", [&](size_t j) { return p.multipliers[j]; }),
+                         scalar("gap", [&](size_t j) { return p.gap[j]; }),
+                         scalar("active", [&](size_t j) { return p.active[j]; }),
+                         scalar("closed", [&](size_t j) { return p.closed[j]; }),
+                         scalar("pore_pressure_offset", [&](size_t j) { return p.offset[j]; }), u});
+}
+
 void BrokerAdapter::on_window() {
+  for (Pair& p : pairs_) write_interface_fields(p);
   changes_per_window_.push_back(changes_in_window_);
   last_change_per_window_.push_back(last_change_);
   changes_in_window_ = 0;

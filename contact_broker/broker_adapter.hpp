@@ -8,8 +8,11 @@
 // over the contacting part of the surface), and writes lambda back (it reads its own multipliers: the coupling accelerates them with the
 // rest), the consistent nodal contact forces of both bodies and, where asked, the active-set
 // flags. An active-set change is a topology change for the coupling (the accelerator drops the
-// secants spanning it). Its "solve" is that update; it has no field output.
+// secants spanning it). Its "solve" is that update. Its field output is per pair, on the slave
+// surface: results/contact_<pair>.xdmf with the contact pressure, gap, active and closed sets and
+// the pore-pressure offset after every window, on the deformed surface.
 #include <map>
+#include <memory>
 
 #include "app/coupled_field.hpp"
 #include "contact_broker/mortar.hpp"
@@ -77,10 +80,14 @@ class BrokerAdapter {
     std::vector<double> restored;   // a restart's multipliers, for the first update
     std::vector<double> monitored;  // force, peak_pressure, active_nodes, active_width, pressure_spread
     std::string state_csv;          // the last update, per slave node
+    std::vector<double> gap;        // weighted gap / D of the last update, per slave node
+    std::unique_ptr<XdmfWriter> out;  // the interface's fields per window
+    std::vector<double> x0;           // slave positions at the first output (its reference)
   };
   void read_pairs(const app::ParticipantContext& ctx);
   void check_initial_surfaces(const app::Participant& p) const;
   int update(Pair& pair, const app::Participant& p);
+  void write_interface_fields(Pair& pair);
 
   const app::ParticipantContext& ctx_;
   std::vector<Pair> pairs_;

@@ -15,23 +15,38 @@ void check(herr_t status, const std::string& what) {
 
 XdmfWriter::XdmfWriter(const std::string& h5_path, const std::string& xdmf_path, const Mesh<2>& mesh,
                        const std::string& grid_name)
-    : grid_name_(grid_name), n_nodes_(mesh.n_nodes()), n_cells_(mesh.n_cells()) {
+    : grid_name_(grid_name), topology_type_("Quadrilateral"), nodes_per_cell_(4) {
+  std::vector<int> topo;
+  topo.reserve(mesh.cells.size() * 4);
+  for (const auto& c : mesh.cells) topo.insert(topo.end(), c.begin(), c.end());
+  open(h5_path, xdmf_path, mesh.nodes, topo);
+}
+
+XdmfWriter::XdmfWriter(const std::string& h5_path, const std::string& xdmf_path, const std::vector<Eigen::Vector2d>& nodes,
+                       const std::vector<std::array<int, 2>>& segments, const std::string& grid_name)
+    : grid_name_(grid_name), topology_type_("Polyline"), nodes_per_cell_(2) {
+  std::vector<int> topo;
+  topo.reserve(segments.size() * 2);
+  for (const auto& s : segments) topo.insert(topo.end(), s.begin(), s.end());
+  open(h5_path, xdmf_path, nodes, topo);
+}
+
+void XdmfWriter::open(const std::string& h5_path, const std::string& xdmf_path, const std::vector<Eigen::Vector2d>& nodes,
+                      const std::vector<int>& topology) {
+  n_nodes_ = int(nodes.size());
+  n_cells_ = int(topology.size()) / nodes_per_cell_;
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors are reported by us
   h5_file_ = H5Fcreate(h5_path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
   if (h5_file_ < 0) throw UserError("cannot create '" + h5_path + "': check that the folder exists and is writable");
   h5_name_ = h5_path.substr(h5_path.find_last_of('/') + 1);
-  std::vector<double> xyz;
-  xyz.reserve(size_t(n_nodes_) * 3);
-  for (const auto& p : mesh.nodes) xyz.insert(xyz.end(), {p.x(), p.y(), 0.0});
-  write_dataset("/mesh/geometry", xyz, n_nodes_, 3);
+  reference_.reserve(size_t(n_nodes_) * 3);
+  for (const auto& p : nodes) reference_.insert(reference_.end(), {p.x(), p.y(), 0.0});
+  write_dataset("/mesh/geometry", reference_, n_nodes_, 3);
   {
-    std::vector<int> topo;
-    topo.reserve(size_t(n_cells_) * 4);
-    for (const auto& c : mesh.cells) topo.insert(topo.end(), c.begin(), c.end());
-    hsize_t dims[2] = {hsize_t(n_cells_), 4};
+    hsize_t dims[2] = {hsize_t(n_cells_), hsize_t(nodes_per_cell_)};
     hid_t space = H5Screate_simple(2, dims, nullptr);
     hid_t set = H5Dcreate2(h5_file_, "/mesh/topology", H5T_NATIVE_INT, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-    check(H5Dwrite(set, H5T_NATIVE_INT, H5S_ALL, H5S_ALL, H5P_DEFAULT, topo.data()), "mesh topology");
+    check(H5Dwrite(set, H5T_NATIVE_INT, H5S_ALL, H5S_ALL, H5P_DEFAULT, topology.data()), "mesh topology");
     H5Dclose(set);
     H5Sclose(space);
   }
@@ -69,18 +84,29 @@ void XdmfWriter::write_dataset(const std::string& path, const std::vector<double
 void XdmfWriter::write_step(double time, const std::vector<OutputField>& fields) {
   char group[64];
   std::snprintf(group, sizeof group, "/step_%06d", steps_);
+  std::string geometry = "/mesh/geometry";
+  for (const OutputField& f : fields)
+    if (f.name == "displacement" && f.center == OutputField::Center::node && f.components == 3 &&
+        f.values.size() == reference_.size()) {
+      std::vector<double> x(reference_);
+      for (size_t i = 0; i < x.size(); ++i) x[i] += f.values[i];
+      geometry = std::string(group) + "/geometry";
+      write_dataset(geometry, x, n_nodes_, 3);
+    }
   std::string block;
-  char buf[512];
+  char buf[640];
   std::snprintf(buf, sizeof buf,
                 "      <Grid Name=\"%s_%06d\" GridType=\"Uniform\">\n"
                 "        <Time Value=\"%.17g\"/>\n"
-                "        <Topology TopologyType=\"Quadrilateral\" NumberOfElements=\"%d\">\n"
-                "          <DataItem Dimensions=\"%d 4\" NumberType=\"Int\" Format=\"HDF\">"
+                "        <Topology TopologyType=\"%s\" NumberOfElements=\"%d\"%s>\n"
+                "          <DataItem Dimensions=\"%d %d\" NumberType=\"Int\" Format=\"HDF\">"
                 "%s:/mesh/topology</DataItem>\n        </Topology>\n"
                 "        <Geometry GeometryType=\"XYZ\">\n"
                 "          <DataItem Dimensions=\"%d 3\" NumberType=\"Float\" Precision=\"8\" "
-                "Format=\"HDF\">%s:/mesh/geometry</DataItem>\n        </Geometry>\n",
-                grid_name_.c_str(), steps_, time, n_cells_, n_cells_, h5_name_.c_str(), n_nodes_, h5_name_.c_str());
+                "Format=\"HDF\">%s:%s</DataItem>\n        </Geometry>\n",
+                grid_name_.c_str(), steps_, time, topology_type_.c_str(), n_cells_,
+                nodes_per_cell_ == 2 ? " NodesPerElement=\"2\"" : "", n_cells_, nodes_per_cell_, h5_name_.c_str(),
+                n_nodes_, h5_name_.c_str(), geometry.c_str());
   block += buf;
   for (const OutputField& f : fields) {
     int rows = f.center == OutputField::Center::node ? n_nodes_ : n_cells_;

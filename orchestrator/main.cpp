@@ -118,7 +118,7 @@ int main(int argc, char** argv) {
     }
     if (cmd == "plot") {
       if (a.positional.size() != 1) throw UserError("plot needs a run directory");
-      return post_process(a.positional.front());
+      return plot_run(a.positional.front());
     }
     if (cmd == "sweep") return sweep(need_case(), a.sets, a.fixed, a.metric, a.out, a.force);
     std::cerr << "orchestrator: unknown command '" << cmd << "'"

@@ -173,9 +173,35 @@ bool validate_case(const std::string& path, const std::vector<std::string>& over
 }
 
 int post_process(const std::string& run_dir) {
+  fs::create_directories(run_dir + "/logs");
   std::string cmd = "/usr/bin/python3 '" ASPERITY_SOURCE_DIR "/tools/run_post.py' '" + run_dir + "' > '" + run_dir +
                     "/logs/post.log' 2>&1";
   return std::system(cmd.c_str()) == 0 ? 0 : 1;
+}
+
+int plot_run(const std::string& given) {
+  std::string run_dir = fs::path(given).lexically_normal().string();
+  while (run_dir.size() > 1 && run_dir.back() == '/') run_dir.pop_back();
+  if (!fs::is_directory(run_dir))
+    throw UserError("plot: '" + run_dir + "' is not a directory; give the folder a run wrote (runs/NAME-...)");
+  if (!fs::exists(run_dir + "/summary.json") && !fs::exists(run_dir + "/case.yaml"))
+    throw UserError("plot: '" + run_dir +
+                    "' is not a run directory (it has no summary.json or case.yaml); give the folder "
+                    "`orchestrator run` wrote, e.g. the one its last line names");
+  if (post_process(run_dir) != 0) {
+    std::cerr << "orchestrator: plotting " << run_dir << " failed; its log:\n";
+    std::ifstream log(run_dir + "/logs/post.log");
+    std::cerr << log.rdbuf();
+    return 1;
+  }
+  std::vector<std::string> files;
+  std::ifstream log(run_dir + "/logs/post.log");
+  for (std::string l; std::getline(log, l);)
+    if (l.rfind(run_dir, 0) == 0) files.push_back(l);
+  std::cout << "plot: wrote " << files.size() << " file" << (files.size() == 1 ? "" : "s") << " in " << run_dir
+            << (files.empty() ? " (nothing to plot: no time series, study or field output)" : ":") << "\n";
+  for (const std::string& f : files) std::cout << "  " << f.substr(run_dir.size() + 1) << "\n";
+  return 0;
 }
 
 namespace {
@@ -259,6 +285,11 @@ std::optional<int> prepare_run_directory(Run& r, RunOutcome& out) {
                      {"reason", "the orchestrator ended before the run did (killed?); its participants got SIGTERM"}});
   fs::create_directories(r.dir + "/reports");
   run.write_text("case.yaml", r.c.resolved_yaml());
+  if (!env_restart.empty())  // the post-processing joins this run's results to those it continues
+    run.write_text("restart.json", json{{"from", fs::path(r.restart.checkpoint_dir).parent_path().string()},
+                                        {"t", r.restart.t}}
+                                           .dump(2) +
+                                       "\n");
   r.progress = r.dir + "/progress.jsonl";
   std::ofstream(r.progress, std::ios::trunc).close();
   out.run_dir = r.dir;
@@ -359,6 +390,7 @@ void summarize_coupled(Run& r, const Launcher& launcher, const ProgressView& vie
     }
   const double its_mean = windows ? double(its_total) / windows : 0;
   const std::string scheme = r.c.root()["coupling"]["scheme"].as<std::string>();
+  long dofs = 0;
   for (const auto& ch : launcher.children()) {
     json p = {{"wall_s", ch.ended_at}, {"exit_code", ch.exit_code}};
     std::ifstream rf(r.dir + "/reports/" + ch.name + ".json");
@@ -368,13 +400,17 @@ void summarize_coupled(Run& r, const Launcher& launcher, const ProgressView& vie
       p["coupling_s"] = rep.value("coupling_s", 0.0);
       p["solver_s"] = rep.value("solver_s", 0.0);
       p["dofs"] = rep.contains("extra") && rep["extra"].contains("dofs") ? rep["extra"]["dofs"] : json(nullptr);
+      if (p["dofs"].is_number()) dofs += p["dofs"].get<long>();
+      // The report's numbers become metrics, but for the unknowns: they are the participant's
+      // `dofs` above, and one number is not reported under two names.
       if (rep.contains("extra"))
         for (auto it = rep["extra"].begin(); it != rep["extra"].end(); ++it)
-          if (it.value().is_number()) metrics[ch.name + "_" + it.key()] = it.value();
+          if (it.value().is_number() && it.key() != "dofs") metrics[ch.name + "_" + it.key()] = it.value();
     }
     participants[ch.name] = p;
   }
   r.summary["participants"] = participants;
+  r.summary["dofs"] = dofs;  // of all participants
   r.summary["steps"] = windows;
   r.summary["coupling"] = {{"scheme", scheme},
                            {"iterations_mean", its_mean},

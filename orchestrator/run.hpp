@@ -27,5 +27,8 @@ RunOutcome run_case(const RunOptions& options);
 bool validate_case(const std::string& path, const std::vector<std::string>& overrides);
 // Plots and results.xdmf of a run directory (tools/run_post.py).
 int post_process(const std::string& run_dir);
+// `orchestrator plot RUN_DIR`: post-processes a run directory again and lists what it wrote;
+// UserError for a folder that is not a run.
+int plot_run(const std::string& run_dir);
 
 }  // namespace asperity::orchestrator

@@ -174,6 +174,6 @@ PYBIND11_MODULE(asperity_coupling, m) {
         return load_case(path, overrides).parameters();
       },
       py::arg("path"), py::arg("overrides") = std::vector<std::string>{}, "the case's parameters, evaluated");
-  m.def("report_progress", &report_progress,
+  m.def("report_progress", &report_progress, py::arg("participant"), py::arg("windows_before") = 0,
         "write the orchestrator's progress lines from this participant (the controller's)");
 }

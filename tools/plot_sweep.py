@@ -2,7 +2,9 @@
 """Plots of a sweep: a metric against wall time (work-precision) and against the swept parameter.
 
   plot_sweep.py SWEEP.csv METRIC PARAMETER    writes next to SWEEP.csv
-If METRIC is empty, the first metric column is used.
+If METRIC is empty, the first metric column is used. Points are joined in order of their
+abscissa and labelled with the parameter's value; an axis is logarithmic where its values are
+positive and span more than a factor of 10, with ticks at 1, 2 and 5 of each decade.
 """
 import csv
 import os
@@ -12,6 +14,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib import ticker  # noqa: E402
 
 
 def number(s):
@@ -19,6 +22,33 @@ def number(s):
         return float(s)
     except (TypeError, ValueError):
         return None
+
+
+def wide(values):
+    return all(v > 0 for v in values) and max(values) > 10 * min(values)
+
+
+def axis_scale(axis, values, set_scale):
+    """Log scale with readable ticks for wide positive ranges, linear otherwise."""
+    if not wide(values):
+        return
+    set_scale("log")
+    axis.set_major_locator(ticker.LogLocator(base=10, subs=(1.0, 2.0, 5.0)))
+    axis.set_major_formatter(ticker.FuncFormatter(lambda v, _: f"{v:g}"))
+    axis.set_minor_formatter(ticker.NullFormatter())
+
+
+def line(ax, pts, xlabel, ylabel, title):
+    pts = sorted(pts)
+    ax.plot([p[0] for p in pts], [p[1] for p in pts], "o-")
+    for x, y, text in pts:
+        ax.annotate(text, (x, y), fontsize=8, xytext=(4, 3), textcoords="offset points")
+    axis_scale(ax.xaxis, [p[0] for p in pts], ax.set_xscale)
+    axis_scale(ax.yaxis, [p[1] for p in pts], ax.set_yscale)
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.set_title(title)
+    ax.grid(alpha=0.3, which="both")
 
 
 def main():
@@ -36,29 +66,21 @@ def main():
     ok = [r for r in rows if r["status"] == "ok" and number(r[metric]) is not None]
     folder = os.path.dirname(path)
     fig, ax = plt.subplots(figsize=(6, 4.5))
-    ax.plot([number(r["wall_s"]) for r in ok], [abs(number(r[metric])) for r in ok], "o-")
-    for r in ok:
-        ax.annotate(r[param], (number(r["wall_s"]), abs(number(r[metric]))), fontsize=8)
-    ax.set_xscale("log")
-    ax.set_yscale("log")
-    ax.set_xlabel("wall time [s]")
-    ax.set_ylabel(metric)
-    ax.set_title("work-precision")
-    ax.grid(alpha=0.3, which="both")
+    line(ax, [(number(r["wall_s"]), abs(number(r[metric])), f"{param}={r[param]}") for r in ok], "wall time [s]",
+         f"|{metric}|", f"work-precision: {metric} against run time")
     fig.tight_layout()
     fig.savefig(os.path.join(folder, f"sweep_{metric}_vs_wall.png"), dpi=110)
     plt.close(fig)
+    written = [f"sweep_{metric}_vs_wall.png"]
     xs = [number(r[param]) for r in ok]
-    if all(x is not None for x in xs):
+    if ok and all(x is not None for x in xs):
         fig, ax = plt.subplots(figsize=(6, 4.5))
-        ax.plot(xs, [number(r[metric]) for r in ok], "o-")
-        ax.set_xlabel(param)
-        ax.set_ylabel(metric)
-        ax.grid(alpha=0.3)
+        line(ax, [(x, number(r[metric]), "") for x, r in zip(xs, ok)], param, metric, f"{metric} against {param}")
         fig.tight_layout()
         fig.savefig(os.path.join(folder, f"sweep_{metric}_vs_parameter.png"), dpi=110)
         plt.close(fig)
-    print(f"plots for {metric} in {folder}")
+        written.append(f"sweep_{metric}_vs_parameter.png")
+    print(f"plots for {metric} in {folder}: {', '.join(written)}")
     return 0
 
 

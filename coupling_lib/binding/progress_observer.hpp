@@ -9,8 +9,9 @@
 
 namespace asperity::coupling {
 
-void report_progress(Participant& p);
+// `windows_before`: windows of the runs a restart continues, added to the window numbers.
+void report_progress(Participant& p, int windows_before = 0);
 // The JSON object of one iteration, as the orchestrator parses it (orchestrator/run.cpp).
-std::string progress_line(const IterationEvent& e);
+std::string progress_line(const IterationEvent& e, int windows_before = 0);
 
 }  // namespace asperity::coupling

@@ -40,6 +40,10 @@ std::optional<StateFile> RestartFiles::restart_state() const {
                   " (looked for " + name_ + ".state and " + name_ + ".previous.state)");
 }
 
+int RestartFiles::windows_before(const std::optional<StateFile>& state) {
+  return state && state->has(kWindowsDone) ? int(std::lround(state->scalar(kWindowsDone))) : 0;
+}
+
 std::map<std::string, std::vector<double>> coupling_values(const StateFile& s) {
   std::map<std::string, std::vector<double>> out;
   for (const std::string& n : s.names())

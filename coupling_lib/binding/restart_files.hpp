@@ -26,6 +26,10 @@ class RestartFiles {
   RestartFiles(const cfg::CaseFile& c, std::string name);
   // The state this run starts from, or none (not a restart).
   std::optional<StateFile> restart_state() const;
+  // Windows the runs before this one completed (0 unless a restart): window numbers go on from
+  // there in the progress lines and coupling tables, so a restarted run continues the numbering.
+  static int windows_before(const std::optional<StateFile>& state);
+  void continue_count(int windows_before) { windows_before_ = windows_before; }
   // After every completed window (last: the run's final one): writes the state when it is due.
   // The controller's state carries every data set's value at the window's end as well
   // (Participant::window_values), from which a restart starts the first window.
@@ -53,12 +57,14 @@ class RestartFiles {
     StateFile s;
     field.save_state(s);
     for (auto& [name, v] : p.window_values()) s.put(kCouplingPrefix + name, std::move(v));
+    s.put(kWindowsDone, double(windows_before_ + windows_));
     write(s);
   }
   void write(const StateFile& s) const;
   std::string name_, dir_, restart_dir_;
   double restart_t_ = 0;
-  int every_ = 0, windows_ = 0;
+  int every_ = 0, windows_ = 0, windows_before_ = 0;
+  static inline const std::string kWindowsDone = "run.windows_done";
 };
 
 // The state files of participant `name` in a checkpoint directory, latest first.

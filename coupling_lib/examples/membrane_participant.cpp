@@ -35,6 +35,7 @@ int main(int argc, char** argv) {
           out->write_step(t, {u});
         };
         toy::PatchResult r = toy::run_membrane_participant(k, chain, p, write);
+        extra["dofs"] = (s.nx + 1) * m;  // the patch's nodal displacements
         auto exact =
             toy::monolithic_interfaces(chain, c.root()["coupling"]["end"] ? c.root()["coupling"]["end"].as<double>()
                                                                           : c.root()["time"]["end"].as<double>());

@@ -92,3 +92,19 @@ add_test(NAME orchestrator_kill_trials
   COMMAND ${ASPERITY_PYTHON} ${CMAKE_SOURCE_DIR}/bench/robustness/kill_trials.py ${orch}
           ${ASP_CASES}/verify/wet_patch_drained.yaml --trials 3 --seed 2 --out ${ASP_RUNS}/kill_trials
           --end 30 --restart-end 40 --window-s 2.5)
+# What a person looks at (issue 25, items 10 and 11): `plot` lists its pictures, every axis has a
+# unit, studies and single-step verification runs get their plots, solids and contact interfaces
+# open deformed in ParaView, and a restarted run is one time series with the run it continues.
+add_test(NAME views_cook_study
+  COMMAND ${ASPERITY_PYTHON} ${ASP_TOOLS}/check_views.py ${orch} ${ASP_CASES}/verify/cook_membrane.yaml
+          ${ASP_RUNS}/views_cook --figures study_tip_uy.png,reference_errors.png,membrane_final.png)
+add_test(NAME views_schaefer_turek
+  COMMAND ${ASPERITY_PYTHON} ${ASP_TOOLS}/check_views.py ${orch} ${ASP_CASES}/verify/schaefer_turek_2d1.yaml
+          ${ASP_RUNS}/views_st --figures reference_errors.png,fluid_final.png --fluid-only)
+add_test(NAME views_contact_restart_joined
+  COMMAND ${ASPERITY_PYTHON} ${ASP_TOOLS}/check_views.py ${orch} ${ASP_CASES}/verify/contact_liftoff.yaml
+          ${ASP_RUNS}/views_liftoff --interface touch --restart-at 1.0
+          --figures coupling_residuals.png,coupling_time.png,contact_touch_force.png)
+asperity_failure_test(orchestrator_plot_refuses_a_folder_that_is_not_a_run 2
+  "plot: '.*' is not a run directory \\(it has no summary.json or case.yaml\\)"
+  ${orch} plot ${ASP_CASES}/verify)

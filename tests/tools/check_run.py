@@ -4,7 +4,8 @@
   check_run.py ORCHESTRATOR CASE OUT --participants a,b [--set k=v]... [--expect EXPR]...
                [--plots a.png,b.png]
 
-Checks exit 0, summary.json (status ok, the contract's keys, the launched participants), one
+Checks exit 0, summary.json (status ok, the contract's keys, the launched participants, the
+unknowns reported once), one
 non-empty log per participant, the named plots, results.xdmf and every participant XDMF against
 its HDF5 (each dataset exists with the stated shape). --expect: Python over `summary`.
 """
@@ -40,9 +41,20 @@ def main():
     if p.returncode != 0:
         failures.append(f"exit code {p.returncode}")
     summary = json.load(open(os.path.join(a.out, "summary.json")))
-    for key in ["status", "wall_s", "steps", "participants", "coupling", "metrics"]:
+    for key in ["status", "wall_s", "steps", "participants", "coupling", "metrics", "dofs"]:
         if key not in summary:
             failures.append(f"summary.json lacks {key}")
+    # unknowns filled, and reported once (issue 25, item 9): the participants' dofs add up to the
+    # run's, and no metric repeats them under another name
+    parts = summary.get("participants", {})
+    part_dofs = [p.get("dofs") for p in parts.values() if isinstance(p, dict) and isinstance(p.get("dofs"), int)]
+    if part_dofs and summary.get("dofs") != sum(part_dofs):
+        failures.append(f"summary dofs {summary.get('dofs')} is not the participants' sum {sum(part_dofs)}")
+    if not summary.get("dofs"):
+        failures.append("summary.json has no unknowns (dofs)")
+    twice = [f"{n}_dofs" for n in parts if f"{n}_dofs" in summary.get("metrics", {})]
+    if twice:
+        failures.append(f"metrics repeat the participants' dofs: {twice}")
     if summary.get("status") != "ok":
         failures.append(f"status {summary.get('status')}: {summary.get('reason')}")
     names = a.participants.split(",")

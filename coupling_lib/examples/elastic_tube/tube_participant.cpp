@@ -93,6 +93,7 @@ int main(int argc, char** argv) {
           }
           p.finalize();
           extra["newton_iterations"] = newton;
+          extra["dofs"] = 2 * n;  // velocity and pressure per node
           extra["outlet_pressure"] = fluid.pressure()[n - 1];
           extra["pressure_mid"] = fluid.pressure()[n / 2];
           std::vector<double> pv(fluid.pressure().data(), fluid.pressure().data() + n);
@@ -111,6 +112,7 @@ int main(int argc, char** argv) {
           p.finalize();
           std::vector<double> av(area.data(), area.data() + n);
           extra["area"] = av;
+          extra["dofs"] = n;  // one area per node
         } else {
           throw UserError("tube participants are 'fluid' and 'solid', not '" + p.name() + "'");
         }
