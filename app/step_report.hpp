@@ -1,7 +1,8 @@
 #pragma once
 // Progress of a standalone field run, shared by the solver drivers: one JSON line per step for
-// the orchestrator (main run only, not refinement levels or variants) and a log line at most
-// every two seconds, and always at the last step.
+// the orchestrator (refinement levels and study variants name their run: the orchestrator shows
+// them without counting their steps as the main run's) and a log line at most every two
+// seconds, and always at the last step.
 #include <chrono>
 #include <cstdio>
 #include <string>
@@ -17,11 +18,13 @@ class StepReporter {
       : log_(log), prefix_(std::move(prefix)), n_steps_(n_steps), t_end_(t_end) {}
 
   void step(int s, double t, int newton) {
-    if (prefix_.empty()) {
-      char line[200];
+    {
+      const std::string run = prefix_.empty() ? "" : prefix_.substr(0, prefix_.size() - 1);  // "ps8_" -> "ps8"
+      char line[320];
       std::snprintf(line, sizeof line,
-                    "{\"kind\": \"step\", \"step\": %d, \"steps\": %d, \"t\": %.9g, \"end\": %.9g, \"newton\": %d}", s,
-                    n_steps_, t, t_end_, newton);
+                    "{\"kind\": \"step\", \"step\": %d, \"steps\": %d, \"t\": %.9g, \"end\": %.9g, \"newton\": %d, "
+                    "\"run\": \"%s\"}",
+                    s, n_steps_, t, t_end_, newton, run.c_str());
       Progress::write(line);
     }
     if (s == n_steps_ || seconds(last_) > 2.0) {

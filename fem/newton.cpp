@@ -1,10 +1,12 @@
 #include "fem/newton.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 
+#include "base/progress.hpp"
 #include "fem/errors.hpp"
 
 namespace asperity {
@@ -17,6 +19,8 @@ double norm(std::span<const double> v) {
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
+// A long solve's live progress lines come at most this often.
+constexpr double kLiveEvery_s = 0.25;
 }  // namespace
 
 std::string NewtonReport::history() const {
@@ -102,7 +106,18 @@ NewtonReport solve_newton(NonlinearProblem& problem, LinearSolver& solver, const
   double r_ref = r;
   bool fresh = !chord_start;  // the assembled Jacobian belongs to the current state
   bool chord = chord_start;   // the next step reuses the last factorised Jacobian
+  // A solve that has run for a second shows its iterations live (the orchestrator's line).
+  auto last_live = t0;
   auto log_step = [&](double applied, bool chord_step) {
+    if (seconds_since(t0) >= opt.live_after_s && seconds_since(last_live) >= std::min(kLiveEvery_s, opt.live_after_s)) {
+      last_live = std::chrono::steady_clock::now();
+      char line[256];
+      std::snprintf(line, sizeof line,
+                    "{\"kind\": \"newton\", \"who\": \"%s\", \"iteration\": %d, \"residual\": %.3e, "
+                    "\"initial\": %.3e, \"elapsed\": %.3f}",
+                    log.name().c_str(), rep.iterations, r, r0, seconds_since(t0));
+      Progress::write(line);
+    }
     if (!log.enabled(LogLevel::debug)) return;
     char buf[128];
     std::snprintf(buf, sizeof buf, "newton %2d: |R| = %.3e  step %.3g  (linear its %d%s)", rep.iterations, r, applied,

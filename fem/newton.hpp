@@ -57,6 +57,9 @@ struct NewtonOptions {
   // assembled tangent and a factorisation; the converged state meets the same tolerances.
   double reuse_jacobian_below = 0;
   double chord_contraction = 0.1;
+  // A solve running longer than this shows its iterations and residuals live (progress lines
+  // for the orchestrator's display, at most four a second).
+  double live_after_s = 1.0;
 };
 
 struct NewtonReport {

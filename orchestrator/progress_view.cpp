@@ -40,8 +40,31 @@ void ProgressView::update() {
     partial_.erase(0, nl + 1);
     nlohmann::json j = nlohmann::json::parse(line, nullptr, false);
     if (j.is_discarded()) continue;
-    if (j.value("kind", "") != "iteration") windows_.push_back(j);
+    const std::string kind = j.value("kind", "");
+    if (kind == "newton") {
+      show_newton(j);
+      continue;
+    }
+    // the main run's windows and steps (not those of a refinement level or a study variant)
+    if (kind != "iteration" && j.value("run", "").empty()) windows_.push_back(j);
+    newton_.clear();
+    last_ = j;
     show(j);
+  }
+}
+
+void ProgressView::show_newton(const nlohmann::json& j) {
+  char text[160];
+  std::snprintf(text, sizeof text, "%s Newton %d: |R| %.1e (from %.1e, %s)", j.value("who", "").c_str(),
+                j.value("iteration", 0), j.value("residual", 0.0), j.value("initial", 0.0),
+                clock_text(j.value("elapsed", 0.0)).c_str());
+  newton_ = text;
+  if (terminal_) {
+    if (!last_.is_null()) show(last_);
+  } else if (now_s() - last_newton_plain_ > 5.0) {
+    std::fprintf(stdout, "    %s\n", text);
+    std::fflush(stdout);
+    last_newton_plain_ = now_s();
   }
 }
 
@@ -58,16 +81,20 @@ void ProgressView::show(const nlohmann::json& j) {
       std::snprintf(b, sizeof b, " %s %.1e", it.key().c_str(), it.value().get<double>());
       res += b;
     }
-  char what[96];
+  char what[160];
+  const std::string run = j.value("run", "");
   if (kind == "step")
-    std::snprintf(what, sizeof what, "step %d/%d, newton %d", j.value("step", 0), j.value("steps", 0),
-                  j.value("newton", 0));
+    std::snprintf(what, sizeof what, "%s%sstep %d/%d, newton %d", run.c_str(), run.empty() ? "" : ": ",
+                  j.value("step", 0), j.value("steps", 0), j.value("newton", 0));
   else std::snprintf(what, sizeof what, "window %d, iteration %d", j.value("window", 0), j.value("iteration", 0));
   if (terminal_) {
     const int width = 24, full = int(std::round(frac * width));
     std::string bar = std::string(size_t(full), '#') + std::string(size_t(width - full), '-');
-    std::fprintf(stdout, "\r  t = %-10.4g [%s] %3.0f%%  %s %s  %s, ETA %s   ", t, bar.c_str(), 100 * frac, what,
-                 res.c_str(), clock_text(elapsed).c_str(), clock_text(eta).c_str());
+    // a variant's steps say nothing of the whole study's remaining time
+    const std::string eta_text = run.empty() ? ", ETA " + clock_text(eta) : "";
+    std::fprintf(stdout, "\r  t = %-10.4g [%s] %3.0f%%  %s %s  %s%s%s%s   ", t, bar.c_str(), 100 * frac, what,
+                 res.c_str(), clock_text(elapsed).c_str(), eta_text.c_str(), newton_.empty() ? "" : "  | ",
+                 newton_.c_str());
     std::fflush(stdout);
     drawn_ = true;
   } else if (kind != "iteration") {

@@ -1,7 +1,9 @@
 #pragma once
 // Follows the progress file the controller (or a standalone solver) appends to and shows it: on
 // a terminal one live line (simulated time, bar, window, coupling iterations, residual, ETA),
-// otherwise one plain line per window or step.
+// otherwise one plain line per window or step. A Newton solve that runs for more than a second
+// adds its iteration and residual to the line (a plain line every few seconds off a terminal);
+// the steps of refinement levels and study variants are shown under their run's name.
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
@@ -25,6 +27,10 @@ class ProgressView {
 
  private:
   void show(const nlohmann::json& j);
+  void show_newton(const nlohmann::json& j);
+  std::string newton_;           // the live Newton text appended to the line, until the next line
+  nlohmann::json last_;          // the last window, iteration or step line
+  double last_newton_plain_ = -1e300;
   std::string path_;
   bool terminal_;
   long offset_ = 0;

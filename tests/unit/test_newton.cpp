@@ -1,9 +1,15 @@
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
 
 #include "fem/newton.hpp"
 #include "fem/petsc.hpp"
+#include "temp_path.hpp"
 
 using namespace asperity;
 
@@ -220,4 +226,32 @@ TEST(Newton, AChordStepThatRaisesTheResidualIsUndoneAndRetakenWithAFreshJacobian
   // the undone step left no trace in the history: the residual falls throughout
   for (size_t k = 1; k < rep.residuals.size(); ++k) EXPECT_LT(rep.residuals[k], rep.residuals[k - 1]);
   EXPECT_GT(rep.iterations, int(rep.residuals.size()) - 1);  // the undone step counted
+}
+
+// A solve that runs long shows its iterations live (issue 25, item 8): one progress line per
+// iteration once live_after_s has passed, with the residual the report records.
+TEST(Newton, ALongSolveShowsItsIterationsAndResidualsLive) {
+  const std::string path = test_temp_path("progress.jsonl");
+  std::remove(path.c_str());
+  setenv("ASPERITY_PROGRESS_FILE", path.c_str(), 1);  // read at the first progress line
+  Cubic p(9.0);
+  LinearSolver ls;
+  NewtonOptions o;
+  o.rtol = 1e-14;
+  o.atol = 1e-13;
+  o.live_after_s = 0;  // "long" from the start
+  auto rep = solve_newton(p, ls, o, Logger("block"));
+  ASSERT_TRUE(rep.converged) << rep.failure;
+  std::ifstream in(path);
+  int lines = 0;
+  for (std::string l; std::getline(in, l); ++lines) {
+    const nlohmann::json j = nlohmann::json::parse(l);
+    EXPECT_EQ(j["kind"], "newton");
+    EXPECT_EQ(j["who"], "block");
+    const int k = j["iteration"];
+    ASSERT_LT(size_t(k), rep.residuals.size());
+    EXPECT_NEAR(j["residual"].get<double>(), rep.residuals[size_t(k)], 1e-3 * rep.residuals[size_t(k)]);
+    EXPECT_EQ(k, lines + 1);
+  }
+  EXPECT_EQ(lines, rep.iterations);
 }
