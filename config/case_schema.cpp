@@ -333,7 +333,10 @@ SchemaPtr monitor_schema() {
                               "nodal quantity (type point); velocity is the skeleton's for poro layers; "
                               "pressure, fluid_velocity, porosity, seepage (phi (v - v_s)) only for poro layers"),
                  with_default("component", choice({"x", "y", "magnitude"}), "y", "component"),
-                 with_default("scale", expression({}), "1", "factor applied to the value (e.g. 1/load)")},
+                 with_default("scale", expression({}), "1", "factor applied to the value (e.g. 1/load)"),
+                 optional("unit", string(),
+                          "unit of the value on plot axes (default: from type and quantity, with the scale "
+                          "named when one is applied)")},
                 "A monitored quantity, written to monitors.csv every step.");
 }
 

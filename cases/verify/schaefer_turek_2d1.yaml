@@ -29,8 +29,8 @@ bodies:
       - {side: left, type: velocity, value: ["4*Umax*y*(H - y)/H^2", 0]}
       - {side: right, type: do_nothing}
 monitors:
-  - {name: drag, type: force, body: fluid, boundary: cylinder, component: x, scale: 2/(0.2^2*0.1)}
-  - {name: lift, type: force, body: fluid, boundary: cylinder, component: y, scale: 2/(0.2^2*0.1)}
+  - {name: drag, type: force, body: fluid, boundary: cylinder, component: x, scale: 2/(0.2^2*0.1), unit: '-'}
+  - {name: lift, type: force, body: fluid, boundary: cylinder, component: y, scale: 2/(0.2^2*0.1), unit: '-'}
   - {name: dp, type: pressure_difference, body: fluid, point: [0.15, 0.2], to: [0.25, 0.2]}
 metrics:
   - {name: drag_rel_error, type: relative_error, of: drag, reference: 5.57953}

@@ -28,8 +28,8 @@ bodies:
       - {side: left, type: velocity, value: ["4*Umax*y*(H - y)/H^2*min(t, 1)", 0]}
       - {side: right, type: do_nothing}
 monitors:
-  - {name: drag, type: force, body: fluid, boundary: cylinder, component: x, scale: 2/(1^2*0.1)}
-  - {name: lift, type: force, body: fluid, boundary: cylinder, component: y, scale: 2/(1^2*0.1)}
+  - {name: drag, type: force, body: fluid, boundary: cylinder, component: x, scale: 2/(1^2*0.1), unit: '-'}
+  - {name: lift, type: force, body: fluid, boundary: cylinder, component: y, scale: 2/(1^2*0.1), unit: '-'}
 metrics:
   - {name: drag_max, type: max, of: drag, from: t_periodic}
   - {name: lift_max, type: max, of: lift, from: t_periodic}
