@@ -392,6 +392,28 @@ double FluidField::state_norm() const {
 }
 
 NewtonReport FluidField::solve_step(double t_new) {
+  const double geometry_before = geometry_s_;
+  const int rebuilds_before = topo_.rebuilds();
+  prepare_step(t_new);
+  NewtonReport rep = solve_newton(*this, solver_, setup_.newton, log_);
+  if (log_.enabled(LogLevel::debug)) {
+    char buf[200];
+    std::snprintf(buf, sizeof buf,
+                  "solve: geometry %.3f s%s, assembly %.3f s, linear %.3f s, %d Newton steps, %d tangents",
+                  geometry_s_ - geometry_before, topo_.rebuilds() != rebuilds_before ? " (new topology)" : "",
+                  rep.assemble_s, rep.solve_s, rep.iterations, rep.jacobians);
+    log_.debug(buf);
+  }
+  iterate_from_ = iterate_to_ = -1;
+  if (rep.converged) {
+    x_iterate_ = x_;
+    iterate_active_node_ = topo_.active_nodes();
+    iterate_from_ = t_, iterate_to_ = t_new;
+  }
+  return rep;
+}
+
+void FluidField::prepare_step(double t_new) {
   oversized_motion_ = body_motion(setup_.grid, setup_.bodies, t_, t_new, motion_limit_cells_);
   // The step redone with another size (a coupling cut-back): what earlier, larger iterates
   // covered is no business of the smaller step.
@@ -402,8 +424,6 @@ NewtonReport FluidField::solve_step(double t_new) {
   t_new_ = t_new;
   dt_ = t_new - t_;
   x_ = x_old_;
-  const double geometry_before = geometry_s_;
-  const int rebuilds_before = topo_.rebuilds();
   try {
     update_geometry(t_new);
   } catch (const cut::OutlineError& e) {
@@ -424,22 +444,6 @@ NewtonReport FluidField::solve_step(double t_new) {
         for (size_t k = 0; k < 3; ++k) x_[3 * n + k] = x_iterate_[3 * n + k];
   set_dirichlet_values(t_new);
   retention_.solved();
-  NewtonReport rep = solve_newton(*this, solver_, setup_.newton, log_);
-  if (log_.enabled(LogLevel::debug)) {
-    char buf[200];
-    std::snprintf(buf, sizeof buf,
-                  "solve: geometry %.3f s%s, assembly %.3f s, linear %.3f s, %d Newton steps, %d tangents",
-                  geometry_s_ - geometry_before, topo_.rebuilds() != rebuilds_before ? " (new topology)" : "",
-                  rep.assemble_s, rep.solve_s, rep.iterations, rep.jacobians);
-    log_.debug(buf);
-  }
-  iterate_from_ = iterate_to_ = -1;
-  if (rep.converged) {
-    x_iterate_ = x_;
-    iterate_active_node_ = topo_.active_nodes();
-    iterate_from_ = t_, iterate_to_ = t_new;
-  }
-  return rep;
 }
 
 void FluidField::accept_step() {

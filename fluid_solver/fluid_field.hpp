@@ -36,6 +36,9 @@ class FluidField final : public NonlinearProblem {
   // boundary data; the pressure starts at zero.
   void set_initial_velocity(const VectorField& u0);
   NewtonReport solve_step(double t_new);
+  // What solve_step does before its Newton solve (the cut at the bodies' positions, exposed
+  // nodes, Dirichlet values): for a Newton over this field and others together (verification/).
+  void prepare_step(double t_new);
   void accept_step();
   double time() const { return t_; }
 

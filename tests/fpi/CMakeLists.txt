@@ -78,3 +78,15 @@ add_test(NAME leakage_restart_equals_straight_run
           --set "bodies.s2.mesh.cells=[100,2]" --set "metrics.stationary_leak.times=[6]"
           --set "metrics.stress_levels_kPa.times=[6]" --set "plots.layer_fields.times=[6]")
 set_tests_properties(leakage_restart_equals_straight_run PROPERTIES TIMEOUT 900)
+# 4b. Partitioned = monolithic: the in-process Newton over the fluid and the layer together
+# (verification/fpi_monolithic, its Jacobian checked against differences of both residuals) and
+# the partitioned runs with constant relaxation (0.25: 0.5 diverges at K = 1e-3, docs/fpi.md),
+# Aitken and IQN-ILS at two coupling tolerances, on Beavers and Joseph's channel for K = 1e-3
+# and 1e-9: every monitor within 10 x the tolerance of the monolithic value.
+add_test(NAME fpi_partitioned_equals_monolithic
+  COMMAND ${ASPERITY_PYTHON} ${ASP_TOOLS}/check_fpi_monolithic.py ${orch} $<TARGET_FILE:fpi_monolithic>
+          ${ASP_CASES}/verify/fpi_beavers_joseph.yaml ${ASP_RUNS}/fpi_monolithic --k 1e-3,1e-9
+          --accelerations constant:0.25,aitken,iqn-ils --tolerances 1e-5,1e-8 --factor 10 --max-iterations 80)
+asperity_failure_test(fpi_monolithic_refuses_a_moving_layer 2
+  "the layer's fpi boundary moved by .* keeps the cut geometry fixed \\(hold the layer's skeleton\\)"
+  $<TARGET_FILE:fpi_monolithic> ${ASP_CASES}/verify/fpi_mms.yaml --out ${ASP_RUNS}/fpi_monolithic_mms)

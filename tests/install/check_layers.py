@@ -6,8 +6,8 @@ built binaries.
 
 - libasperity_coupling.so (the coupling core): no PETSc, HDF5, MPI or yaml-cpp, no symbol of
   fem/ or config/;
-- contact_monolithic (verification/): links the physics libraries only: no coupling library,
-  ZeroMQ, Cyclone DDS or Protobuf;
+- contact_monolithic and fpi_monolithic (verification/): link the physics libraries only: no
+  coupling library, ZeroMQ, Cyclone DDS or Protobuf;
 - the solver executables link the coupling core (they are participants).
 """
 import os
@@ -35,9 +35,10 @@ def main():
     symbols = subprocess.run(["nm", "-DC", "--defined-only", core], capture_output=True, text=True, check=True).stdout
     for banned in ["asperity::cfg::", "asperity::DofMap", "asperity::Mesh<", "asperity::Expression"]:
         expect(banned not in symbols, f"the coupling core defines nothing of {banned}")
-    mono = ldd(os.path.join(build, "bin", "contact_monolithic"))
-    for banned in ["asperity_coupling", "libzmq", "libddsc", "libprotobuf"]:
-        expect(banned not in mono, f"contact_monolithic does not link {banned}")
+    for reference in ["contact_monolithic", "fpi_monolithic"]:
+        mono = ldd(os.path.join(build, "bin", reference))
+        for banned in ["asperity_coupling", "libzmq", "libddsc", "libprotobuf"]:
+            expect(banned not in mono, f"{reference} does not link {banned}")
     for solver in ["solid_solver", "poro_solver", "fluid_solver", "contact_broker"]:
         expect("asperity_coupling" in ldd(os.path.join(build, "bin", solver)), f"{solver} links the coupling core")
     sys.exit(1 if fails else 0)

@@ -52,7 +52,8 @@ endforeach()
 add_test(NAME every_executable_answers_help_and_version
   COMMAND ${ASPERITY_PYTHON} ${ASP_TOOLS}/check_help_version.py ${orch} $<TARGET_FILE:solid_solver>
           $<TARGET_FILE:fluid_solver> $<TARGET_FILE:poro_solver> $<TARGET_FILE:contact_broker>
-          $<TARGET_FILE:contact_monolithic> $<TARGET_FILE:case_docs> $<TARGET_FILE:membrane_participant>
+          $<TARGET_FILE:contact_monolithic> $<TARGET_FILE:fpi_monolithic> $<TARGET_FILE:case_docs>
+          $<TARGET_FILE:membrane_participant>
           $<TARGET_FILE:tube_participant> $<TARGET_FILE:tube_solid_alt> $<TARGET_FILE:bench_contact>
           $<TARGET_FILE:bench_coupling> $<TARGET_FILE:bench_fluid> $<TARGET_FILE:bench_poro>
           $<TARGET_FILE:bench_solid_assembly> ${CMAKE_SOURCE_DIR}/asperity)
