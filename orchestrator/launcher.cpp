@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/prctl.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -85,9 +86,11 @@ bool Launcher::poll() {
   for (auto& c : children_) {
     if (!c.running) continue;
     int status = 0;
-    pid_t r = waitpid(c.pid, &status, WNOHANG);
+    struct rusage usage {};
+    pid_t r = wait4(c.pid, &status, WNOHANG, &usage);
     if (r != c.pid) continue;
     c.running = false;
+    c.peak_memory_mb = double(usage.ru_maxrss) / 1024.0;  // Linux reports kilobytes
     c.ended_at = now_s() - t0_;
     if (WIFEXITED(status)) c.exit_code = WEXITSTATUS(status);
     if (WIFSIGNALED(status)) c.signal = WTERMSIG(status), c.exit_code = 128 + c.signal;

@@ -16,6 +16,7 @@ struct ChildProcess {
   int exit_code = 0;    // valid when !running
   int signal = 0;       // > 0 if it ended by a signal
   double ended_at = 0;  // seconds since launch
+  double peak_memory_mb = 0;  // its largest resident set (valid when !running)
 };
 
 class Launcher {

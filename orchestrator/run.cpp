@@ -362,6 +362,11 @@ void summarize_status(Run& r, const Launcher& launcher) {
   if (!r.plan.coupled && fs::exists(r.dir + "/summary.json")) {
     std::ifstream(r.dir + "/summary.json") >> r.summary;  // the standalone solver wrote it
     r.summary["case"] = r.o.case_path;
+    if (r.summary.contains("participants") && r.summary["participants"].is_object())
+      for (auto it = r.summary["participants"].begin(); it != r.summary["participants"].end(); ++it)
+        for (const auto& ch : launcher.children())
+          if (!ch.running && ch.executable.find(it.key()) != std::string::npos)
+            it.value()["peak_memory_mb"] = std::round(ch.peak_memory_mb * 10) / 10;
   }
   if (!r.failed.empty()) {
     r.summary["status"] = r.failed == "orchestrator" ? "interrupted" : "failed";  // a signal stopped it
@@ -392,7 +397,8 @@ void summarize_coupled(Run& r, const Launcher& launcher, const ProgressView& vie
   const std::string scheme = r.c.root()["coupling"]["scheme"].as<std::string>();
   long dofs = 0;
   for (const auto& ch : launcher.children()) {
-    json p = {{"wall_s", ch.ended_at}, {"exit_code", ch.exit_code}};
+    json p = {{"wall_s", ch.ended_at}, {"exit_code", ch.exit_code},
+              {"peak_memory_mb", std::round(ch.peak_memory_mb * 10) / 10}};
     std::ifstream rf(r.dir + "/reports/" + ch.name + ".json");
     if (rf) {
       json rep;

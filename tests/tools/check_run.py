@@ -52,6 +52,10 @@ def main():
         failures.append(f"summary dofs {summary.get('dofs')} is not the participants' sum {sum(part_dofs)}")
     if not summary.get("dofs"):
         failures.append("summary.json has no unknowns (dofs)")
+    # peak memory per participant (issue 26, item 3)
+    for n, p in parts.items():
+        if not isinstance(p, dict) or not p.get("peak_memory_mb", 0) > 0:
+            failures.append(f"participant {n} has no peak_memory_mb")
     twice = [f"{n}_dofs" for n in parts if f"{n}_dofs" in summary.get("metrics", {})]
     if twice:
         failures.append(f"metrics repeat the participants' dofs: {twice}")
