@@ -276,6 +276,19 @@ void check_scene_without_variants(const CaseFile& c) {
       metric_names.insert(d["name"].as<std::string>());
       continue;
     }
+    if (dtype == "max_abs_expression") {  // an expression of the monitors, curves and t
+      std::vector<std::string> vars(monitor_names.begin(), monitor_names.end());
+      for (const YAML::Node& in : root["interfaces"])
+        if (in["type"].as<std::string>() == "contact")
+          for (const std::string& k : contact_monitor_names()) vars.push_back(in["name"].as<std::string>() + "_" + k);
+      for (size_t i = 0, n = vars.size(); i < n; ++i) vars.push_back("rate_" + vars[i]);
+      if (root["curves"])
+        for (auto it = root["curves"].begin(); it != root["curves"].end(); ++it) vars.push_back(it->first.as<std::string>());
+      vars.push_back("t");
+      c.expression(d["of"], vars);
+      metric_names.insert(d["name"].as<std::string>());
+      continue;
+    }
     const bool a_curve = dtype == "at_times" && root["curves"] && root["curves"][of];
     if (dtype == "at_times" && !d["times"]) c.fail(d, "an at_times metric needs 'times: [t1, t2, ...]'");
     if (dtype == "first_time" && bool(d["below"]) == bool(d["above"]))

@@ -315,9 +315,10 @@ SchemaPtr participants_schema() {
 
 SchemaPtr monitor_schema() {
   return object({required("name", string(), "name of the time series and of its final-value metric"),
-                 required("type", choice({"point", "energy", "reaction", "leak_rate", "force", "pressure_difference"}),
+                 required("type", choice({"point", "energy", "momentum", "reaction", "leak_rate", "force", "pressure_difference"}),
                           "point: a nodal value at the node nearest to `point` (fluid: the value at the "
-                          "point); energy: kinetic + strain energy of the body; reaction: total reaction "
+                          "point); energy: kinetic + strain energy of the body; momentum: a solid's linear momentum "
+                          "(its rate is the inertial force, e.g. in a force balance); reaction: total reaction "
                           "force on a boundary; leak_rate: eq:leakrate through a section of a poro layer "
                           "(m^2/s per unit depth); force: force of the fluid on an embedded body (`boundary` "
                           "names it); pressure_difference: fluid p(point) - p(to)"),
@@ -346,7 +347,7 @@ SchemaPtr metric_schema() {
        required("type",
                 choice({"final", "max", "min", "max_abs", "amplitude", "period", "relative_drift", "relative_error",
                         "at_time", "at_times", "first_time", "max_of", "expression", "roughness", "spread",
-                        "median_spread"}),
+                        "median_spread", "max_abs_expression"}),
                 "final/max/min/max_abs (largest |value|)/amplitude of a monitor; period: mean period from upward zero "
                 "crossings about the mean; relative_drift: max |m(t) - m(0)| / |m(0)|; "
                 "relative_error: |value - reference| / |reference| of a metric or monitor; "
@@ -358,9 +359,12 @@ SchemaPtr metric_schema() {
                 "largest second difference of a monitor over its range (spikes in a smooth history); "
                 "spread: max / min over the metrics matching `of` (a * wildcard, e.g. "
                 "'shift*_vel_l2_error', over study variants); median_spread: the largest factor "
-                "between one of them and their median"),
+                "between one of them and their median; max_abs_expression: the largest |value| over the run of "
+                "`of`, an expression of the monitors (rate_NAME: a monitor's backward difference in time), "
+                "the case's curves, the parameters and t at each sample time (e.g. a force balance), "
+                "divided by |reference| if given"),
        required("of", string(), "monitor (or, for relative_error, metric; for spreads a pattern) it is computed from"),
-       optional("reference", expression({}), "reference value (relative_error)"),
+       optional("reference", expression({}), "reference value (relative_error; max_abs_expression: the scale)"),
        optional("time", number("s"), "time of an at_time metric"),
        optional("times", list(number("s")), "times of an at_times metric"),
        optional("below", number(""), "first_time: the level the monitor falls below"),

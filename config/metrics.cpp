@@ -60,6 +60,61 @@ double value_at(const TimeSeries& s, double t) {
 }
 }  // namespace
 
+namespace {
+// (v_k - v_{k-1}) / (t_k - t_{k-1}) at the sample t_k = t (0 at the first sample): with backward
+// Euler, the rate of a body's momentum is its discrete inertial force.
+double backward_rate(const TimeSeries& s, double t) {
+  for (size_t k = 1; k < s.t.size(); ++k)
+    if (std::abs(s.t[k] - t) <= 1e-12 * std::max(1.0, std::abs(t)))
+      return (s.v[k] - s.v[k - 1]) / (s.t[k] - s.t[k - 1]);
+  return 0.0;
+}
+
+// max over the run of |of(monitors, their rates, curves, parameters, t)| (/ |reference|): the expression at the
+// sample times of the monitor with the most samples (a force balance over every window).
+double max_abs_expression(const cfg::CaseFile& c, const YAML::Node& d,
+                          const std::vector<std::pair<std::string, const TimeSeries*>>& series,
+                          const std::vector<std::string>& names) {
+  const std::string name = d["name"].as<std::string>();
+  std::vector<std::string> vars = names;
+  for (const std::string& n : names) vars.push_back("rate_" + n);  // backward differences in time
+  std::vector<TimeCurve> curves;
+  if (c.root()["curves"])
+    for (auto it = c.root()["curves"].begin(); it != c.root()["curves"].end(); ++it) {
+      YAML::Node holder;
+      holder["curve"] = it->first.as<std::string>();
+      vars.push_back(it->first.as<std::string>());
+      curves.push_back(cfg::curve_from_case(c, holder));
+    }
+  for (const auto& [k, x] : c.parameters()) vars.push_back(k);
+  vars.push_back("t");
+  Expression e;
+  try {
+    e = Expression::parse(d["of"].as<std::string>(), vars);
+  } catch (const ExpressionError& err) {
+    c.fail(d["of"], "metric '" + name + "': " + err.what(), "use monitors, curves, parameters and t");
+  }
+  const TimeSeries* longest = nullptr;
+  for (const auto& [n, s] : series)
+    if (!longest || s->t.size() > longest->t.size()) longest = s;
+  if (!longest || longest->t.empty()) c.fail(d, "metric '" + name + "': the run has no monitored samples");
+  const double from = d["from"] ? c.number(d["from"]) : -std::numeric_limits<double>::infinity();
+  double m = 0;
+  std::vector<double> vals(vars.size());
+  for (double t : longest->t) {
+    if (t < from - 1e-12) continue;
+    size_t k = 0;
+    for (const auto& [n, s] : series) vals[k++] = value_at(*s, t);
+    for (const auto& [n, s] : series) vals[k++] = backward_rate(*s, t);
+    for (const TimeCurve& cv : curves) vals[k++] = cv(t);
+    for (const auto& [p, x] : c.parameters()) vals[k++] = x;
+    vals[k] = t;
+    m = std::max(m, std::abs(e(std::span<const double>(vals))));
+  }
+  return d["reference"] ? m / std::abs(c.number(d["reference"])) : m;
+}
+}  // namespace
+
 void derive_case_metrics(const cfg::CaseFile& c, const std::vector<std::pair<std::string, const TimeSeries*>>& series,
                          std::map<std::string, double>& metrics, ListMetrics* lists,
                          std::vector<std::string>* skipped) {
@@ -105,6 +160,10 @@ void derive_case_metrics(const cfg::CaseFile& c, const std::vector<std::pair<std
                "metric '" + name + "' refers to '" + of + "', which is not a metric" + did_you_mean(of, names));
       double ref = c.number(d["reference"]);
       metrics[name] = std::abs(it->second - ref) / std::abs(ref);
+      return;
+    }
+    if (type == "max_abs_expression") {
+      metrics[name] = max_abs_expression(c, d, series, names);
       return;
     }
     const TimeSeries* mon = nullptr;

@@ -15,7 +15,7 @@ std::vector<Monitor> read_monitors(const cfg::CaseFile& c, const std::vector<con
     const YAML::Node& m = mon.spec.node;
     const std::string& body = mon.spec.body;
     const PoroField& f = *fields[size_t(mon.spec.body_index)];
-    if (mon.spec.type == "energy")
+    if (mon.spec.type == "energy" || mon.spec.type == "momentum")
       c.fail(m["type"], "monitor '" + mon.spec.name + "': energy monitors exist only for solids",
              "poro layers monitor point, reaction or leak_rate");
     if (mon.spec.type == "point") {

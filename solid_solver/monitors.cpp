@@ -39,6 +39,7 @@ std::vector<Monitor> read_monitors(const cfg::CaseFile& c, const std::vector<con
 double monitor_value(const Monitor& m, const SolidField& f) {
   const double scale = m.spec.scale;
   if (m.spec.type == "energy") return scale * (f.kinetic_energy() + f.strain_energy());
+  if (m.spec.type == "momentum") return scale * cfg::component_of(f.momentum(), m.spec.component);
   if (m.spec.type == "reaction") return scale * cfg::component_of(f.reaction(m.boundary), m.spec.component);
   Eigen::Vector2d v = m.spec.quantity == "velocity" ? f.nodal_velocity(m.node) : f.nodal_displacement(m.node);
   if (m.spec.quantity == "position") v += f.mesh().nodes[size_t(m.node)];

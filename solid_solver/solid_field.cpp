@@ -499,6 +499,17 @@ double SolidField::kinetic_energy() const {
   return e;
 }
 
+Vec2 SolidField::momentum() const {
+  if (!(setup_.density > 0)) return Vec2::Zero();
+  const Mesh<2>& m = setup_.mesh;
+  Vec2 p = Vec2::Zero();
+  for (int c = 0; c < m.n_cells(); ++c) {
+    const Nodal V = gather(m, c, v_);
+    for (int q = 0; q < nq_; ++q) p += setup_.density * (V * N_[size_t(q)]) * JxW_[size_t(c * nq_ + q)];
+  }
+  return p;
+}
+
 double SolidField::strain_energy() const {
   const Mesh<2>& m = setup_.mesh;
   double e = 0;

@@ -94,6 +94,7 @@ class SolidField final : public NonlinearProblem {
   Vec2 nodal_velocity(int node) const { return {v_[size_t(2 * node)], v_[size_t(2 * node + 1)]}; }
 
   double kinetic_energy() const;
+  Vec2 momentum() const;  // the body's linear momentum, integral of rho v (per unit depth)
   double strain_energy() const;
   // Sum of (internal - external) nodal forces over a boundary: the reaction at supports.
   Vec2 reaction(const std::string& boundary) const;

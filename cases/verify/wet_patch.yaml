@@ -54,7 +54,18 @@ monitors:
   - {name: settlement, type: point, body: block, point: [0.5, 0.1], component: y, scale: -1}
   - {name: pore_pressure_top, type: point, body: layer, point: [0.5, 0.1], quantity: pressure}
   - {name: fluid_pressure_side, type: point, body: fluid, point: [-0.15, 0.2], quantity: pressure}
+  - {name: fluid_force_block, type: force, body: fluid, boundary: block, component: y}
+  - {name: block_momentum, type: momentum, body: block, component: y}
 metrics:
+  # Force balance of the block every window (issue 23, item 3): the applied load, the contact
+  # force, the fluid's force and the inertial force (the rate of its momentum: backward Euler),
+  # over the load; from the second window on (the monitors have no sample at t = 0 to take the
+  # first window's rate from).
+  - name: force_balance_max
+    type: max_abs_expression
+    of: "-sigma*load + touch_force + fluid_force_block - rate_block_momentum"
+    reference: sigma
+    from: 0.2
   # The drained steady state at p_a (t = 8).
   - {name: contact_pressure_spread, type: at_time, of: touch_pressure_spread, time: 8}
   - {name: contact_force, type: at_time, of: touch_force, time: 8}

@@ -43,7 +43,15 @@ interfaces:
 monitors:
   - {name: settlement, type: point, body: block, point: [0.5, 0.1], component: y, scale: -1}
   - {name: pore_pressure_top, type: point, body: layer, point: [0.5, 0.1], quantity: pressure}
+  - {name: block_momentum, type: momentum, body: block, component: y}
 metrics:
+  # Force balance of the block every window from the second on (docs/wet-contact.md): applied
+  # load, contact force and inertial force, over the load.
+  - name: force_balance_max
+    type: max_abs_expression
+    of: "-sigma*load + touch_force - rate_block_momentum"
+    reference: sigma
+    from: 0.2
   # The steady state at the end: uniform contact stress sigma, offset p_a (the drained layer).
   - {name: contact_pressure_spread, type: final, of: touch_pressure_spread}
   - {name: contact_force, type: final, of: touch_force}

@@ -6,6 +6,7 @@ set(check ${ASPERITY_PYTHON} ${ASP_TOOLS}/check_run.py ${orch})
 # contact zone is impermeable: without the broker's flags the offset is 1.5 instead of 200).
 add_test(NAME wet_patch_drained COMMAND ${check} ${ASP_CASES}/verify/wet_patch_drained.yaml ${ASP_RUNS}/wet_patch_drained
   --participants layer,block,contact
+  --expect "summary['metrics']['force_balance_max'] <= 1e-6"
   --expect "summary['metrics']['contact_pressure_spread'] <= 1e-6"
   --expect "summary['metrics']['contact_stress_rel_err'] <= 1e-6"
   --expect "summary['metrics']['pore_offset_rel_err'] <= 1e-6"
@@ -18,6 +19,7 @@ add_test(NAME wet_patch_drained COMMAND ${check} ${ASP_CASES}/verify/wet_patch_d
 # node in the same window.
 add_test(NAME wet_patch_in_fluid COMMAND ${check} ${ASP_CASES}/verify/wet_patch.yaml ${ASP_RUNS}/wet_patch
   --participants fluid,layer,block,contact
+  --expect "summary['metrics']['force_balance_max'] <= 1e-6"
   --expect "summary['metrics']['contact_pressure_spread'] <= 1e-6"
   --expect "summary['metrics']['contact_stress_rel_err'] <= 1e-6"
   --expect "summary['metrics']['pore_offset_rel_err'] <= 1e-6"

@@ -2,7 +2,7 @@
 
 POINT_UNITS = {"displacement": "m", "velocity": "m/s", "position": "m", "pressure": "Pa",
                "fluid_velocity": "m/s", "porosity": "-", "seepage": "m/s"}
-TYPE_UNITS = {"energy": "J/m", "reaction": "N/m", "leak_rate": "m^2/s", "force": "N/m",
+TYPE_UNITS = {"energy": "J/m", "momentum": "N s/m", "reaction": "N/m", "leak_rate": "m^2/s", "force": "N/m",
               "pressure_difference": "Pa"}
 # The contact broker's monitors per interface (config/contact_monitors.hpp).
 CONTACT_UNITS = {"force": "N/m", "peak_pressure": "Pa", "active_nodes": "-", "active_width": "m",
