@@ -47,7 +47,13 @@ def draw(written, h5, group, fields, title, name, stretch=1.0):
         frac = h5[group + "/fluid_fraction"][:]
         mask = np.concatenate([frac <= 0, frac <= 0])
         tri.set_mask(mask)
-    fig, axes = plt.subplots(len(fields), 1, figsize=(9, 1.2 + 2.4 * len(fields)), squeeze=False)
+    # panels shaped like the body (stretched as asked), so that a tall body is not a sliver
+    extent = tri.x.max() - tri.x.min(), tri.y.max() - tri.y.min()
+    aspect = extent[1] / max(extent[0], 1e-300)
+    width = 7.0 if aspect <= 1 else max(2.5, 7.0 / aspect)
+    height = min(6.0, max(1.2, width * aspect))
+    fig, axes = plt.subplots(len(fields), 1, figsize=(width + 2.2, 0.9 + (height + 0.9) * len(fields)),
+                             squeeze=False)
     for ax, (field, what) in zip(axes[:, 0], fields):
         v = h5[group + "/" + field][:]
         if v.ndim == 2:
