@@ -184,6 +184,10 @@ int plot_run(const std::string& given) {
   while (run_dir.size() > 1 && run_dir.back() == '/') run_dir.pop_back();
   if (!fs::is_directory(run_dir))
     throw UserError("plot: '" + run_dir + "' is not a directory; give the folder a run wrote (runs/NAME-...)");
+  if (fs::exists(run_dir + "/sweep.json"))
+    throw UserError("plot: '" + run_dir +
+                    "' is a sweep: its plots (sweep_*.png) are drawn by the sweep; give one of its runs "
+                    "to plot that run");
   if (!fs::exists(run_dir + "/summary.json") && !fs::exists(run_dir + "/case.yaml"))
     throw UserError("plot: '" + run_dir +
                     "' is not a run directory (it has no summary.json or case.yaml); give the folder "

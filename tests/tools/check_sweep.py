@@ -29,6 +29,10 @@ if not (errors[0] > errors[1] > errors[2]):
 for plot in ["sweep_patch0_rel_error_0_vs_wall.png", "sweep_patch0_rel_error_0_vs_parameter.png"]:
     if not os.path.exists(os.path.join(out, plot)):
         failures.append(f"no {plot}")
+# `plot` of the sweep's folder says it is a sweep and what to give instead (issue 25, item 10)
+q = subprocess.run([orch, "plot", out], capture_output=True, text=True, timeout=60)
+if q.returncode != 2 or "is a sweep" not in q.stderr:
+    failures.append(f"plot of a sweep folder: exit {q.returncode}, {q.stderr.strip()}")
 for f in failures:
     print("FAIL:", f)
 sys.exit(1 if failures else 0)
