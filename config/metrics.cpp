@@ -61,13 +61,14 @@ double value_at(const TimeSeries& s, double t) {
 }  // namespace
 
 namespace {
-// (v_k - v_{k-1}) / (t_k - t_{k-1}) at the sample t_k = t (0 at the first sample): with backward
-// Euler, the rate of a body's momentum is its discrete inertial force.
+// (v_k - v_{k-1}) / (t_k - t_{k-1}) at the sample t_k = t: with backward Euler, the rate of a
+// body's momentum is its discrete inertial force. NaN where the series has no sample at t or no
+// sample before it (its first window: skip it with `from`).
 double backward_rate(const TimeSeries& s, double t) {
   for (size_t k = 1; k < s.t.size(); ++k)
     if (std::abs(s.t[k] - t) <= 1e-12 * std::max(1.0, std::abs(t)))
       return (s.v[k] - s.v[k - 1]) / (s.t[k] - s.t[k - 1]);
-  return 0.0;
+  return std::nan("");
 }
 
 // max over the run of |of(monitors, their rates, curves, parameters, t)| (/ |reference|): the expression at the
@@ -100,17 +101,22 @@ double max_abs_expression(const cfg::CaseFile& c, const YAML::Node& d,
   if (!longest || longest->t.empty()) c.fail(d, "metric '" + name + "': the run has no monitored samples");
   const double from = d["from"] ? c.number(d["from"]) : -std::numeric_limits<double>::infinity();
   double m = 0;
+  int samples = 0;
   std::vector<double> vals(vars.size());
   for (double t : longest->t) {
     if (t < from - 1e-12) continue;
+    ++samples;
     size_t k = 0;
     for (const auto& [n, s] : series) vals[k++] = value_at(*s, t);
     for (const auto& [n, s] : series) vals[k++] = backward_rate(*s, t);
     for (const TimeCurve& cv : curves) vals[k++] = cv(t);
     for (const auto& [p, x] : c.parameters()) vals[k++] = x;
     vals[k] = t;
-    m = std::max(m, std::abs(e(std::span<const double>(vals))));
+    const double v = e(std::span<const double>(vals));
+    if (!std::isfinite(v)) return std::nan("");  // a value it cannot evaluate fails, never passes
+    m = std::max(m, std::abs(v));
   }
+  if (samples == 0) c.fail(d, "metric '" + name + "': the run has no samples from t = " + std::to_string(from) + " on");
   return d["reference"] ? m / std::abs(c.number(d["reference"])) : m;
 }
 }  // namespace

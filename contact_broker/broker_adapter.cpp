@@ -147,6 +147,10 @@ void BrokerAdapter::connect(app::Participant& p) {
                       " slave nodes, the interface mesh " + std::to_string(ns) + ": restart on the same meshes");
     pair.multipliers.assign(ns, 0.0);
     pair.slave_forces.assign(2 * ns, 0.0);
+    // The output's reference surface: the slave mesh as its owner defined it (a restart keeps
+    // the one of the run it continues). Not the first positions read: in a parallel scheme those
+    // are the controller's initial values, zero.
+    if (pair.x0.empty()) pair.x0 = p.mesh(pair.slave.mesh).coords;
     pair.master_forces.assign(size_t(2 * p.mesh(pair.master.mesh).n_nodes()), 0.0);
     pair.monitored.assign(kMonitored.size(), 0.0);
   }
@@ -191,7 +195,6 @@ void BrokerAdapter::read(const app::BodyBinding& b, std::span<const double> valu
     else if (b.quantity == Quantity::pressure) p.pressure.assign(values.begin(), values.end());
     else {
       (slave ? p.slave : p.master).x.assign(values.begin(), values.end());
-      if (slave && p.x0.empty()) p.x0 = p.slave.x;  // the window's start: the output's reference
     }
   }
 }

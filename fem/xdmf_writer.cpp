@@ -2,6 +2,11 @@
 
 #include <hdf5.h>
 
+#include <algorithm>
+#include <cstdarg>
+#include <cstdio>
+#include <string>
+
 #include "fem/errors.hpp"
 
 namespace asperity {
@@ -10,6 +15,20 @@ const char* kFooter = "    </Grid>\n  </Domain>\n</Xdmf>\n";
 
 void check(herr_t status, const std::string& what) {
   if (status < 0) throw UserError("HDF5 output failed: " + what);
+}
+
+// printf into a string of whatever length it takes (long body or pair names).
+std::string format(const char* f, ...) {
+  va_list args, again;
+  va_start(args, f);
+  va_copy(again, args);
+  const int n = std::vsnprintf(nullptr, 0, f, args);
+  va_end(args);
+  std::string s(size_t(std::max(n, 0)) + 1, '\0');
+  std::vsnprintf(s.data(), s.size(), f, again);
+  va_end(again);
+  s.resize(size_t(std::max(n, 0)));
+  return s;
 }
 }  // namespace
 
@@ -93,9 +112,7 @@ void XdmfWriter::write_step(double time, const std::vector<OutputField>& fields)
       geometry = std::string(group) + "/geometry";
       write_dataset(geometry, x, n_nodes_, 3);
     }
-  std::string block;
-  char buf[640];
-  std::snprintf(buf, sizeof buf,
+  std::string block = format(
                 "      <Grid Name=\"%s_%06d\" GridType=\"Uniform\">\n"
                 "        <Time Value=\"%.17g\"/>\n"
                 "        <Topology TopologyType=\"%s\" NumberOfElements=\"%d\"%s>\n"
@@ -107,7 +124,6 @@ void XdmfWriter::write_step(double time, const std::vector<OutputField>& fields)
                 grid_name_.c_str(), steps_, time, topology_type_.c_str(), n_cells_,
                 nodes_per_cell_ == 2 ? " NodesPerElement=\"2\"" : "", n_cells_, nodes_per_cell_, h5_name_.c_str(),
                 n_nodes_, h5_name_.c_str(), geometry.c_str());
-  block += buf;
   for (const OutputField& f : fields) {
     int rows = f.center == OutputField::Center::node ? n_nodes_ : n_cells_;
     if (f.values.size() != size_t(rows) * size_t(f.components))
@@ -117,13 +133,11 @@ void XdmfWriter::write_step(double time, const std::vector<OutputField>& fields)
     const char* type = f.components == 1 ? "Scalar" : f.components == 3 ? "Vector" : "Tensor";
     std::string dims =
         f.components == 1 ? std::to_string(rows) : std::to_string(rows) + " " + std::to_string(f.components);
-    std::snprintf(buf, sizeof buf,
-                  "        <Attribute Name=\"%s\" AttributeType=\"%s\" Center=\"%s\">\n"
+    block += format("        <Attribute Name=\"%s\" AttributeType=\"%s\" Center=\"%s\">\n"
                   "          <DataItem Dimensions=\"%s\" NumberType=\"Float\" Precision=\"8\" "
                   "Format=\"HDF\">%s:%s</DataItem>\n        </Attribute>\n",
                   f.name.c_str(), type, f.center == OutputField::Center::node ? "Node" : "Cell", dims.c_str(),
                   h5_name_.c_str(), path.c_str());
-    block += buf;
   }
   block += "      </Grid>\n";
   H5Fflush(h5_file_, H5F_SCOPE_GLOBAL);

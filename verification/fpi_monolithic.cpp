@@ -1,5 +1,6 @@
 #include "verification/fpi_monolithic.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -80,6 +81,7 @@ class MonolithicFpi {
     fluid::FluidSetup fs = fluid::fluid_setup_from_case(c, body_named(c, fluid_name));
     for (size_t b = 0; b < fs.bodies.size(); ++b)
       if (fs.bodies[b].name == body_name_) body_ = int(b);
+    if (body_ < 0) throw UserError("the fluid has no embedded body '" + body_name_ + "' for the fpi interface");
     fluid_ = std::make_unique<FluidField>(std::move(fs));
     const InterfaceMesh im = poro_->interface_mesh(boundary_);
     nodes_ = im.nodes;
@@ -285,9 +287,12 @@ class MonolithicFpi {
     std::vector<double> rhs(static_cast<size_t>(n)), delta(static_cast<size_t>(n));
     for (int i = 0; i < nf; ++i) rhs[size_t(i)] = -rf[size_t(i)];
     for (int i = 0; i < np; ++i) rhs[size_t(nf + i)] = -rp[size_t(i)];
+    struct Destroy {  // the matrix goes also when the solve throws
+      Mat& m;
+      ~Destroy() { MatDestroy(&m); }
+    } destroy{J};
     LinearSolver solver;
     solver.solve(J, rhs, delta);
-    MatDestroy(&J);
     fluid_->update(std::span<const double>(delta.data(), size_t(nf)), 1.0);
     poro_->update(std::span<const double>(delta.data() + nf, size_t(np)), 1.0);
     last_step_ = norm(delta) / std::max(1e-300, std::hypot(fluid_->state_norm(), poro_->state_norm()));
@@ -318,8 +323,9 @@ class MonolithicFpi {
         PetscScalar v = 0;
         MatGetValues(J, 1, &r, 1, &c, &v);
         const int blk = (i < nf ? 0 : 2) + (fcol ? 0 : 1);
-        worst[blk] = std::max(worst[blk], std::abs(fd - v));
-        scale[blk] = std::max(scale[blk], std::abs(fd));
+        if (!std::isfinite(fd) || !std::isfinite(v)) worst[blk] = std::nan("");
+        if (!std::isnan(worst[blk])) worst[blk] = std::max(worst[blk], std::abs(fd - v));
+        scale[blk] = std::max({scale[blk], std::abs(fd), std::abs(v)});
       }
     }
     to_fluid();

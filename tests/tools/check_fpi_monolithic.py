@@ -61,8 +61,8 @@ def main():
             continue
         newton = len(ref["newton_residuals"][-1]) - 1
         for block, err in ref.get("jacobian_check", {}).items():
-            print(f"  Jacobian block {block}: largest difference / largest entry {err:.2e}")
-            if err > a.max_jacobian_error:
+            print(f"  Jacobian block {block}: largest difference / largest entry {err if err is None else f'{err:.2e}'}")
+            if err is None or err > a.max_jacobian_error:  # None: a value was not finite
                 failures.append(f"K = {k:g}: Jacobian block {block} differs from differences by {err:.2e}")
         mono = ref["metrics"]
         scale = max(abs(v) for v in mono.values())

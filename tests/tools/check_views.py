@@ -12,7 +12,8 @@ runs `orchestrator plot OUT` and checks:
 - results.xdmf names each collection once, and every step with a displacement is drawn on the
   deformed geometry (geometry = reference + displacement);
 - --interface: the contact interface's collection has the contact pressure, gap and active set,
-  and its last step's contact pressure is the broker's final multipliers (contact_NAME.csv);
+  its reference surface lies on a body's mesh nodes, and its last step's contact pressure is the
+  broker's final multipliers (contact_NAME.csv);
 - --restart-at: each collection is one time series across both runs (times increasing, from the
   first run's start to the end), and the window numbers go on from the first run's.
 """
@@ -102,6 +103,25 @@ def check_paraview(out, interface, fluid_only):
         if not g:
             return failures + [f"no collection contact_{interface} in results.xdmf ({names})"]
         last = g[0].findall("Grid")[-1]
+        # the interface's reference surface is a body's: each of its nodes is a body mesh node
+        ref_item = ET.Element("DataItem")
+        ref_item.text = last.find("Geometry/DataItem").text.rsplit(":", 1)[0] + ":/mesh/geometry"
+        surface = dataset(out, ref_item)
+        body_nodes = []
+        for c in collections:
+            if c.get("Name").startswith("contact_"):
+                continue
+            item = ET.Element("DataItem")
+            item.text = c.findall("Grid")[-1].find("Geometry/DataItem").text.rsplit(":", 1)[0] + ":/mesh/geometry"
+            body_nodes.append(dataset(out, item))
+        nodes = np.vstack(body_nodes) if body_nodes else np.zeros((0, 3))
+        size = max(1.0, np.abs(nodes).max()) if len(nodes) else 1.0
+        off = [np.min(np.linalg.norm(nodes - x, axis=1)) for x in surface] if len(nodes) else [np.inf]
+        if max(off) > 1e-12 * size:
+            failures.append(f"contact_{interface}: its reference surface is not on a body's mesh (off by {max(off):.3g})")
+        distinct = len({tuple(np.round(x / size, 12)) for x in surface})
+        if distinct != len(surface):
+            failures.append(f"contact_{interface}: {len(surface)} reference nodes but only {distinct} distinct places")
         attrs = {a.get("Name"): a for a in last.findall("Attribute")}
         for need in ("contact_pressure", "gap", "active"):
             if need not in attrs:
