@@ -103,6 +103,9 @@ void XdmfWriter::write_dataset(const std::string& path, const std::vector<double
 void XdmfWriter::write_step(double time, const std::vector<OutputField>& fields) {
   char group[64];
   std::snprintf(group, sizeof group, "/step_%06d", steps_);
+  // The step's datasets go under /writing first and move to their name when all are written:
+  // a process killed in the middle leaves no step_N that cannot be read.
+  const std::string staging = std::string("/writing") + group;
   std::string geometry = "/mesh/geometry";
   for (const OutputField& f : fields)
     if (f.name == "displacement" && f.center == OutputField::Center::node && f.components == 3 &&
@@ -110,7 +113,7 @@ void XdmfWriter::write_step(double time, const std::vector<OutputField>& fields)
       std::vector<double> x(reference_);
       for (size_t i = 0; i < x.size(); ++i) x[i] += f.values[i];
       geometry = std::string(group) + "/geometry";
-      write_dataset(geometry, x, n_nodes_, 3);
+      write_dataset(staging + "/geometry", x, n_nodes_, 3);
     }
   std::string block = format(
                 "      <Grid Name=\"%s_%06d\" GridType=\"Uniform\">\n"
@@ -129,7 +132,7 @@ void XdmfWriter::write_step(double time, const std::vector<OutputField>& fields)
     if (f.values.size() != size_t(rows) * size_t(f.components))
       throw std::logic_error("XdmfWriter: field " + f.name + " has the wrong size");
     std::string path = std::string(group) + "/" + f.name;
-    write_dataset(path, f.values, rows, f.components);
+    write_dataset(staging + "/" + f.name, f.values, rows, f.components);
     const char* type = f.components == 1 ? "Scalar" : f.components == 3 ? "Vector" : "Tensor";
     std::string dims =
         f.components == 1 ? std::to_string(rows) : std::to_string(rows) + " " + std::to_string(f.components);
@@ -140,6 +143,7 @@ void XdmfWriter::write_step(double time, const std::vector<OutputField>& fields)
                   h5_name_.c_str(), path.c_str());
   }
   block += "      </Grid>\n";
+  check(H5Lmove(h5_file_, staging.c_str(), h5_file_, group, H5P_DEFAULT, H5P_DEFAULT), std::string("moving ") + group);
   H5Fflush(h5_file_, H5F_SCOPE_GLOBAL);
   // Append the step before the footer, then rewrite the footer: the file is valid XML after
   // every step.

@@ -1,6 +1,8 @@
 #pragma once
 // Time series of mesh fields in HDF5 with an XDMF index that ParaView opens. Each step is flushed
-// as soon as it is written, so a run that fails later leaves every finished step readable.
+// as soon as it is written, so a run that fails later leaves every finished step readable; a
+// step is written under /writing and moved to /step_N when complete, and the XDMF lists only
+// complete steps.
 // A step whose fields carry a nodal `displacement` is shown on its deformed geometry (reference
 // + displacement, written with the step): ParaView needs no Warp filter, and warping by the
 // displacement field would deform it twice.

@@ -2,7 +2,7 @@
 # the messages users see for bad input.
 add_executable(asperity_unit_tests
   unit/test_dofs_assembly.cpp unit/test_expression.cpp unit/test_mesh.cpp unit/test_newton.cpp
-  unit/test_schema.cpp unit/test_solid_field.cpp unit/test_solid_tangent.cpp)
+  unit/test_schema.cpp unit/test_solid_field.cpp unit/test_solid_tangent.cpp unit/test_metrics.cpp)
 target_link_libraries(asperity_unit_tests PRIVATE asperity_solid GTest::gtest_main)
 add_executable(asperity_contact_tests unit/test_mortar.cpp)
 target_link_libraries(asperity_contact_tests PRIVATE asperity_mortar GTest::gtest_main)

@@ -15,6 +15,7 @@ import shutil
 import signal
 import subprocess
 import sys
+import xml.etree.ElementTree as ET
 import time
 
 import h5py
@@ -110,10 +111,20 @@ def main():
         failures.append("the summary kept no metrics of what was computed")
     else:
         print(f"summary keeps {len(s['metrics'])} metrics; skipped: {s.get('metrics_skipped', [])}")
+    # Every step the XDMF index lists is readable (a step being written when the process was
+    # killed is not listed, and not named step_N in the HDF5 file either).
     h5 = os.path.join(out, "results", "fluid.h5")
+    listed = [g for g in ET.parse(os.path.join(out, "results", "fluid.xdmf")).getroot().iter("Grid")
+              if g.find("Time") is not None]
     with h5py.File(h5, "r") as f:
         steps = sorted(k for k in f if k.startswith("step_"))
-        last = f[steps[-1]]["pressure"][...]
+        # killed between the HDF5 step and its XDMF entry, the file may hold one step more
+        if len(steps) not in (len(listed), len(listed) + 1):
+            failures.append(f"{len(steps)} steps in {h5}, {len(listed)} in its XDMF")
+        for g in listed:  # every listed step reads
+            for item in g.iter("DataItem"):
+                f[item.text.strip().split(":", 1)[1]][...]
+        last = f[steps[len(listed) - 1]]["pressure"][...]
         print(f"{h5}: {len(steps)} steps readable, last pressure field has {last.size} values")
         if len(steps) < 20:
             failures.append(f"only {len(steps)} steps in {h5}")
