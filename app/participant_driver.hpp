@@ -107,8 +107,9 @@ int run_participant(const ParticipantArgs& args) {
     a.define_meshes(p);
     coupling::RestartFiles restart(ctx.c, ctx.name);
     const std::optional<StateFile> state = restart.restart_state();
-    restart.continue_count(coupling::RestartFiles::windows_before(state));
-    coupling::report_progress(p, coupling::RestartFiles::windows_before(state));
+    const int windows_before = coupling::RestartFiles::windows_before(state);
+    restart.continue_count(windows_before);
+    coupling::report_progress(p, windows_before);
     a.start(ctx.config.start_time, state);
     if (state) {  // the peers start from this participant's restored interface: its initial data
       p.set_restart_values(coupling::coupling_values(*state));

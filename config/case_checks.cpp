@@ -10,6 +10,7 @@
 #include "config/case_mesh.hpp"
 #include "config/case_schema.hpp"
 #include "config/contact_monitors.hpp"
+#include "config/metrics.hpp"
 #include "config/resources.hpp"
 #include "config/time_grid.hpp"
 
@@ -277,15 +278,11 @@ void check_scene_without_variants(const CaseFile& c) {
       continue;
     }
     if (dtype == "max_abs_expression") {  // an expression of the monitors, curves and t
-      std::vector<std::string> vars(monitor_names.begin(), monitor_names.end());
+      std::vector<std::string> monitors(monitor_names.begin(), monitor_names.end());
       for (const YAML::Node& in : root["interfaces"])
         if (in["type"].as<std::string>() == "contact")
-          for (const std::string& k : contact_monitor_names()) vars.push_back(in["name"].as<std::string>() + "_" + k);
-      for (size_t i = 0, n = vars.size(); i < n; ++i) vars.push_back("rate_" + vars[i]);
-      if (root["curves"])
-        for (auto it = root["curves"].begin(); it != root["curves"].end(); ++it) vars.push_back(it->first.as<std::string>());
-      vars.push_back("t");
-      c.expression(d["of"], vars);
+          for (const std::string& k : contact_monitor_names()) monitors.push_back(in["name"].as<std::string>() + "_" + k);
+      c.expression(d["of"], expression_metric_variables(c, monitors));
       metric_names.insert(d["name"].as<std::string>());
       continue;
     }

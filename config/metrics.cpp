@@ -60,6 +60,15 @@ double value_at(const TimeSeries& s, double t) {
 }
 }  // namespace
 
+std::vector<std::string> expression_metric_variables(const cfg::CaseFile& c, std::vector<std::string> monitors) {
+  for (size_t i = 0, n = monitors.size(); i < n; ++i) monitors.push_back("rate_" + monitors[i]);
+  if (c.root()["curves"])
+    for (auto it = c.root()["curves"].begin(); it != c.root()["curves"].end(); ++it)
+      monitors.push_back(it->first.as<std::string>());
+  monitors.push_back("t");
+  return monitors;
+}
+
 namespace {
 // (v_k - v_{k-1}) / (t_k - t_{k-1}) at the sample t_k = t: with backward Euler, the rate of a
 // body's momentum is its discrete inertial force. NaN where the series has no sample at t or no
@@ -71,30 +80,21 @@ double backward_rate(const TimeSeries& s, double t) {
   return std::nan("");
 }
 
-// max over the run of |of(monitors, their rates, curves, parameters, t)| (/ |reference|): the expression at the
-// sample times of the monitor with the most samples (a force balance over every window).
+// max over the run of |of(monitors, their rates, curves, t)| (/ |reference|): the expression at
+// the sample times of the monitor with the most samples (a force balance over every window).
 double max_abs_expression(const cfg::CaseFile& c, const YAML::Node& d,
                           const std::vector<std::pair<std::string, const TimeSeries*>>& series,
                           const std::vector<std::string>& names) {
   const std::string name = d["name"].as<std::string>();
-  std::vector<std::string> vars = names;
-  for (const std::string& n : names) vars.push_back("rate_" + n);  // backward differences in time
-  std::vector<TimeCurve> curves;
+  const std::vector<std::string> vars = expression_metric_variables(c, names);
+  const Expression e = c.expression(d["of"], vars);
+  std::vector<TimeCurve> curves;  // in the order of their names in vars
   if (c.root()["curves"])
     for (auto it = c.root()["curves"].begin(); it != c.root()["curves"].end(); ++it) {
       YAML::Node holder;
       holder["curve"] = it->first.as<std::string>();
-      vars.push_back(it->first.as<std::string>());
       curves.push_back(cfg::curve_from_case(c, holder));
     }
-  for (const auto& [k, x] : c.parameters()) vars.push_back(k);
-  vars.push_back("t");
-  Expression e;
-  try {
-    e = Expression::parse(d["of"].as<std::string>(), vars);
-  } catch (const ExpressionError& err) {
-    c.fail(d["of"], "metric '" + name + "': " + err.what(), "use monitors, curves, parameters and t");
-  }
   const TimeSeries* longest = nullptr;
   for (const auto& [n, s] : series)
     if (!longest || s->t.size() > longest->t.size()) longest = s;
@@ -110,7 +110,6 @@ double max_abs_expression(const cfg::CaseFile& c, const YAML::Node& d,
     for (const auto& [n, s] : series) vals[k++] = value_at(*s, t);
     for (const auto& [n, s] : series) vals[k++] = backward_rate(*s, t);
     for (const TimeCurve& cv : curves) vals[k++] = cv(t);
-    for (const auto& [p, x] : c.parameters()) vals[k++] = x;
     vals[k] = t;
     const double v = e(std::span<const double>(vals));
     if (!std::isfinite(v)) return std::nan("");  // a value it cannot evaluate fails, never passes

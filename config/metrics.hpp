@@ -34,6 +34,9 @@ void derive_case_metrics(const cfg::CaseFile& c, const std::vector<std::pair<std
                          std::map<std::string, double>& metrics, ListMetrics* lists = nullptr,
                          std::vector<std::string>* skipped = nullptr);
 
+// The names a max_abs_expression metric may use: the monitors, their backward rates
+// (rate_NAME), the case's curves and t (the parameters are constants of every expression).
+std::vector<std::string> expression_metric_variables(const cfg::CaseFile& c, std::vector<std::string> monitors);
 // Metrics over several runs of one invocation (spread, median_spread over study variants).
 void derive_study_metrics(const cfg::CaseFile& c, std::map<std::string, double>& metrics);
 

@@ -193,9 +193,7 @@ void BrokerAdapter::read(const app::BodyBinding& b, std::span<const double> valu
     if (!slave && b.boundary != side_key(p.name, false)) continue;
     if (b.quantity == Quantity::multiplier) p.multipliers.assign(values.begin(), values.end());
     else if (b.quantity == Quantity::pressure) p.pressure.assign(values.begin(), values.end());
-    else {
-      (slave ? p.slave : p.master).x.assign(values.begin(), values.end());
-    }
+    else (slave ? p.slave : p.master).x.assign(values.begin(), values.end());
   }
 }
 
@@ -328,9 +326,7 @@ void BrokerAdapter::write_interface_fields(Pair& p) {
     std::filesystem::create_directories(dir);
     const Surface s = surface(participant_->mesh(p.slave.mesh), p.x0);
     const std::string base = dir + "/contact_" + p.name;
-    std::vector<Vec2> x0;
-    for (size_t j = 0; j < n; ++j) x0.emplace_back(p.x0[2 * j], p.x0[2 * j + 1]);
-    p.out = std::make_unique<XdmfWriter>(base + ".h5", base + ".xdmf", x0, s.segments, "contact_" + p.name);
+    p.out = std::make_unique<XdmfWriter>(base + ".h5", base + ".xdmf", s.x, s.segments, "contact_" + p.name);
   }
   auto scalar = [&](const std::string& name, auto value) {
     OutputField f{name, OutputField::Center::node, 1, std::vector<double>(n)};

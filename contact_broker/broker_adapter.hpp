@@ -82,7 +82,7 @@ class BrokerAdapter {
     std::string state_csv;          // the last update, per slave node
     std::vector<double> gap;        // weighted gap / D of the last update, per slave node
     std::unique_ptr<XdmfWriter> out;  // the interface's fields per window
-    std::vector<double> x0;           // slave positions at the first output (its reference)
+    std::vector<double> x0;           // the output's reference: the slave mesh as defined
   };
   void read_pairs(const app::ParticipantContext& ctx);
   void check_initial_surfaces(const app::Participant& p) const;

@@ -369,7 +369,7 @@ void summarize_status(Run& r, const Launcher& launcher) {
     if (r.summary.contains("participants") && r.summary["participants"].is_object())
       for (auto it = r.summary["participants"].begin(); it != r.summary["participants"].end(); ++it)
         for (const auto& ch : launcher.children())
-          if (!ch.running && ch.executable.find(it.key()) != std::string::npos)
+          if (!ch.running && fs::path(ch.executable).filename() == it.key())
             it.value()["peak_memory_mb"] = std::round(ch.peak_memory_mb * 10) / 10;
   }
   if (!r.failed.empty()) {

@@ -75,6 +75,7 @@ class MonolithicFpi {
     const std::string side0 = fpi["between"][0].as<std::string>(), side1 = fpi["between"][1].as<std::string>();
     const std::string fluid_name = side0.substr(0, side0.find('.')), layer_name = side1.substr(0, side1.find('.'));
     body_name_ = side0.substr(side0.find('.') + 1);
+    layer_name_ = layer_name;
     boundary_ = side1.substr(side1.find('.') + 1);
     if (c.root()["bodies"].size() != 2) throw UserError("the monolithic reference takes one fluid and one layer");
     poro_ = std::make_unique<PoroField>(poro::poro_setup_from_case(c, body_named(c, layer_name)));
@@ -139,7 +140,7 @@ class MonolithicFpi {
       }
       if (type == "leak_rate") {
         m[name] = poro_->leak_rate(mon["section"].as<std::string>());
-      } else if (type == "point" && body != boundary_owner(c)) {
+      } else if (type == "point" && body != layer_name_) {
         const Vec2 x(mon["point"][0].as<double>(), mon["point"][1].as<double>());
         const std::string q = mon["quantity"].as<std::string>(), comp = mon["component"].as<std::string>();
         if (q == "pressure") {
@@ -164,12 +165,6 @@ class MonolithicFpi {
  private:
   static constexpr int kMaxIterations = 30;
   static constexpr double kRtol = 1e-12, kStepFloor = 1e-14;
-
-  std::string boundary_owner(const cfg::CaseFile& c) const {
-    for (const YAML::Node& b : c.root()["bodies"])
-      if (b["type"].as<std::string>() == "poro") return b["name"].as<std::string>();
-    return "";
-  }
 
   std::vector<Vec2> positions() const {
     std::vector<Vec2> x;
@@ -370,7 +365,7 @@ class MonolithicFpi {
 
   std::unique_ptr<PoroField> poro_;
   std::unique_ptr<FluidField> fluid_;
-  std::string body_name_, boundary_;
+  std::string body_name_, layer_name_, boundary_;
   int body_ = -1;
   std::vector<int> nodes_, loop_;  // the layer's boundary nodes; their order along the fluid's loop
   std::vector<Vec2> reference_;
