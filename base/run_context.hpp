@@ -17,10 +17,14 @@ inline constexpr const char* orchestrated = "ASPERITY_ORCHESTRATED";    // stder
 inline constexpr const char* debug = "ASPERITY_DEBUG";                  // debug lines into the logs
 inline constexpr const char* dds_domain = "ASPERITY_DDS_DOMAIN";        // DDS domain id (tests)
 inline constexpr const char* contact_trace = "ASPERITY_CONTACT_TRACE";  // active-set trace on stderr
+inline constexpr const char* host = "ASPERITY_HOST";                    // the host's name in the hosts file
+inline constexpr const char* bind_address = "ASPERITY_BIND_ADDRESS";    // listen there too (other hosts)
+inline constexpr const char* curve_keys = "ASPERITY_CURVE_KEYS";        // the run's keys of this participant
 }  // namespace env
 
 struct RunContext {
   std::string run_id, run_dir, restart_dir, progress_file;
+  std::string host_name, bind_address, curve_keys;  // placed on a host of a hosts file
   bool orchestrated = false, debug = false, contact_trace = false;
   std::optional<int> dds_domain;
 
@@ -48,6 +52,9 @@ RunContext RunContext::from(Lookup lookup) {
   c.run_dir = text(env::run_dir);
   c.restart_dir = text(env::restart_dir);
   c.progress_file = text(env::progress_file);
+  c.host_name = text(env::host);
+  c.bind_address = text(env::bind_address);
+  c.curve_keys = text(env::curve_keys);
   c.orchestrated = lookup(env::orchestrated) != nullptr;
   c.debug = lookup(env::debug) != nullptr;
   c.contact_trace = lookup(env::contact_trace) != nullptr;

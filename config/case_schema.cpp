@@ -1,5 +1,6 @@
 #include "config/case_schema.hpp"
 
+#include "config/hosts_schema.hpp"
 #include "config/schema_helpers.hpp"
 
 namespace asperity::cfg {
@@ -308,9 +309,12 @@ SchemaPtr interface_schema() {
 
 SchemaPtr participants_schema() {
   return map_of(
-      object({required("executable", string(), "program playing this participant: a name in build/bin, or a path"),
-              with_default("args", list(string()), "[]", "extra arguments")},
-             "Which program plays a participant (to swap in another implementation)."));
+      object({optional("executable", string(),
+                       "program playing this participant: a name in build/bin, or a path (default: the scene's "
+                       "solver for a body, contact_broker for `contact`)"),
+              with_default("args", list(string()), "[]", "extra arguments"),
+              optional("host", string(), "the host it runs on (a name in `hosts`; default: the orchestrator's)")},
+             "Which program plays a participant (to swap in another implementation), and where."));
 }
 
 SchemaPtr monitor_schema() {
@@ -505,6 +509,7 @@ Schema build() {
                    optional("coupling", coupling_schema(), "coupling of participants"),
                    with_default("participants", participants_schema(), "{}",
                                 "programs of the participants (default: derived from the scene)"),
+                   optional("hosts", hosts_schema(), "hosts of a run across machines (or `run --hosts FILE`)"),
                    with_default("monitors", list(monitor_schema()), "[]", "monitored time series"),
                    with_default("metrics", list(metric_schema()), "[]", "derived metrics"),
                    with_default("study", study_schema(), "{}", "refinement and variant studies"),

@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <cstdarg>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <string>
 
 #include "fem/errors.hpp"
@@ -55,7 +57,11 @@ void XdmfWriter::open(const std::string& h5_path, const std::string& xdmf_path, 
   n_nodes_ = int(nodes.size());
   n_cells_ = int(topology.size()) / nodes_per_cell_;
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors are reported by us
-  h5_file_ = H5Fcreate(h5_path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  // Made under another name and renamed once its superblock and mesh are on disk: a process
+  // killed in between leaves no file without an HDF5 signature under the name the XDMF reads
+  // (caught by orchestrator_kill_trials, a SIGKILL 0.8 s into a run).
+  const std::string partial = h5_path + ".part";
+  h5_file_ = H5Fcreate(partial.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
   if (h5_file_ < 0) throw UserError("cannot create '" + h5_path + "': check that the folder exists and is writable");
   h5_name_ = h5_path.substr(h5_path.find_last_of('/') + 1);
   reference_.reserve(size_t(n_nodes_) * 3);
@@ -70,6 +76,8 @@ void XdmfWriter::open(const std::string& h5_path, const std::string& xdmf_path, 
     H5Sclose(space);
   }
   H5Fflush(h5_file_, H5F_SCOPE_GLOBAL);
+  if (std::rename(partial.c_str(), h5_path.c_str()) != 0)
+    throw UserError("cannot rename '" + partial + "' to '" + h5_path + "': " + std::strerror(errno));
 
   xdmf_ = std::fopen(xdmf_path.c_str(), "w");
   if (!xdmf_) throw UserError("cannot create '" + xdmf_path + "'");

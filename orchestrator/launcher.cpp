@@ -52,11 +52,35 @@ std::string Launcher::find_executable(const std::string& name) {
 
 void Launcher::start(const std::string& name, const std::string& executable, const std::vector<std::string>& args,
                      const std::map<std::string, std::string>& env, const std::string& log) {
-  const std::string exe = find_executable(executable);
+  ChildProcess c;
+  c.name = name;
+  c.executable = find_executable(executable);
+  c.log = log;
+  spawn(c, args, env, false);
+}
+
+void Launcher::start_remote(const std::string& name, const std::string& host, const std::vector<std::string>& argv,
+                            const std::string& log) {
+  ChildProcess c;
+  c.name = name;
+  c.host = host;
+  c.executable = find_executable(argv.at(0));
+  c.log = log;
+  spawn(c, std::vector<std::string>(argv.begin() + 1, argv.end()), {}, true);
+}
+
+void Launcher::spawn(ChildProcess c, const std::vector<std::string>& args, const std::map<std::string, std::string>& env,
+                     bool session) {
+  const std::string& exe = c.executable;
+  const std::string& log = c.log;
+  int pipe_fds[2] = {-1, -1};
+  if (session && pipe2(pipe_fds, O_CLOEXEC) != 0)
+    throw UserError("cannot start '" + c.name + "': " + std::strerror(errno));
   const pid_t parent = getpid();
   pid_t pid = fork();
-  if (pid < 0) throw UserError("cannot start '" + name + "': " + std::strerror(errno));
+  if (pid < 0) throw UserError("cannot start '" + c.name + "': " + std::strerror(errno));
   if (pid == 0) {
+    if (session) dup2(pipe_fds[0], 0);  // dup2 clears close-on-exec on the copy
     int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     if (fd >= 0) {
       dup2(fd, 1);
@@ -78,7 +102,13 @@ void Launcher::start(const std::string& name, const std::string& executable, con
     std::fprintf(stderr, "orchestrator: cannot execute %s: %s\n", exe.c_str(), std::strerror(errno));
     _exit(127);
   }
-  children_.push_back({name, exe, log, pid, true, 0, 0, 0});
+  c.pid = pid;
+  c.running = true;
+  if (session) {
+    close(pipe_fds[0]);
+    c.session_fd = pipe_fds[1];
+  }
+  children_.push_back(c);
 }
 
 bool Launcher::poll() {
@@ -90,6 +120,7 @@ bool Launcher::poll() {
     pid_t r = wait4(c.pid, &status, WNOHANG, &usage);
     if (r != c.pid) continue;
     c.running = false;
+    if (c.session_fd >= 0) close(c.session_fd), c.session_fd = -1;
     c.peak_memory_mb = double(usage.ru_maxrss) / 1024.0;  // Linux reports kilobytes
     c.ended_at = now_s() - t0_;
     if (WIFEXITED(status)) c.exit_code = WEXITSTATUS(status);
@@ -106,8 +137,11 @@ bool Launcher::any_running() const {
 }
 
 void Launcher::stop_all(double grace_s) {
-  for (auto& c : children_)
-    if (c.running) kill(c.pid, SIGTERM);
+  for (auto& c : children_) {
+    if (!c.running) continue;
+    if (c.session_fd >= 0) close(c.session_fd), c.session_fd = -1;  // the far side sends TERM
+    else if (c.host.empty()) kill(c.pid, SIGTERM);
+  }
   const double until = now_s() + grace_s;
   while (any_running() && now_s() < until) {
     poll();

@@ -9,6 +9,7 @@
 #include "base/version.hpp"
 #include "config/case_schema.hpp"
 #include "config/resources.hpp"
+#include "orchestrator/hosts.hpp"
 #include "orchestrator/plan.hpp"
 #include "orchestrator/run.hpp"
 #include "orchestrator/sweep.hpp"
@@ -19,21 +20,24 @@ using namespace asperity::orchestrator;
 namespace {
 const char* kUsage =
     "usage: orchestrator COMMAND ...   (--help, --version)\n"
-    "  validate CASE [--set key=value]...     check a case; nothing is launched\n"
-    "  plan CASE [--set key=value]...         the participants the scene needs (JSON)\n"
-    "  run CASE [--out DIR [--force]] [--set key=value]... [--restart-from RUN_DIR]\n"
+    "  validate CASE [--set key=value]... [--hosts FILE]\n"
+    "                                         check a case (and reach its hosts); nothing is launched\n"
+    "  plan CASE [--set key=value]... [--hosts FILE]\n"
+    "                                         the participants the scene needs and their hosts (JSON)\n"
+    "  run CASE [--out DIR [--force]] [--set key=value]... [--restart-from RUN_DIR] [--hosts FILE]\n"
     "                                         run it; results, logs, plots in DIR; a coupled run\n"
     "                                         continues from the last restart state of RUN_DIR\n"
     "                                         (the fluid's grid may differ: it is interpolated);\n"
     "                                         without --out a new runs/NAME-TIME; an existing run\n"
-    "                                         directory as --out only with --force (replaced)\n"
+    "                                         directory as --out only with --force (replaced);\n"
+    "                                         --hosts places participants on machines (docs/hosts.md)\n"
     "  plot DIR                               (re)draw the plots and results.xdmf of a run\n"
     "  sweep CASE --set key=v1,v2,... [--set key2=a,b] [--fix key=value]... [--metric NAME] [--out DIR [--force]]\n"
     "                                         run every combination, collect sweep.csv, plot\n";
 
 struct Args {
   std::vector<std::string> positional, sets, fixed;
-  std::string out, metric, restart_from;
+  std::string out, metric, restart_from, hosts;
   bool force = false;
 };
 
@@ -50,10 +54,11 @@ Args parse(int argc, char** argv, int from) {
     else if (s == "--out") a.out = value();
     else if (s == "--metric") a.metric = value();
     else if (s == "--restart-from") a.restart_from = value();
+    else if (s == "--hosts") a.hosts = value();
     else if (s == "--force") a.force = true;
     else if (!s.empty() && s[0] == '-')
       throw UserError("unknown option '" + s + "'" +
-                      did_you_mean(s, {"--set", "--out", "--fix", "--metric", "--restart-from", "--force"}));
+                      did_you_mean(s, {"--set", "--out", "--fix", "--metric", "--restart-from", "--force", "--hosts"}));
     else a.positional.push_back(s);
   }
   return a;
@@ -83,7 +88,7 @@ int main(int argc, char** argv) {
     };
     if (cmd == "validate") {
       std::string path = need_case();
-      if (!validate_case(path, a.sets)) return 2;
+      if (!validate_case(path, a.sets, a.hosts)) return 2;
       std::cout << path << ": ok\n";
       const cfg::CaseFile c = cfg::CaseFile::load(path, a.sets, cfg::case_schema());
       for (const cfg::ResourceEstimate& e : cfg::estimate_resources(c))
@@ -94,12 +99,21 @@ int main(int argc, char** argv) {
     }
     if (cmd == "plan") {
       std::string path = need_case();
-      if (!validate_case(path, a.sets)) return 2;
-      Plan p = make_plan(cfg::CaseFile::load(path, a.sets, cfg::case_schema()));
-      nlohmann::json j = {{"coupled", p.coupled}, {"participants", nlohmann::json::array()}};
-      for (const auto& q : p.participants)
-        j["participants"].push_back({{"name", q.name}, {"executable", q.executable}, {"role", q.role}});
+      if (!validate_case(path, a.sets, a.hosts)) return 2;
       const cfg::CaseFile c = cfg::CaseFile::load(path, a.sets, cfg::case_schema());
+      Plan p = make_plan(c);
+      const Placement where = place(c, p, a.hosts);
+      nlohmann::json j = {{"coupled", p.coupled}, {"participants", nlohmann::json::array()}};
+      for (const auto& q : p.participants) {
+        j["participants"].push_back({{"name", q.name}, {"executable", q.executable}, {"role", q.role}});
+        if (!where.hosts.hosts.empty()) j["participants"].back()["host"] = where.host_of.at(q.name);
+      }
+      if (!where.hosts.hosts.empty()) {
+        j["launcher"] = where.hosts.launcher;
+        j["orchestrator_host"] = where.local_host;
+        for (const Host& h : where.hosts.hosts)
+          j["hosts"][h.name] = {{"address", h.address}, {"shared_fs", h.shared_fs}};
+      }
       for (const cfg::ResourceEstimate& e : cfg::estimate_resources(c))
         j["estimate"][e.body] = {{"cells", std::llround(e.cells)}, {"unknowns", std::llround(e.unknowns)},
                                  {"memory_bytes", e.bytes}};
@@ -114,6 +128,7 @@ int main(int argc, char** argv) {
       o.overrides = a.sets;
       o.restart_from = a.restart_from;
       o.force = a.force;
+      o.hosts_file = a.hosts;
       return run_case(o).exit_code;
     }
     if (cmd == "plot") {

@@ -56,7 +56,7 @@ Plan make_plan(const cfg::CaseFile& c) {
       if (d.name == name) pp = d;
     if (name == "fluid") pp = {name, "fluid_solver", "fluid", {}};
     if (programs[name]) {
-      pp.executable = programs[name]["executable"].as<std::string>();
+      if (programs[name]["executable"]) pp.executable = programs[name]["executable"].as<std::string>();
       for (const auto& a : programs[name]["args"]) pp.args.push_back(a.as<std::string>());
     }
     if (pp.executable.empty())

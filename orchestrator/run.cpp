@@ -1,5 +1,6 @@
 #include "orchestrator/run.hpp"
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -13,6 +14,7 @@
 #include <map>
 #include <optional>
 #include <random>
+#include <set>
 #include <thread>
 
 #include "base/run_context.hpp"
@@ -20,10 +22,13 @@
 #include "config/case_schema.hpp"
 #include "config/run_dir.hpp"
 #include "coupling_lib/binding/case_config.hpp"
+#include "coupling_lib/core/curve_keys.hpp"
 #include "orchestrator/coupled_report.hpp"
+#include "orchestrator/hosts.hpp"
 #include "orchestrator/launcher.hpp"
 #include "orchestrator/plan.hpp"
 #include "orchestrator/progress_view.hpp"
+#include "orchestrator/remote.hpp"
 #include "orchestrator/restart.hpp"
 
 #ifndef ASPERITY_SOURCE_DIR
@@ -61,11 +66,17 @@ std::vector<std::string> last_lines(const std::string& path, size_t n) {
   return lines;
 }
 
-cfg::CaseFile load_checked(const std::string& path, const std::vector<std::string>& overrides) {
+cfg::CaseFile load_checked(const std::string& path, const std::vector<std::string>& overrides,
+                           const std::string& hosts_file = "", Placement* placement = nullptr) {
   cfg::CaseFile c = cfg::CaseFile::load(path, overrides, cfg::case_schema());
   cfg::check_scene(c, overrides);
   if (c.root()["coupling"]) coupling::coupling_config_from_case(c);
   const Plan plan = make_plan(c);
+  const Placement where = place(c, plan, hosts_file);
+  if (where.distributed && !plan.coupled)
+    throw UserError(path + ": a single-field run has one participant; it runs where the orchestrator does "
+                           "(leave out the hosts, or run the orchestrator on that host)");
+  if (placement) *placement = where;
   // Every program the run would start exists (run checks it too; validate must not pass less).
   for (const auto& p : plan.participants) {
     try {
@@ -160,9 +171,12 @@ void print_summary(const json& s, const std::string& dir, const cfg::CaseFile& c
 
 }  // namespace
 
-bool validate_case(const std::string& path, const std::vector<std::string>& overrides) {
+bool validate_case(const std::string& path, const std::vector<std::string>& overrides,
+                   const std::string& hosts_file) {
   try {
-    load_checked(path, overrides);
+    Placement where;
+    load_checked(path, overrides, hosts_file, &where);
+    check_hosts_reachable(where);
     return true;
   } catch (const UserError& e) {
     std::cerr << e.what() << "\n";
@@ -216,18 +230,21 @@ struct Run {
   std::vector<std::string> overrides;
   cfg::CaseFile c;
   Plan plan;
+  Placement where;
   RestartPoint restart;
   std::string dir, progress;
   std::map<std::string, std::string> env;
   std::string failed, reason;  // who stopped the run, and why
+  std::string failed_host;     // its host (distributed runs)
   json summary;
 };
 
 // The case validated, the plan made and a restart point found; an exit code if any fails.
 std::optional<int> load_scene(Run& r) {
   try {
-    r.c = load_checked(r.o.case_path, r.overrides);
+    r.c = load_checked(r.o.case_path, r.overrides, r.o.hosts_file, &r.where);
     r.plan = make_plan(r.c);
+    check_hosts_reachable(r.where);
     if (!r.o.restart_from.empty()) {
       if (!r.plan.coupled) throw UserError("--restart-from: only coupled runs restart so far");
       std::vector<std::string> names;
@@ -237,7 +254,7 @@ std::optional<int> load_scene(Run& r) {
       char buf[64];
       std::snprintf(buf, sizeof buf, "coupling.start=%.17g", r.restart.t);
       r.overrides.push_back(buf);
-      r.c = load_checked(r.o.case_path, r.overrides);
+      r.c = load_checked(r.o.case_path, r.overrides, r.o.hosts_file, &r.where);
     }
   } catch (const UserError& e) {
     std::cerr << e.what() << "\n";
@@ -309,6 +326,55 @@ std::optional<int> prepare_run_directory(Run& r, RunOutcome& out) {
   return std::nullopt;
 }
 
+// Where a participant on `h` writes: the run directory itself, or its copy under the host's
+// workdir (gathered at the end).
+std::string dir_on_host(const Run& r, const Host& h) {
+  return h.shared_fs ? r.dir : h.workdir + "/" + fs::path(r.dir).filename().string();
+}
+
+// Each participant its own key pair and the public keys of all others.
+std::map<std::string, coupling::RunKeys> make_run_keys(const Plan& plan) {
+  std::map<std::string, coupling::RunKeys> keys;
+  for (const auto& p : plan.participants) keys[p.name].self = p.name, keys[p.name].own = coupling::make_curve_key_pair();
+  for (auto& [name, k] : keys)
+    for (const auto& [other, o] : keys)
+      if (other != name) k.peers[other] = o.own.public_key;
+  return keys;
+}
+
+// The participant's keys where it runs, readable only by the user; returns the path.
+std::string hand_over_keys(const Run& r, const std::string& name, const coupling::RunKeys& k) {
+  const Host& h = r.where.host(name);
+  const std::string dir = dir_on_host(r, h), path = dir + "/.keys/" + name;
+  if (r.where.is_local(name)) {
+    fs::create_directories(dir + "/.keys");
+    fs::permissions(dir + "/.keys", fs::perms::owner_all, fs::perm_options::replace);
+    const mode_t old = umask(077);
+    std::ofstream(path, std::ios::trunc) << k.text();
+    umask(old);
+  } else {
+    run_on(h, "umask 077 && mkdir -p " + shell_quote(dir + "/.keys") + " " + shell_quote(dir + "/reports") + " " +
+                  shell_quote(dir + "/logs") + " && cat > " + shell_quote(path),
+           k.text());
+  }
+  return path;
+}
+
+// The variables that choose numerical kernels and threads: a participant on another host gets
+// the orchestrator's, so that it computes what it would compute here (OPENBLAS_CORETYPE picks
+// the BLAS kernels: without it the Turek-Hron forces differed in the 14th digit).
+std::map<std::string, std::string> numerics_environment() {
+  std::map<std::string, std::string> out;
+  for (char** e = environ; *e; ++e) {
+    const std::string kv = *e;
+    const auto eq = kv.find('=');
+    const std::string k = kv.substr(0, eq);
+    for (const char* prefix : {"OPENBLAS_", "OMP_", "MKL_", "GOTO_", "PETSC_", "MUMPS_"})
+      if (k.rfind(prefix, 0) == 0 && eq != std::string::npos) out[k] = kv.substr(eq + 1);
+  }
+  return out;
+}
+
 // Starts every planned participant; participants.json says what was launched.
 void launch(Run& r, Launcher& launcher) {
   const std::string case_abs = fs::absolute(r.o.case_path).string();
@@ -318,22 +384,69 @@ void launch(Run& r, Launcher& launcher) {
   std::cout << "\n  run directory: " << r.dir << "\n";
   try {
     json started = json::array();
+    const bool spread = r.where.distributed;
+    std::map<std::string, coupling::RunKeys> keys;
+    if (spread) keys = make_run_keys(r.plan);
     for (const auto& p : r.plan.participants) {
+      const Host* h = spread ? &r.where.host(p.name) : nullptr;
+      const std::string dir = h ? dir_on_host(r, *h) : r.dir;
       std::vector<std::string> args{case_abs};
       if (r.plan.coupled)
-        args.insert(args.end(), {"--participant", p.name, "--report", r.dir + "/reports/" + p.name + ".json"});
+        args.insert(args.end(), {"--participant", p.name, "--report", dir + "/reports/" + p.name + ".json"});
       else args.insert(args.end(), {"--out", r.dir});
       args.insert(args.end(), p.args.begin(), p.args.end());
       for (const auto& s : r.overrides) args.insert(args.end(), {"--set", s});
-      launcher.start(p.name, p.executable, args, r.env, r.dir + "/logs/" + p.name + ".log");
+      std::map<std::string, std::string> env = r.env;
+      if (h) {  // its host's name, address, DDS on that address with every host a peer, its keys
+        if (!r.where.is_local(p.name)) env.merge(numerics_environment());
+        env[env::host] = h->name;
+        env[env::bind_address] = h->address;
+        env["CYCLONEDDS_URI"] = dds_config(*h, r.where.hosts);
+        env[env::run_dir] = dir;
+        env[env::progress_file] = dir + "/progress.jsonl";
+        env[env::curve_keys] = hand_over_keys(r, p.name, keys.at(p.name));
+      }
+      const std::string log = r.dir + "/logs/" + p.name + ".log";
+      if (!h || r.where.is_local(p.name)) {
+        launcher.start(p.name, p.executable, args, env, log);
+      } else {
+        std::string exe = Launcher::find_executable(p.executable);
+        if (!h->bin_dir.empty()) exe = h->bin_dir + "/" + fs::path(exe).filename().string();
+        launcher.start_remote(p.name, h->name, ssh_argv(*h, participant_command(dir, env, exe, args, 3.0)), log);
+      }
       const auto& ch = launcher.children().back();
       started.push_back({{"name", p.name}, {"executable", ch.executable}, {"pid", ch.pid}, {"args", args}});
+      if (h) started.back()["host"] = h->name;
     }
     RunDirectory(r.dir).write_text("participants.json", started.dump(2) + "\n");
   } catch (const UserError& e) {
     r.failed = "orchestrator";
     r.reason = e.what();
   }
+}
+
+// A participant that lost its peer may only report the loss of a host: if a session to another
+// host breaks (ssh ends with 255, which it does within about 3 s of a cut link), the host is the
+// cause. Waits that long for it.
+void blame_lost_host(Run& r, Launcher& launcher) {
+  const double until = now_s() + 4.0;
+  for (;;) {
+    launcher.poll();
+    for (const auto& ch : launcher.children())
+      if (!ch.host.empty() && !ch.running && ch.exit_code == 255) {
+        const Host& h = *r.where.hosts.find(ch.host);
+        r.failed = ch.name;
+        r.failed_host = h.name;
+        r.reason = "lost the connection to host '" + h.name + "' (" + h.address + "), where participant '" + ch.name +
+                   "' ran: the host or its link went away";
+        return;
+      }
+    bool sessions = false;
+    for (const auto& ch : launcher.children()) sessions = sessions || (!ch.host.empty() && ch.running);
+    if (!sessions || now_s() > until) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  r.failed_host = r.where.host_of.at(r.failed);
 }
 
 // Shows progress until every participant ended, one failed, or a signal came; then stops the
@@ -357,8 +470,34 @@ void follow(Run& r, Launcher& launcher, ProgressView& view) {
         break;
       }
   }
+  if (r.where.distributed && r.failed != "orchestrator" && !r.failed.empty()) blame_lost_host(r, launcher);
   launcher.stop_all(3.0);
   view.finish();
+}
+
+// After a distributed run: the keys removed everywhere, and the results of hosts that do not
+// share the file system copied into the run directory (not from a host that was lost). True if
+// anything was gathered.
+bool collect_from_hosts(Run& r) {
+  if (!r.where.distributed) return false;
+  bool gathered = false;
+  std::set<std::string> done;
+  for (const auto& [q, name] : r.where.host_of) {
+    if (name == r.where.local_host || !done.insert(name).second || name == r.failed_host) continue;
+    const Host& h = *r.where.hosts.find(name);
+    try {
+      run_on(h, "rm -rf " + shell_quote(dir_on_host(r, h) + "/.keys"));
+      if (h.shared_fs) continue;
+      const std::string error = gather_results(h, dir_on_host(r, h), r.dir);
+      if (!error.empty()) throw UserError(error);
+      gathered = true;
+    } catch (const UserError& e) {
+      std::cerr << "asperity: " << e.what() << "\n";
+      r.summary["gather_errors"].push_back(e.what());
+    }
+  }
+  fs::remove_all(r.dir + "/.keys");
+  return gathered;
 }
 
 // The status of the run: ok, interrupted (a signal), or failed with who, why and the end of its log.
@@ -379,6 +518,7 @@ void summarize_status(Run& r, const Launcher& launcher) {
       why += ": " + r.summary["reason"].get<std::string>();
     r.summary["reason"] = why;
     r.summary["failed_participant"] = r.failed;
+    if (!r.failed_host.empty()) r.summary["failed_host"] = r.failed_host;
     for (const auto& ch : launcher.children())
       if (ch.name == r.failed) r.summary["last_log_lines"] = last_lines(ch.log, 12);
   } else if (r.plan.coupled) {
@@ -403,6 +543,8 @@ void summarize_coupled(Run& r, const Launcher& launcher, const ProgressView& vie
   for (const auto& ch : launcher.children()) {
     json p = {{"wall_s", ch.ended_at}, {"exit_code", ch.exit_code},
               {"peak_memory_mb", std::round(ch.peak_memory_mb * 10) / 10}};
+    if (!ch.host.empty()) p["peak_memory_mb"] = nullptr;  // that of the ssh client, not of the participant
+    if (r.where.distributed) p["host"] = r.where.host_of.at(ch.name);
     std::ifstream rf(r.dir + "/reports/" + ch.name + ".json");
     if (rf) {
       json rep;
@@ -465,8 +607,15 @@ RunOutcome run_case(const RunOptions& o) {
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
   std::signal(SIGHUP, SIG_DFL);
-  summarize_status(r, launcher);
-  if (r.plan.coupled) summarize_coupled(r, launcher, view);
+  if (collect_from_hosts(r)) {  // their progress lines too
+    ProgressView all(r.progress, false);
+    all.update();
+    summarize_status(r, launcher);
+    if (r.plan.coupled) summarize_coupled(r, launcher, all);
+  } else {
+    summarize_status(r, launcher);
+    if (r.plan.coupled) summarize_coupled(r, launcher, view);
+  }
   r.summary["wall_s"] = now_s() - t0;
   r.summary["orchestrator"] = {{"participants_launched", [&] {
                                   json a = json::array();

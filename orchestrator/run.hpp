@@ -13,6 +13,7 @@ struct RunOptions {
   bool post_process = true;  // plots and the combined XDMF
   std::string restart_from;  // a run directory whose checkpoint/ the run starts from
   bool force = false;        // --out may be an existing run directory: its contents are replaced
+  std::string hosts_file;    // --hosts: where participants run (else the case's hosts:, else here)
 };
 
 struct RunOutcome {
@@ -24,7 +25,10 @@ struct RunOutcome {
 RunOutcome run_case(const RunOptions& options);
 // Validation as `run` does it before launching: schema, cross-references, coupling, plan.
 // Prints the problem and returns false if there is one.
-bool validate_case(const std::string& path, const std::vector<std::string>& overrides);
+// With `hosts_file` (or a hosts: section) the placement is checked too, and each host the run
+// would use is reached to confirm its address is its own.
+bool validate_case(const std::string& path, const std::vector<std::string>& overrides,
+                   const std::string& hosts_file = "");
 // Plots and results.xdmf of a run directory (tools/run_post.py).
 int post_process(const std::string& run_dir);
 // `orchestrator plot RUN_DIR`: post-processes a run directory again and lists what it wrote;

@@ -65,3 +65,9 @@ add_test(NAME layers_link_what_they_promise
   COMMAND ${ASPERITY_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/install/check_layers.py ${CMAKE_BINARY_DIR})
 add_subdirectory(fpi)
 add_subdirectory(wet)
+
+# Runs across hosts (network namespaces joined by a bridge, sshd in each; root only).
+add_executable(rogue_peer hosts/rogue_peer.cpp)
+target_include_directories(rogue_peer PRIVATE ${CMAKE_SOURCE_DIR})
+target_link_libraries(rogue_peer PRIVATE asperity_coupling_wire asperity::zmq)
+add_subdirectory(hosts)

@@ -25,7 +25,23 @@ Channel::~Channel() {
   if (!closed_) close(true, "participant '" + self_ + "' stopped without finalize()");
 }
 
-void Channel::announce() { discovery_->announce({self_, transport_->endpoint(), this_host(), (long long)getpid()}); }
+void Channel::announce() {
+  discovery_->announce({self_, transport_->endpoint(), this_host(), transport_->network_endpoint(), (long long)getpid()});
+  if (!transport_->network_endpoint().empty())
+    log_.info("listening on " + transport_->network_endpoint() + " (CURVE) and " + transport_->endpoint());
+}
+
+namespace {
+// Peers on this host over loopback, others over the network socket they announced.
+std::string endpoint_for(const PeerInfo& peer, const std::string& self) {
+  if (peer.host == this_host()) return peer.endpoint;
+  if (peer.network_endpoint.empty())
+    throw CouplingError("participant '" + peer.name + "' runs on host '" + peer.host +
+                        "' and listens on loopback only, so '" + self + "' on host '" + this_host() +
+                        "' cannot reach it: give both hosts addresses in the hosts file, or place them on one host");
+  return peer.network_endpoint;
+}
+}  // namespace
 
 void Channel::connect(const std::vector<std::string>& peers) {
   auto t0 = Clock::now();
@@ -33,10 +49,11 @@ void Channel::connect(const std::vector<std::string>& peers) {
   for (const auto& p : peers) {
     for (;;) {
       if (auto info = discovery_->find(p)) {
-        transport_->connect(p, info->endpoint);
+        const std::string endpoint = endpoint_for(*info, self_);
+        transport_->connect(p, endpoint);
         info_[p] = *info;
         peers_.insert(p);
-        log_.debug("connected to " + p + " at " + info->endpoint);
+        log_.debug("connected to " + p + " at " + endpoint);
         break;
       }
       double waited = std::chrono::duration<double>(Clock::now() - t0).count();

@@ -16,6 +16,7 @@
 namespace asperity::coupling {
 
 std::string this_host() {
+  if (!RunContext::get().host_name.empty()) return RunContext::get().host_name;
   char buf[256] = {0};
   gethostname(buf, sizeof buf - 1);
   return buf;
@@ -70,6 +71,7 @@ class DdsDiscovery final : public Discovery {
     a.run_id = run.data();
     a.name = const_cast<char*>(self.name.c_str());
     a.endpoint = const_cast<char*>(self.endpoint.c_str());
+    a.network_endpoint = const_cast<char*>(self.network_endpoint.c_str());
     a.host = const_cast<char*>(self.host.c_str());
     a.pid = self.pid;
     check(dds_write(writer_, &a), "announcing this participant");
@@ -115,7 +117,7 @@ class DdsDiscovery final : public Discovery {
         auto* a = static_cast<asperity_discovery_Announcement*>(samples[i]);
         if (run_id_ != a->run_id) continue;
         Entry& e = peers_[a->name];
-        e.info = {a->name, a->endpoint, a->host, a->pid};
+        e.info = {a->name, a->endpoint, a->host, a->network_endpoint, a->pid};
         handle_name_[infos[i].instance_handle] = a->name;
       }
       auto h = handle_name_.find(infos[i].instance_handle);

@@ -10,6 +10,7 @@ namespace asperity::coupling {
 
 struct PeerInfo {
   std::string name, endpoint, host;
+  std::string network_endpoint;  // "" when it listens on loopback only
   long long pid = 0;
 };
 
@@ -31,6 +32,8 @@ std::unique_ptr<Discovery> make_inproc_discovery(const std::string& run_id);
 
 // True if a process of this host with this pid no longer runs (or is a zombie).
 bool local_process_gone(long long pid);
+// The host's name in the run: the hosts file's (ASPERITY_HOST, set by the orchestrator; hosts
+// may share a system host name, e.g. containers), else the system's.
 std::string this_host();
 
 }  // namespace asperity::coupling

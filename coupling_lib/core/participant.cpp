@@ -238,8 +238,17 @@ void Participant::Impl::initialize() {
   co.run_id = options_.run_id;
   co.peer_timeout_s = config_.peer_timeout_s;
   co.discovery_timeout_s = options_.discovery_timeout_s;
-  auto transport =
-      options_.in_process ? make_inproc_transport(name_, options_.run_id) : make_zmq_transport(name_, options_.host);
+  std::unique_ptr<Transport> transport;
+  if (options_.in_process) {
+    transport = make_inproc_transport(name_, options_.run_id);
+  } else {
+    ZmqTransportOptions to;
+    to.name = name_;
+    to.loopback = options_.host;
+    to.network_address = RunContext::get().bind_address;
+    if (!RunContext::get().curve_keys.empty()) to.keys = RunKeys::load(RunContext::get().curve_keys);
+    transport = make_zmq_transport(to);
+  }
   auto discovery = options_.in_process ? make_inproc_discovery(options_.run_id) : make_dds_discovery(options_.run_id);
   channel_ = std::make_unique<Channel>(name_, co, std::move(transport), std::move(discovery));
   try {

@@ -1,0 +1,45 @@
+#include "config/hosts_schema.hpp"
+
+namespace asperity::cfg {
+
+SchemaPtr hosts_schema() {
+  auto ssh = object({optional("user", string(), "login name (default: the orchestrator's user)"),
+                     with_default("port", range(integer(), 1, 65535), "22", "sshd's port"),
+                     optional("key", string(), "private key file (ssh -i)"),
+                     optional("known_hosts", string(), "known-hosts file holding the host's key (default: ssh's own)"),
+                     with_default("options", list(string()), "[]", "more ssh -o options, e.g. ConnectTimeout=5")},
+                    "How the ssh launcher logs in (OpenSSH client, key-only: BatchMode).");
+  auto host = object(
+      {required("name", string(), "the host's name in the run (participants name it in `host:`)"),
+       required("address", string(),
+                "its IP address on the network the hosts share: participants there bind ZeroMQ and DDS "
+                "to it (never 0.0.0.0); it must be one of the host's own addresses"),
+       with_default("shared_fs", boolean(), "true",
+                    "it sees the orchestrator's run directory at the same path; if false its participants "
+                    "write under `workdir` and the orchestrator gathers the results at the end"),
+       optional("workdir", string(), "where its participants write when shared_fs is false (absolute)"),
+       optional("bin_dir", string(), "where the asperity programs are on it (default: the same path as here)"),
+       optional("ssh", ssh, "login for the ssh launcher"),
+       optional("mpi_host", string(), "its name for mpirun --host (default: the address)")},
+      "One machine of the run.");
+  return object({with_default("launcher", choice({"local", "ssh", "mpirun"}), "ssh",
+                              "how participants on other hosts are started: ssh (one OpenSSH session "
+                              "each), mpirun (one OpenMPI MPMD launch, each participant an app context) or "
+                              "local (every host is this machine; for tests)"),
+                 required("hosts", list(host, 1), "the machines; the one whose address is this machine's runs the "
+                                                  "orchestrator and the participants that name no host")},
+                "Hosts of a run across several machines (docs/hosts.md).");
+}
+
+const Schema& hosts_file_schema() {
+  static const Schema s = [] {
+    Schema root = *object({with_default("parameters", map_of(any()), "{}", "unused in hosts files"),
+                           with_default("launcher", choice({"local", "ssh", "mpirun"}), "ssh", "see hosts.launcher"),
+                           required("hosts", hosts_schema()->fields[1].schema, "see hosts.hosts")},
+                          "A hosts file: the `hosts:` section of a case, on its own.");
+    return root;
+  }();
+  return s;
+}
+
+}  // namespace asperity::cfg

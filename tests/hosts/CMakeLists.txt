@@ -1,0 +1,12 @@
+# Runs across hosts, in a lab of network namespaces this machine builds for each test
+# (tests/hosts/hosts_lab.py): root only, skipped (77) elsewhere. Each test makes its own lab.
+set(lab_check ${ASPERITY_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_distributed.py $<TARGET_FILE:orchestrator>)
+add_test(NAME hosts_elastic_tube_over_ssh COMMAND ${lab_check} ${ASP_CASES}/coupling/elastic_tube.yaml
+  ${ASP_RUNS}/hosts_tube_ssh --place fluid=h1,solid=h2)
+add_test(NAME hosts_fsi1_over_ssh COMMAND ${lab_check} ${ASP_CASES}/verify/turek_hron_fsi1.yaml
+  ${ASP_RUNS}/hosts_fsi1_ssh --place fluid=h1,flag=h2)
+set_tests_properties(hosts_elastic_tube_over_ssh hosts_fsi1_over_ssh PROPERTIES SKIP_RETURN_CODE 77)
+add_test(NAME hosts_rogue_client_refused COMMAND ${ASPERITY_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_rogue.py
+  $<TARGET_FILE:orchestrator> $<TARGET_FILE:rogue_peer> ${ASP_CASES}/coupling/elastic_tube.yaml
+  ${ASP_RUNS}/hosts_rogue --set time.end=4)
+set_tests_properties(hosts_rogue_client_refused PROPERTIES SKIP_RETURN_CODE 77)
