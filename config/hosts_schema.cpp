@@ -3,7 +3,10 @@
 namespace asperity::cfg {
 
 SchemaPtr hosts_schema() {
-  auto ssh = object({optional("user", string(), "login name (default: the orchestrator's user)"),
+  auto ssh = object({optional("host", string(),
+                              "where to log in, if not at `address` (e.g. a login name on a management "
+                              "network; `validate` then checks that `address` is one of the host's)"),
+                     optional("user", string(), "login name (default: the orchestrator's user)"),
                      with_default("port", range(integer(), 1, 65535), "22", "sshd's port"),
                      optional("key", string(), "private key file (ssh -i)"),
                      optional("known_hosts", string(), "known-hosts file holding the host's key (default: ssh's own)"),

@@ -73,6 +73,7 @@ Hosts read_hosts(const cfg::CaseFile& file, const YAML::Node& section) {
     if (n["mpi_host"]) h.mpi_host = n["mpi_host"].as<std::string>();
     if (const YAML::Node s = n["ssh"]) {
       SshLogin l;
+      if (s["host"]) l.host = s["host"].as<std::string>();
       if (s["user"]) l.user = s["user"].as<std::string>();
       if (s["key"]) l.key = file.resolve_path(s["key"].as<std::string>());
       if (s["known_hosts"]) l.known_hosts = file.resolve_path(s["known_hosts"].as<std::string>());

@@ -13,6 +13,7 @@
 namespace asperity::orchestrator {
 
 struct SshLogin {
+  std::string host;  // login destination ("" = the host's address)
   std::string user, key, known_hosts;
   int port = 22;
   std::vector<std::string> options;

@@ -26,7 +26,7 @@ std::vector<std::string> ssh_argv(const Host& h, const std::string& command) {
   if (!l.key.empty()) a.insert(a.end(), {"-i", l.key, "-o", "IdentitiesOnly=yes"});
   if (!l.known_hosts.empty()) a.insert(a.end(), {"-o", "UserKnownHostsFile=" + l.known_hosts});
   for (const std::string& o : l.options) a.insert(a.end(), {"-o", o});
-  a.insert(a.end(), {"-p", std::to_string(l.port), (l.user.empty() ? "" : l.user + "@") + h.address, "--", command});
+  a.insert(a.end(), {"-p", std::to_string(l.port), (l.user.empty() ? "" : l.user + "@") + (l.host.empty() ? h.address : l.host), "--", command});
   return a;
 }
 
@@ -115,6 +115,48 @@ std::string gather_results(const Host& h, const std::string& remote_dir, const s
   }
   fs::remove_all(staging);
   return "";
+}
+
+std::string mpi_app_command(const MpiApp& app) {
+  std::string run = "env";
+  for (const auto& [k, v] : app.env) run += " " + shell_quote(k + "=" + v);
+  run += " " + shell_quote(app.executable);
+  for (const std::string& a : app.args) run += " " + shell_quote(a);
+  return "for v in $(env | sed -n 's/^\\(OMPI_[A-Za-z0-9_]*\\|PMIX_[A-Za-z0-9_]*\\|OPAL_[A-Za-z0-9_]*\\)=.*/\\1/p'); "
+         "do unset $v; done; cd " +
+         shell_quote(app.dir) + " || exit 96; mkdir -p logs; exec >> " + shell_quote(app.log) + " 2>&1; " + run +
+         " & c=$!; trap 'kill -TERM $c 2>/dev/null' TERM INT; wait $c; rc=$?; "
+         "if kill -0 $c 2>/dev/null; then wait $c; rc=$?; fi; echo $rc > " +
+         shell_quote(app.exit_file) + "; exit $rc";
+}
+
+std::vector<std::string> mpirun_argv(const Hosts& hosts, const std::vector<MpiApp>& apps, bool as_root) {
+  std::vector<std::string> a{"mpirun"};
+  if (as_root) a.push_back("--allow-run-as-root");
+  std::string networks;
+  for (const Host& h : hosts.hosts)
+    networks += (networks.empty() ? "" : ",") + h.address + (h.address.find(':') == std::string::npos ? "/32" : "/128");
+  // Its daemons talk over the hosts' addresses only; the participants use no MPI transport.
+  a.insert(a.end(), {"--mca", "oob_tcp_if_include", networks, "--mca", "btl", "self"});
+  for (const Host& h : hosts.hosts)
+    if (h.ssh) {
+      const SshLogin& l = *h.ssh;
+      std::string rsh = "-T -o BatchMode=yes -o ConnectTimeout=5 -o ServerAliveInterval=1 -o ServerAliveCountMax=2";
+      if (!l.key.empty()) rsh += " -i " + l.key + " -o IdentitiesOnly=yes";
+      if (!l.known_hosts.empty()) rsh += " -o UserKnownHostsFile=" + l.known_hosts;
+      if (!l.user.empty()) rsh += " -l " + l.user;
+      if (l.port != 22) rsh += " -p " + std::to_string(l.port);
+      for (const std::string& o : l.options) rsh += " -o " + o;
+      a.insert(a.end(), {"--mca", "plm_rsh_args", rsh});
+      break;
+    }
+  for (size_t i = 0; i < apps.size(); ++i) {
+    if (i) a.push_back(":");
+    const Host& h = *apps[i].host;
+    a.insert(a.end(), {"-np", "1", "--host", h.mpi_host.empty() ? h.address : h.mpi_host, "sh", "-c",
+                       mpi_app_command(apps[i])});
+  }
+  return a;
 }
 
 std::string dds_config(const Host& self, const Hosts& all) {

@@ -33,6 +33,22 @@ std::vector<std::string> remote_addresses(const Host& h);
 // appended to (progress.jsonl), others added. Returns "" or what went wrong.
 std::string gather_results(const Host& h, const std::string& remote_dir, const std::string& local_dir);
 
+// One participant of an mpirun launch: its own app context on its host.
+struct MpiApp {
+  const Host* host = nullptr;
+  std::string name, dir, executable, log, exit_file;
+  std::vector<std::string> args;
+  std::map<std::string, std::string> env;
+};
+
+// `mpirun` with one app context per participant (OpenMPI's MPMD syntax, `-np 1 --host H cmd :
+// ...`), its daemons started over ssh with the first host's login that has one. Each app runs its
+// participant through a shell that drops mpirun's own variables (the participant initialises MPI
+// as a program of its own: participants share no MPI communicator), writes the log and, at the
+// end, the exit code to `exit_file`, and passes TERM on.
+std::vector<std::string> mpirun_argv(const Hosts& hosts, const std::vector<MpiApp>& apps, bool as_root);
+std::string mpi_app_command(const MpiApp& app);
+
 // Cyclone DDS configuration, inline (CYCLONEDDS_URI takes XML), for a participant on `self`:
 // its address only, multicast off, unicast discovery of every host of the run.
 std::string dds_config(const Host& self, const Hosts& all);

@@ -326,6 +326,26 @@ std::optional<int> prepare_run_directory(Run& r, RunOutcome& out) {
   return std::nullopt;
 }
 
+constexpr const char* kMpirun = "mpirun";  // the launcher child of an mpirun launch
+
+// The process playing a participant: its own, or the mpirun that launched it.
+const ChildProcess& child_of(const Launcher& launcher, const std::string& name) {
+  const ChildProcess* mpirun = nullptr;
+  for (const auto& ch : launcher.children()) {
+    if (ch.name == name) return ch;
+    if (ch.name == kMpirun) mpirun = &ch;
+  }
+  if (!mpirun) throw std::logic_error("no process for participant " + name);
+  return *mpirun;
+}
+
+// A participant's exit code from an mpirun launch (-1 if it wrote none).
+int mpi_exit_code(const Run& r, const std::string& name) {
+  std::ifstream in(r.dir + "/logs/" + name + ".exit");
+  int code = -1;
+  return in >> code ? code : -1;
+}
+
 // Where a participant on `h` writes: the run directory itself, or its copy under the host's
 // workdir (gathered at the end).
 std::string dir_on_host(const Run& r, const Host& h) {
@@ -384,6 +404,7 @@ void launch(Run& r, Launcher& launcher) {
   std::cout << "\n  run directory: " << r.dir << "\n";
   try {
     json started = json::array();
+    std::vector<MpiApp> apps;
     const bool spread = r.where.distributed;
     std::map<std::string, coupling::RunKeys> keys;
     if (spread) keys = make_run_keys(r.plan);
@@ -407,16 +428,24 @@ void launch(Run& r, Launcher& launcher) {
         env[env::curve_keys] = hand_over_keys(r, p.name, keys.at(p.name));
       }
       const std::string log = r.dir + "/logs/" + p.name + ".log";
-      if (!h || r.where.is_local(p.name)) {
-        launcher.start(p.name, p.executable, args, env, log);
-      } else {
-        std::string exe = Launcher::find_executable(p.executable);
-        if (!h->bin_dir.empty()) exe = h->bin_dir + "/" + fs::path(exe).filename().string();
-        launcher.start_remote(p.name, h->name, ssh_argv(*h, participant_command(dir, env, exe, args, 3.0)), log);
+      std::string exe = Launcher::find_executable(p.executable);
+      if (h && !h->bin_dir.empty()) exe = h->bin_dir + "/" + fs::path(exe).filename().string();
+      if (h && r.where.hosts.launcher == "mpirun") {  // all at once, below
+        apps.push_back({h, p.name, dir, exe, dir + "/logs/" + p.name + ".log", dir + "/logs/" + p.name + ".exit", args, env});
+        started.push_back({{"name", p.name}, {"executable", exe}, {"args", args}, {"host", h->name}});
+        continue;
       }
+      if (!h || r.where.is_local(p.name)) launcher.start(p.name, p.executable, args, env, log);
+      else launcher.start_remote(p.name, h->name, ssh_argv(*h, participant_command(dir, env, exe, args, 3.0)), log);
       const auto& ch = launcher.children().back();
       started.push_back({{"name", p.name}, {"executable", ch.executable}, {"pid", ch.pid}, {"args", args}});
       if (h) started.back()["host"] = h->name;
+    }
+    if (!apps.empty()) {
+      const std::vector<std::string> argv = mpirun_argv(r.where.hosts, apps, geteuid() == 0);
+      launcher.start(kMpirun, argv[0], std::vector<std::string>(argv.begin() + 1, argv.end()), {},
+                     r.dir + "/logs/mpirun.log");
+      started.push_back({{"name", kMpirun}, {"pid", launcher.children().back().pid}, {"args", argv}});
     }
     RunDirectory(r.dir).write_text("participants.json", started.dump(2) + "\n");
   } catch (const UserError& e) {
@@ -446,7 +475,39 @@ void blame_lost_host(Run& r, Launcher& launcher) {
     if (!sessions || now_s() > until) break;
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
-  r.failed_host = r.where.host_of.at(r.failed);
+  if (r.where.host_of.count(r.failed)) r.failed_host = r.where.host_of.at(r.failed);
+}
+
+// Who of an mpirun launch failed: the participant whose exit code (logs/NAME.exit) is not 0 and
+// came first, else a host whose daemon mpirun lost (its log names the host).
+void blame_in_mpirun(Run& r) {
+  fs::file_time_type first{};
+  for (const auto& q : r.plan.participants) {
+    const std::string path = r.dir + "/logs/" + q.name + ".exit";
+    if (mpi_exit_code(r, q.name) > 0 && (r.failed == kMpirun || fs::last_write_time(path) < first)) {
+      first = fs::last_write_time(path);
+      r.failed = q.name;
+      r.reason = "participant '" + q.name + "' exited with code " + std::to_string(mpi_exit_code(r, q.name));
+    }
+  }
+  if (r.failed != kMpirun) {
+    r.failed_host = r.where.host_of.at(r.failed);
+    return;
+  }
+  for (const std::string& line : last_lines(r.dir + "/logs/mpirun.log", 200)) {
+    if (line.find("lost") == std::string::npos && line.find("unable to") == std::string::npos) continue;
+    for (const auto& q : r.plan.participants) {
+      const Host& h = r.where.host(q.name);
+      if (q.name == kMpirun || h.name == r.where.local_host) continue;
+      if (line.find(h.address) != std::string::npos || (!h.mpi_host.empty() && line.find(h.mpi_host) != std::string::npos)) {
+        r.failed = q.name;
+        r.failed_host = h.name;
+        r.reason = "mpirun lost host '" + h.name + "' (" + h.address + "), where participant '" + q.name + "' ran: " + line;
+        return;
+      }
+    }
+  }
+  r.reason += " (logs/mpirun.log says more)";
 }
 
 // Shows progress until every participant ended, one failed, or a signal came; then stops the
@@ -470,7 +531,8 @@ void follow(Run& r, Launcher& launcher, ProgressView& view) {
         break;
       }
   }
-  if (r.where.distributed && r.failed != "orchestrator" && !r.failed.empty()) blame_lost_host(r, launcher);
+  if (r.failed == kMpirun) blame_in_mpirun(r);
+  else if (r.where.distributed && r.failed != "orchestrator" && !r.failed.empty()) blame_lost_host(r, launcher);
   launcher.stop_all(3.0);
   view.finish();
 }
@@ -519,8 +581,8 @@ void summarize_status(Run& r, const Launcher& launcher) {
     r.summary["reason"] = why;
     r.summary["failed_participant"] = r.failed;
     if (!r.failed_host.empty()) r.summary["failed_host"] = r.failed_host;
-    for (const auto& ch : launcher.children())
-      if (ch.name == r.failed) r.summary["last_log_lines"] = last_lines(ch.log, 12);
+    const std::string log = r.dir + "/logs/" + r.failed + ".log";
+    if (fs::exists(log)) r.summary["last_log_lines"] = last_lines(log, 12);
   } else if (r.plan.coupled) {
     r.summary["status"] = "ok";
   }
@@ -540,12 +602,14 @@ void summarize_coupled(Run& r, const Launcher& launcher, const ProgressView& vie
   const double its_mean = windows ? double(its_total) / windows : 0;
   const std::string scheme = r.c.root()["coupling"]["scheme"].as<std::string>();
   long dofs = 0;
-  for (const auto& ch : launcher.children()) {
-    json p = {{"wall_s", ch.ended_at}, {"exit_code", ch.exit_code},
+  for (const auto& q : r.plan.participants) {
+    const ChildProcess& ch = child_of(launcher, q.name);
+    json p = {{"wall_s", ch.ended_at}, {"exit_code", ch.name == q.name ? ch.exit_code : mpi_exit_code(r, q.name)},
               {"peak_memory_mb", std::round(ch.peak_memory_mb * 10) / 10}};
-    if (!ch.host.empty()) p["peak_memory_mb"] = nullptr;  // that of the ssh client, not of the participant
-    if (r.where.distributed) p["host"] = r.where.host_of.at(ch.name);
-    std::ifstream rf(r.dir + "/reports/" + ch.name + ".json");
+    // A remote participant's memory is not the ssh client's or mpirun's.
+    if (!ch.host.empty() || ch.name != q.name) p["peak_memory_mb"] = nullptr;
+    if (r.where.distributed) p["host"] = r.where.host_of.at(q.name);
+    std::ifstream rf(r.dir + "/reports/" + q.name + ".json");
     if (rf) {
       json rep;
       rf >> rep;
@@ -557,9 +621,9 @@ void summarize_coupled(Run& r, const Launcher& launcher, const ProgressView& vie
       // `dofs` above, and one number is not reported under two names.
       if (rep.contains("extra"))
         for (auto it = rep["extra"].begin(); it != rep["extra"].end(); ++it)
-          if (it.value().is_number() && it.key() != "dofs") metrics[ch.name + "_" + it.key()] = it.value();
+          if (it.value().is_number() && it.key() != "dofs") metrics[q.name + "_" + it.key()] = it.value();
     }
-    participants[ch.name] = p;
+    participants[q.name] = p;
   }
   r.summary["participants"] = participants;
   r.summary["dofs"] = dofs;  // of all participants
@@ -572,7 +636,7 @@ void summarize_coupled(Run& r, const Launcher& launcher, const ProgressView& vie
   const bool serial = scheme.rfind("serial", 0) == 0;
   r.summary["coupling"].update(write_coupling_tables(r.dir, serial));
   std::vector<std::string> names;
-  for (const auto& ch : launcher.children()) names.push_back(ch.name);
+  for (const auto& q : r.plan.participants) names.push_back(q.name);
   std::string metrics_error;
   if (r.failed.empty()) {
     metrics.update(monitor_metrics(r.c, r.dir, names, metrics_error));

@@ -10,3 +10,13 @@ add_test(NAME hosts_rogue_client_refused COMMAND ${ASPERITY_PYTHON} ${CMAKE_CURR
   $<TARGET_FILE:orchestrator> $<TARGET_FILE:rogue_peer> ${ASP_CASES}/coupling/elastic_tube.yaml
   ${ASP_RUNS}/hosts_rogue --set time.end=4)
 set_tests_properties(hosts_rogue_client_refused PROPERTIES SKIP_RETURN_CODE 77)
+add_test(NAME hosts_lost_host_stops_and_restarts COMMAND ${ASPERITY_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_host_loss.py
+  $<TARGET_FILE:orchestrator> ${ASP_CASES}/coupling/layer_on_substrate.yaml ${ASP_RUNS}/hosts_lost
+  --cut-after-windows 12 --set time.end=10
+  --monitor layer:leak_rate --monitor substrate:glue_settlement --rtol 1e-7)
+set_tests_properties(hosts_lost_host_stops_and_restarts PROPERTIES SKIP_RETURN_CODE 77)
+add_test(NAME hosts_elastic_tube_over_mpirun COMMAND ${lab_check} ${ASP_CASES}/coupling/elastic_tube.yaml
+  ${ASP_RUNS}/hosts_tube_mpirun --place fluid=h1,solid=h2 --launcher mpirun)
+add_test(NAME hosts_fsi1_over_mpirun COMMAND ${lab_check} ${ASP_CASES}/verify/turek_hron_fsi1.yaml
+  ${ASP_RUNS}/hosts_fsi1_mpirun --place fluid=h1,flag=h2 --launcher mpirun)
+set_tests_properties(hosts_elastic_tube_over_mpirun hosts_fsi1_over_mpirun PROPERTIES SKIP_RETURN_CODE 77)
