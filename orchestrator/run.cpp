@@ -366,7 +366,7 @@ std::map<std::string, coupling::RunKeys> make_run_keys(const Plan& plan) {
 std::string hand_over_keys(const Run& r, const std::string& name, const coupling::RunKeys& k) {
   const Host& h = r.where.host(name);
   const std::string dir = dir_on_host(r, h), path = dir + "/.keys/" + name;
-  if (r.where.is_local(name)) {
+  if (r.where.is_local(name) || h.shared_fs) {  // written here, read there (one ssh login less)
     fs::create_directories(dir + "/.keys");
     fs::permissions(dir + "/.keys", fs::perms::owner_all, fs::perm_options::replace);
     const mode_t old = umask(077);
@@ -382,14 +382,16 @@ std::string hand_over_keys(const Run& r, const std::string& name, const coupling
 
 // The variables that choose numerical kernels and threads: a participant on another host gets
 // the orchestrator's, so that it computes what it would compute here (OPENBLAS_CORETYPE picks
-// the BLAS kernels: without it the Turek-Hron forces differed in the 14th digit).
-std::map<std::string, std::string> numerics_environment() {
+// the BLAS kernels: without it the Turek-Hron forces differed in the 14th digit). So do the
+// debugging switches and the test facilities (ASPERITY_TEST_*).
+std::map<std::string, std::string> forwarded_environment() {
   std::map<std::string, std::string> out;
   for (char** e = environ; *e; ++e) {
     const std::string kv = *e;
     const auto eq = kv.find('=');
     const std::string k = kv.substr(0, eq);
-    for (const char* prefix : {"OPENBLAS_", "OMP_", "MKL_", "GOTO_", "PETSC_", "MUMPS_"})
+    for (const char* prefix : {"OPENBLAS_", "OMP_", "MKL_", "GOTO_", "PETSC_", "MUMPS_", "ASPERITY_TEST_",
+                               env::debug, env::contact_trace})
       if (k.rfind(prefix, 0) == 0 && eq != std::string::npos) out[k] = kv.substr(eq + 1);
   }
   return out;
@@ -419,7 +421,7 @@ void launch(Run& r, Launcher& launcher) {
       for (const auto& s : r.overrides) args.insert(args.end(), {"--set", s});
       std::map<std::string, std::string> env = r.env;
       if (h) {  // its host's name, address, DDS on that address with every host a peer, its keys
-        if (!r.where.is_local(p.name)) env.merge(numerics_environment());
+        env.merge(forwarded_environment());
         env[env::host] = h->name;
         env[env::bind_address] = h->address;
         env["CYCLONEDDS_URI"] = dds_config(*h, r.where.hosts);
@@ -547,9 +549,9 @@ bool collect_from_hosts(Run& r) {
   for (const auto& [q, name] : r.where.host_of) {
     if (name == r.where.local_host || !done.insert(name).second || name == r.failed_host) continue;
     const Host& h = *r.where.hosts.find(name);
+    if (h.shared_fs) continue;  // its keys were in the run directory
     try {
       run_on(h, "rm -rf " + shell_quote(dir_on_host(r, h) + "/.keys"));
-      if (h.shared_fs) continue;
       const std::string error = gather_results(h, dir_on_host(r, h), r.dir);
       if (!error.empty()) throw UserError(error);
       gathered = true;

@@ -247,6 +247,7 @@ void Participant::Impl::initialize() {
     to.loopback = options_.host;
     to.network_address = RunContext::get().bind_address;
     if (!RunContext::get().curve_keys.empty()) to.keys = RunKeys::load(RunContext::get().curve_keys);
+    if (const char* d = std::getenv("ASPERITY_TEST_NETWORK_DELAY_MS")) to.network_delay_s = std::atof(d) / 1000;
     transport = make_zmq_transport(to);
   }
   auto discovery = options_.in_process ? make_inproc_discovery(options_.run_id) : make_dds_discovery(options_.run_id);

@@ -31,6 +31,10 @@ struct ZmqTransportOptions {
   std::string loopback = "127.0.0.1";  // peers on this host (plain TCP: it never leaves the host)
   std::string network_address;         // peers on other hosts: CURVE only ("": none)
   RunKeys keys;                        // required with a network address
+  // Test facility: messages from other hosts are handed on this long after they arrived, as a
+  // link of that one-way latency would (the lab's kernel has no netem). Each message is delayed
+  // from its own arrival, so messages in flight overlap as on a real link.
+  double network_delay_s = 0;
   std::size_t max_message_bytes = std::size_t(1) << 30;
 };
 // One socket on loopback and, with a network address, a CURVE-secured one there whose door

@@ -1,6 +1,9 @@
 #include <malloc.h>
 
+#include <algorithm>
+#include <chrono>
 #include <csignal>
+#include <deque>
 #include <map>
 #include <memory>
 #include <zmq.hpp>
@@ -78,11 +81,27 @@ class ZmqTransport final : public Transport {
     it->second.send(zmq::buffer(bytes), zmq::send_flags::none);
   }
   bool receive(std::string& sender, std::string& bytes, int timeout_ms) override {
-    zmq::pollitem_t items[2] = {{router_.handle(), 0, ZMQ_POLLIN, 0},
-                                {net_router_ ? net_router_->handle() : nullptr, 0, ZMQ_POLLIN, 0}};
-    if (zmq::poll(items, net_router_ ? 2 : 1, std::chrono::milliseconds(timeout_ms)) == 0) return false;
-    const bool from_network = !(items[0].revents & ZMQ_POLLIN);
-    return read(from_network ? *net_router_ : router_, from_network, sender, bytes);
+    if (o_.network_delay_s <= 0) return receive_now(sender, bytes, timeout_ms);
+    const auto until = Clock::now() + std::chrono::milliseconds(timeout_ms);
+    for (;;) {
+      const auto now = Clock::now();
+      if (!delayed_.empty() && delayed_.front().due <= now) {
+        sender = std::move(delayed_.front().sender);
+        bytes = std::move(delayed_.front().bytes);
+        delayed_.pop_front();
+        return true;
+      }
+      if (now >= until) return false;
+      auto wait = until - now;
+      if (!delayed_.empty()) wait = std::min(wait, delayed_.front().due - now);
+      const int ms = int(std::chrono::duration_cast<std::chrono::microseconds>(wait).count() / 1000);
+      Delayed d;
+      bool from_network = false;
+      if (!receive_now(d.sender, d.bytes, std::max(ms, 0), &from_network)) continue;
+      if (!from_network) return sender = std::move(d.sender), bytes = std::move(d.bytes), true;
+      d.due = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o_.network_delay_s));
+      delayed_.push_back(std::move(d));
+    }
   }
 
  private:
@@ -124,6 +143,21 @@ class ZmqTransport final : public Transport {
     return true;
   }
 
+  bool receive_now(std::string& sender, std::string& bytes, int timeout_ms, bool* network = nullptr) {
+    zmq::pollitem_t items[2] = {{router_.handle(), 0, ZMQ_POLLIN, 0},
+                                {net_router_ ? net_router_->handle() : nullptr, 0, ZMQ_POLLIN, 0}};
+    if (zmq::poll(items, net_router_ ? 2 : 1, std::chrono::milliseconds(timeout_ms)) == 0) return false;
+    const bool from_network = !(items[0].revents & ZMQ_POLLIN);
+    if (network) *network = from_network;
+    return read(from_network ? *net_router_ : router_, from_network, sender, bytes);
+  }
+
+  using Clock = std::chrono::steady_clock;
+  struct Delayed {
+    Clock::time_point due;
+    std::string sender, bytes;
+  };
+  std::deque<Delayed> delayed_;
   ZmqTransportOptions o_;
   std::string endpoint_, network_endpoint_;
   zmq::context_t ctx_;

@@ -20,3 +20,9 @@ add_test(NAME hosts_elastic_tube_over_mpirun COMMAND ${lab_check} ${ASP_CASES}/c
 add_test(NAME hosts_fsi1_over_mpirun COMMAND ${lab_check} ${ASP_CASES}/verify/turek_hron_fsi1.yaml
   ${ASP_RUNS}/hosts_fsi1_mpirun --place fluid=h1,flag=h2 --launcher mpirun)
 set_tests_properties(hosts_elastic_tube_over_mpirun hosts_fsi1_over_mpirun PROPERTIES SKIP_RETURN_CODE 77)
+# Each ms of one-way latency between the hosts costs 2 ms per coupling iteration (two messages
+# in turn), and nothing else changes (bench/hosts/latency.py writes the full curve).
+add_test(NAME hosts_latency_costs_two_messages_per_iteration
+  COMMAND ${ASPERITY_PYTHON} ${CMAKE_SOURCE_DIR}/bench/hosts/latency.py $<TARGET_FILE:orchestrator>
+          --quick --end 0.2 --delays 0,1,10 --out ${ASP_RUNS}/hosts_latency)
+set_tests_properties(hosts_latency_costs_two_messages_per_iteration PROPERTIES SKIP_RETURN_CODE 77)
