@@ -352,13 +352,16 @@ std::string dir_on_host(const Run& r, const Host& h) {
   return h.shared_fs ? r.dir : h.workdir + "/" + fs::path(r.dir).filename().string();
 }
 
-// Each participant its own key pair and the public keys of all others.
-std::map<std::string, coupling::RunKeys> make_run_keys(const Plan& plan) {
+// Each participant its own key pair, the public keys of all others and where they run.
+std::map<std::string, coupling::RunKeys> make_run_keys(const Plan& plan, const Placement& where) {
   std::map<std::string, coupling::RunKeys> keys;
   for (const auto& p : plan.participants) keys[p.name].self = p.name, keys[p.name].own = coupling::make_curve_key_pair();
   for (auto& [name, k] : keys)
     for (const auto& [other, o] : keys)
-      if (other != name) k.peers[other] = o.own.public_key;
+      if (other != name) {
+        k.peers[other] = o.own.public_key;
+        k.placement[other] = {where.host(other).name, where.host(other).address};
+      }
   return keys;
 }
 
@@ -409,7 +412,7 @@ void launch(Run& r, Launcher& launcher) {
     std::vector<MpiApp> apps;
     const bool spread = r.where.distributed;
     std::map<std::string, coupling::RunKeys> keys;
-    if (spread) keys = make_run_keys(r.plan);
+    if (spread) keys = make_run_keys(r.plan, r.where);
     for (const auto& p : r.plan.participants) {
       const Host* h = spread ? &r.where.host(p.name) : nullptr;
       const std::string dir = h ? dir_on_host(r, *h) : r.dir;

@@ -43,12 +43,36 @@ std::string endpoint_for(const PeerInfo& peer, const std::string& self) {
 }
 }  // namespace
 
+std::optional<PeerInfo> believable_announcement(const std::vector<PeerInfo>& seen,
+                                                const std::optional<std::pair<std::string, std::string>>& placed,
+                                                std::vector<std::string>* ignored) {
+  for (const PeerInfo& p : seen) {
+    if (!placed) return p;
+    const auto& [host, address] = *placed;
+    const std::string prefix = "tcp://" + (address.find(':') == std::string::npos ? address : "[" + address + "]") + ":";
+    const bool from_its_host = p.host == host;
+    const bool at_its_address = p.network_endpoint.rfind(prefix, 0) == 0;
+    if (from_its_host && (at_its_address || host == this_host())) return p;
+    if (ignored)
+      ignored->push_back("an announcement of '" + p.name + "' from host '" + p.host + "' at " +
+                         (p.network_endpoint.empty() ? p.endpoint : p.network_endpoint) + ": the run placed it on '" +
+                         host + "' (" + address + ")");
+  }
+  return std::nullopt;
+}
+
 void Channel::connect(const std::vector<std::string>& peers) {
   auto t0 = Clock::now();
   peers_.insert(peers.begin(), peers.end());  // accept their messages from now on
   for (const auto& p : peers) {
     for (;;) {
-      if (auto info = discovery_->find(p)) {
+      std::optional<std::pair<std::string, std::string>> placed;
+      if (auto it = options_.placement.find(p); it != options_.placement.end()) placed = it->second;
+      std::vector<std::string> ignored;
+      auto info = believable_announcement(discovery_->find_all(p), placed, &ignored);
+      for (const std::string& i : ignored)
+        if (ignored_.insert(i).second) log_.warn("ignored " + i + " (forged?)");
+      if (info) {
         const std::string endpoint = endpoint_for(*info, self_);
         transport_->connect(p, endpoint);
         info_[p] = *info;

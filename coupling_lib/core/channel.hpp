@@ -5,6 +5,7 @@
 #include <deque>
 #include <map>
 #include <memory>
+#include <optional>
 #include <set>
 #include <string>
 
@@ -20,7 +21,17 @@ struct ChannelOptions {
   double peer_timeout_s = 600;      // silence while awaited
   double discovery_timeout_s = 60;  // peers must appear within this
   std::size_t max_message_bytes = std::size_t(1) << 30;
+  // peer -> (host, address) the run placed it on (from the run's keys file); empty: believe any
+  // announcement (one host, loopback).
+  std::map<std::string, std::pair<std::string, std::string>> placement;
 };
+
+// The announcement to believe among those made under a peer's name: the latest one from the
+// host the run placed the peer on, listening on that host's address. The others go to `ignored`
+// (described). nullopt if none qualifies.
+std::optional<PeerInfo> believable_announcement(const std::vector<PeerInfo>& seen,
+                                                const std::optional<std::pair<std::string, std::string>>& placed,
+                                                std::vector<std::string>* ignored = nullptr);
 
 class Channel {
  public:
@@ -48,6 +59,7 @@ class Channel {
   std::unique_ptr<Discovery> discovery_;
   std::set<std::string> peers_;
   std::map<std::string, PeerInfo> info_;
+  std::set<std::string> ignored_;  // announcements not believed, logged once
   std::map<std::string, std::deque<wire::Envelope>> queues_;
   bool closed_ = false;
   std::size_t bytes_sent_ = 0;

@@ -36,8 +36,8 @@ RunKeys RunKeys::load(const std::string& path) {
     ++line_no;
     if (line.empty() || line[0] == '#') continue;
     std::istringstream ls(line);
-    std::string kind, name, pub, sec;
-    ls >> kind >> name >> pub >> sec;
+    std::string kind, name, pub, sec, address;
+    ls >> kind >> name >> pub >> sec >> address;
     auto bad = [&](const std::string& what) {
       return CouplingError(path + ":" + std::to_string(line_no) + ": " + what);
     };
@@ -48,6 +48,10 @@ RunKeys RunKeys::load(const std::string& path) {
       k.own = {pub, sec};
     } else if (kind == "peer") {
       k.peers[name] = pub;
+      if (!sec.empty()) {  // its host and address
+        if (address.empty()) throw bad("expected 'peer NAME PUBLIC [HOST ADDRESS]'");
+        k.placement[name] = {sec, address};
+      }
     } else {
       throw bad("unknown entry '" + kind + "' (expected 'self NAME PUBLIC SECRET' or 'peer NAME PUBLIC')");
     }
@@ -59,7 +63,11 @@ RunKeys RunKeys::load(const std::string& path) {
 std::string RunKeys::text() const {
   std::string t = "# CURVE keys of one asperity run (made by the orchestrator; keep it mode 0600)\n";
   t += "self " + self + " " + own.public_key + " " + own.secret_key + "\n";
-  for (const auto& [name, pub] : peers) t += "peer " + name + " " + pub + "\n";
+  for (const auto& [name, pub] : peers) {
+    t += "peer " + name + " " + pub;
+    if (auto p = placement.find(name); p != placement.end()) t += " " + p->second.first + " " + p->second.second;
+    t += "\n";
+  }
   return t;
 }
 

@@ -17,6 +17,9 @@ struct RunKeys {
   std::string self;                          // this participant's name
   CurveKeyPair own;                          // its key pair
   std::map<std::string, std::string> peers;  // peer name -> its public key
+  // peer name -> the host it was placed on and that host's address: an announcement of the peer
+  // from anywhere else is not believed (a stranger's forgery cannot redirect this participant).
+  std::map<std::string, std::pair<std::string, std::string>> placement;
 
   bool empty() const { return own.public_key.empty(); }
   // Reads a keys file; throws CouplingError naming the file and line when it is malformed or

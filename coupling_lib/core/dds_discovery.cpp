@@ -1,6 +1,7 @@
 #include <dds/dds.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <fstream>
 #include <map>
@@ -58,6 +59,9 @@ class DdsDiscovery final : public Discovery {
     dds_qset_liveliness(qos, DDS_LIVELINESS_AUTOMATIC, DDS_SECS(2));
     dds_qset_partition1(qos, ("asperity-" + run_id_).c_str());
     writer_ = dds_create_writer(participant_, topic_, qos, nullptr);
+    // The reader keeps several samples per name: a second writer of the name (a stranger's
+    // forgery) must not push the true announcement out.
+    dds_qset_history(qos, DDS_HISTORY_KEEP_LAST, 16);
     reader_ = dds_create_reader(participant_, topic_, qos, nullptr);
     dds_delete_qos(qos);
     check(writer_, "creating the announcement writer");
@@ -92,6 +96,13 @@ class DdsDiscovery final : public Discovery {
     return it->second.info;
   }
 
+  std::vector<PeerInfo> find_all(const std::string& name) override {
+    refresh();
+    auto it = peers_.find(name);
+    if (it == peers_.end() || !it->second.alive) return {};
+    return it->second.seen;
+  }
+
   PeerState state(const std::string& name) override {
     refresh();
     auto it = peers_.find(name);
@@ -103,7 +114,8 @@ class DdsDiscovery final : public Discovery {
 
  private:
   struct Entry {
-    PeerInfo info;
+    PeerInfo info;               // the latest
+    std::vector<PeerInfo> seen;  // every distinct one, the latest first
     bool alive = false;
   };
   void refresh() {
@@ -118,6 +130,11 @@ class DdsDiscovery final : public Discovery {
         if (run_id_ != a->run_id) continue;
         Entry& e = peers_[a->name];
         e.info = {a->name, a->endpoint, a->host, a->network_endpoint, a->pid};
+        auto same = [&](const PeerInfo& p) {
+          return p.endpoint == e.info.endpoint && p.network_endpoint == e.info.network_endpoint && p.host == e.info.host;
+        };
+        e.seen.erase(std::remove_if(e.seen.begin(), e.seen.end(), same), e.seen.end());
+        e.seen.insert(e.seen.begin(), e.info);
         handle_name_[infos[i].instance_handle] = a->name;
       }
       auto h = handle_name_.find(infos[i].instance_handle);

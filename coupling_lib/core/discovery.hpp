@@ -5,6 +5,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace asperity::coupling {
 
@@ -21,6 +22,12 @@ class Discovery {
   virtual ~Discovery() = default;
   virtual void announce(const PeerInfo& self) = 0;
   virtual std::optional<PeerInfo> find(const std::string& name) = 0;  // alive peers only
+  // Every distinct announcement made under the name while it is alive, the latest first: a
+  // stranger may announce a name too, and the caller decides which to believe.
+  virtual std::vector<PeerInfo> find_all(const std::string& name) {
+    auto one = find(name);
+    return one ? std::vector<PeerInfo>{*one} : std::vector<PeerInfo>{};
+  }
   virtual PeerState state(const std::string& name) = 0;
   virtual void withdraw() = 0;
 };

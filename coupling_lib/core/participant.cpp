@@ -238,6 +238,8 @@ void Participant::Impl::initialize() {
   co.run_id = options_.run_id;
   co.peer_timeout_s = config_.peer_timeout_s;
   co.discovery_timeout_s = options_.discovery_timeout_s;
+  if (!options_.in_process && !RunContext::get().curve_keys.empty())
+    co.placement = RunKeys::load(RunContext::get().curve_keys).placement;
   std::unique_ptr<Transport> transport;
   if (options_.in_process) {
     transport = make_inproc_transport(name_, options_.run_id);

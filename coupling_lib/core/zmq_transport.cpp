@@ -15,7 +15,11 @@
 namespace asperity::coupling {
 namespace {
 
-bool is_loopback_endpoint(const std::string& e) { return e.rfind("tcp://127.", 0) == 0 || e.rfind("tcp://[::1]", 0) == 0; }
+// Plain TCP only to the loopback socket (127.0.0.1, ::1); any other address, even 127.0.0.2, is
+// treated as the network (CURVE), which the unit tests use.
+bool is_loopback_endpoint(const std::string& e) {
+  return e.rfind("tcp://127.0.0.1:", 0) == 0 || e.rfind("tcp://[::1]:", 0) == 0;
+}
 
 // One ROUTER socket per listening address receives from every peer (the peer's DEALER identity is
 // its name); one DEALER per peer sends.
