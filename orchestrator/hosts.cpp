@@ -140,7 +140,7 @@ Placement place(const cfg::CaseFile& c, const Plan& plan, const std::string& hos
         c.fail(programs[q.name]["host"], "participant '" + q.name + "' is placed on host '" + host +
                                              "', which the hosts do not list" + did_you_mean(host, names));
     }
-    if (host.empty()) {
+    if (host.empty() && p.hosts.launcher != "local") {
       std::string have;
       for (const std::string& a : mine) have += (have.empty() ? "" : ", ") + a;
       where.fail(section["hosts"],
@@ -150,6 +150,7 @@ Placement place(const cfg::CaseFile& c, const Plan& plan, const std::string& hos
     }
     p.host_of[q.name] = host;
   }
+  if (p.hosts.launcher == "local") return p;  // placed in name only: everyone here, on loopback
   std::map<std::string, int> used;
   for (const auto& [q, h] : p.host_of) ++used[h];
   p.distributed = used.size() > 1 || (used.size() == 1 && used.begin()->first != p.local_host);
@@ -162,6 +163,7 @@ Placement place(const cfg::CaseFile& c, const Plan& plan, const std::string& hos
 }
 
 void check_hosts_reachable(const Placement& p) {
+  if (!p.distributed) return;
   std::set<std::string> used;
   for (const auto& [q, h] : p.host_of) used.insert(h);
   for (const std::string& name : used) {

@@ -16,14 +16,13 @@ import argparse
 import csv
 import json
 import os
-import shutil
 import subprocess
 import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.join(HERE, "..", "..")
 sys.path.insert(0, os.path.join(ROOT, "tests", "hosts"))
-from hosts_lab import Lab  # noqa: E402
+from hosts_lab import Lab, begin  # noqa: E402
 
 CASE = os.path.join(ROOT, "cases", "coupling", "elastic_tube.yaml")
 
@@ -47,12 +46,7 @@ def main():
     ap.add_argument("--messages", type=float, default=2,
                     help="one-way messages an iteration waits for in turn (2 for serial-implicit)")
     a = ap.parse_args()
-    why = Lab.skip_reason()
-    if why:
-        print("SKIP:", why)
-        return 77
-    shutil.rmtree(a.out, ignore_errors=True)
-    os.makedirs(a.out)
+    begin(a.out)
     sets = ["--set", f"time.end={a.end}"] + sum((["--set", s] for s in a.set), [])
     rows = []
     one = os.path.join(a.out, "loopback")

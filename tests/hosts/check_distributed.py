@@ -15,13 +15,12 @@ import glob
 import json
 import os
 import re
-import shutil
 import subprocess
 import sys
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from hosts_lab import Lab  # noqa: E402
+from hosts_lab import Lab, begin  # noqa: E402
 
 
 def csv_rows(path, drop=lambda c: False):
@@ -44,13 +43,7 @@ def main():
     ap.add_argument("--launcher", default="ssh")
     ap.add_argument("--set", action="append", default=[])
     a = ap.parse_args()
-    why = Lab.skip_reason()
-    if why:
-        print("SKIP:", why)
-        return 77
-    shutil.rmtree(a.out, ignore_errors=True)
-    os.makedirs(a.out)
-    sets = sum((["--set", s] for s in a.set), [])
+    sets = begin(a.out, a.set)
     one = os.path.join(a.out, "one_host")
     t0 = time.time()
     r = subprocess.run([a.orchestrator, "run", a.case, "--out", one] + sets, capture_output=True, text=True)

@@ -11,7 +11,7 @@ the layer on h1) must reproduce the uninterrupted one-host run after the restart
 import argparse
 import json
 import os
-import shutil
+import signal
 import subprocess
 import sys
 import time
@@ -19,7 +19,7 @@ import time
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tools"))
 from check_restart import monitor as series  # noqa: E402
-from hosts_lab import Lab  # noqa: E402
+from hosts_lab import Lab, begin  # noqa: E402
 
 
 def windows_done(progress):
@@ -49,13 +49,7 @@ def main():
     ap.add_argument("--rtol", type=float, default=1e-7)
     ap.add_argument("--set", action="append", default=[])
     a = ap.parse_args()
-    why = Lab.skip_reason()
-    if why:
-        print("SKIP:", why)
-        return 77
-    shutil.rmtree(a.out, ignore_errors=True)
-    os.makedirs(a.out)
-    sets = sum((["--set", s] for s in a.set + ["output.checkpoint_every=1"]), [])
+    sets = begin(a.out, a.set + ["output.checkpoint_every=1"])
     d = lambda n: os.path.join(a.out, n)  # noqa: E731
     fails = []
 
@@ -69,9 +63,25 @@ def main():
     expect(straight.returncode == 0, "the uninterrupted one-host run")
     with Lab(3) as lab:
         three = lab.hosts_yaml(d("hosts3.yaml"))
+        placed = ["--set", "participants.substrate.host=h1", "--set", "participants.layer.host=h2"]
+        # Ctrl-C reaches the participants on the other hosts: their sessions close, they get TERM.
+        stop = d("interrupted")
+        run = lab.popen(0, [a.orchestrator, "run", a.case, "--hosts", three, "--out", stop] + placed + sets,
+                        stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        while windows_done(os.path.join(stop, "progress.jsonl")) < 3 and run.poll() is None:
+            time.sleep(0.05)
+        run.send_signal(signal.SIGINT)
+        t_int = time.time()
+        run.wait(30)
+        while processes_of(stop) and time.time() - t_int < 10:
+            time.sleep(0.1)
+        s = json.load(open(os.path.join(stop, "summary.json")))
+        t_stop = time.time() - t_int
+        expect(run.returncode == 130 and s.get("status") == "interrupted" and not processes_of(stop) and t_stop < 6,
+               f"Ctrl-C stops the participants on every host in {t_stop:.1f} s: exit {run.returncode}, "
+               f"status {s.get('status')}")
         cut = d("cut")
-        run = lab.popen(0, [a.orchestrator, "run", a.case, "--hosts", three, "--out", cut,
-                            "--set", "participants.substrate.host=h1", "--set", "participants.layer.host=h2"] + sets,
+        run = lab.popen(0, [a.orchestrator, "run", a.case, "--hosts", three, "--out", cut] + placed + sets,
                         stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
         deadline = time.time() + 300
         while windows_done(os.path.join(cut, "progress.jsonl")) < a.cut_after_windows and time.time() < deadline:

@@ -6,22 +6,16 @@ checked against the host's own, an unreachable host named with the reason.
 import json
 import os
 import re
-import shutil
 import subprocess
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from hosts_lab import Lab  # noqa: E402
+from hosts_lab import Lab, begin  # noqa: E402
 
 
 def main():
     orch, case, out = sys.argv[1:4]
-    why = Lab.skip_reason()
-    if why:
-        print("SKIP:", why)
-        return 77
-    shutil.rmtree(out, ignore_errors=True)
-    os.makedirs(out)
+    begin(out)
     fails = []
 
     def expect(ok, what):
@@ -61,6 +55,13 @@ def main():
         msg = r.stderr.strip()
         expect(r.returncode == 2 and "cannot reach host 'h1' (198.51.100.2) over ssh" in msg and "Permission denied" in msg,
                f"a host that refuses the login is named with ssh's reason: {msg[:240]}")
+        # launcher: local keeps the names but runs everyone here on loopback.
+        local = lab.hosts_yaml(os.path.join(out, "local.yaml"), "local")
+        r = lab.run(0, [orch, "run", case, "--hosts", local, "--out", os.path.join(out, "local_run"),
+                        "--set", "time.end=0.05"] + place)
+        launched = json.load(open(os.path.join(out, "local_run", "participants.json"))) if r.returncode == 0 else []
+        expect(r.returncode == 0 and launched and all("host" not in p for p in launched),
+               f"launcher local runs every participant here: exit {r.returncode}, {len(launched)} launched")
     return 1 if fails else 0
 
 

@@ -22,6 +22,18 @@ SSHD = "/usr/sbin/sshd"
 NET = "198.51.100."
 
 
+def begin(out, sets=()):
+    """A lab test's start: exits 77 (skipped) where no lab can be built, else a fresh `out`;
+    returns the --set arguments for `sets`."""
+    why = Lab.skip_reason()
+    if why:
+        print("SKIP:", why)
+        sys.exit(77)
+    shutil.rmtree(out, ignore_errors=True)
+    os.makedirs(out)
+    return sum((["--set", s] for s in sets), [])
+
+
 def _sh(*args, check=True, **kw):
     return subprocess.run(list(args), check=check, capture_output=True, text=True, **kw)
 
