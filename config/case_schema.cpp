@@ -441,8 +441,9 @@ SchemaPtr coupling_schema() {
                         "A convergence measure: the change of a data set between the input readers "
                         "used and the new output. All measures must hold.");
   auto accel = object(
-      {with_default("type", choice({"none", "constant", "aitken", "iqn-ils"}), "iqn-ils",
-                    "acceleration of implicit schemes"),
+      {with_default("type", choice({"none", "constant", "aitken", "iqn-ils", "iqn-imvj"}), "iqn-ils",
+                    "acceleration of implicit schemes (iqn-imvj: keeps an inverse Jacobian across windows, "
+                    "docs/coupling.md)"),
        with_default("initial_relaxation", range(number(), 0.0, 1.0, true), "0.1",
                     "constant factor; first factor of Aitken; IQN-ILS's first step"),
        with_default("reuse", range(integer(), 0, 1000), "8", "IQN-ILS: past windows whose secants are kept"),

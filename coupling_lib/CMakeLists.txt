@@ -24,7 +24,7 @@ set_source_files_properties(${gen}/coupling.pb.cc ${gen}/announcement.c PROPERTI
 # (tests/install checks both).
 add_library(asperity_coupling SHARED
   core/acceleration.cpp core/channel.cpp core/codec.cpp core/config.cpp core/controller.cpp
-  core/curve_keys.cpp core/gatekeeper.cpp core/dds_discovery.cpp core/inproc_transport.cpp core/participant.cpp core/qr.cpp
+  core/curve_keys.cpp core/gatekeeper.cpp core/dds_discovery.cpp core/iqn_imvj.cpp core/inproc_transport.cpp core/participant.cpp core/qr.cpp
   core/zmq_transport.cpp ${gen}/coupling.pb.cc ${gen}/announcement.c)
 target_include_directories(asperity_coupling
   PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/asperity>

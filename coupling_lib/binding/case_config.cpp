@@ -55,6 +55,7 @@ CouplingConfig coupling_config_from_case(const cfg::CaseFile& c) {
   k.acceleration.kind = type == "none"       ? K::none
                         : type == "constant" ? K::constant
                         : type == "aitken"   ? K::aitken
+                        : type == "iqn-imvj" ? K::iqn_imvj
                                              : K::iqn_ils;
   k.acceleration.initial_relaxation = a["initial_relaxation"].as<double>();
   k.acceleration.reuse = a["reuse"].as<int>();

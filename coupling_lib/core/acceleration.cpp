@@ -118,6 +118,8 @@ std::unique_ptr<Accelerator> make_accelerator(const AccelerationConfig& c) {
       return std::make_unique<Aitken>(c.initial_relaxation);
     case K::iqn_ils:
       return std::make_unique<IqnIls>(c.initial_relaxation, c.reuse, c.filter, c.max_columns, c.drop_reused_above);
+    case K::iqn_imvj:
+      return std::make_unique<IqnImvj>(c.initial_relaxation, c.filter, c.max_columns, c.imvj_max_size);
   }
   return nullptr;
 }

@@ -21,6 +21,8 @@ class Accelerator {
   virtual void end_window() {}
   // The operator changed under us (active set, topology): forget every secant it built.
   virtual void forget_history() {}
+  // The window failed and is redone smaller: what steered it there is not to be trusted.
+  virtual void window_failed() { forget_history(); }
   // The operator changed between the previous iterate and this one: form no secant across the
   // change, keep the older ones.
   virtual void break_secant() { forget_history(); }
@@ -96,6 +98,48 @@ class IqnIls final : public Accelerator {
   double drop_reused_above_;
   int window_ = 0;
   std::deque<Column> cols_;  // newest first, matching the QR's column order
+  QrFactorization qr_;
+  bool have_prev_ = false;
+  Eigen::VectorXd prev_r_, prev_h_;
+};
+
+// Interface quasi-Newton with a multi-vector inverse Jacobian (IQN-IMVJ; Lindner, Mehl, Scheufele
+// & Uekermann 2015): the inverse Jacobian J built in earlier windows is kept as a matrix and
+// corrected by this window's secants, J_k = J + (W - J V) V^+, and x_{k+1} = h_k - J_k r_k. So
+// the first iteration of a window takes a quasi-Newton step with J instead of a relaxation
+// step, and old windows inform new ones without their secants competing in one least-squares
+// problem. At the end of a window J becomes J_k. In the first window (no J) it is IQN-ILS
+// without reuse. Dense: n^2 doubles for n accelerated values (at most `max_size`).
+class IqnImvj final : public Accelerator {
+ public:
+  IqnImvj(double omega0, double filter, int max_columns, int max_size)
+      : omega0_(omega0), filter_(filter), max_columns_(max_columns), max_size_(max_size) {}
+  void start_window(int) override;
+  Eigen::VectorXd next(const Eigen::VectorXd& x, const Eigen::VectorXd& h) override;
+  void end_window() override;
+  // This window's secants only: J stays, as the best guess of the changed operator.
+  void forget_history() override;
+  // J too: a Jacobian of earlier windows that led into a failed solve (a lift-off after the
+  // loading, elements inverted by its steps) would lead every smaller retry there again.
+  void window_failed() override {
+    forget_history();
+    J_.resize(0, 0);
+  }
+  void break_secant() override { have_prev_ = false; }
+  void rescale(const Eigen::VectorXd& factor) override;
+  int columns() const override { return int(cols_.size()); }
+  bool has_jacobian() const { return J_.size() > 0; }
+
+ private:
+  struct Column {
+    Eigen::VectorXd v, w, jv;  // residual and output differences, J v
+  };
+  void apply_filter();
+  void fold();  // J += (W - J V) V^+
+  double omega0_, filter_;
+  int max_columns_, max_size_;
+  Eigen::MatrixXd J_;        // empty until a window ends with secants
+  std::deque<Column> cols_;  // newest first
   QrFactorization qr_;
   bool have_prev_ = false;
   Eigen::VectorXd prev_r_, prev_h_;

@@ -39,7 +39,7 @@ struct MeasureConfig {
 };
 
 struct AccelerationConfig {
-  enum class Kind { none, constant, aitken, iqn_ils } kind = Kind::iqn_ils;
+  enum class Kind { none, constant, aitken, iqn_ils, iqn_imvj } kind = Kind::iqn_ils;
   double initial_relaxation = 0.1;  // constant omega, Aitken's first omega, IQN's first step
   int reuse = 8;                    // IQN-ILS: past windows whose columns are kept
   double filter = 1e-4;             // IQN-ILS QR2 filter: drop columns with |R_jj| < eps ||v_j||
@@ -47,6 +47,7 @@ struct AccelerationConfig {
   // IQN-ILS: a residual growing more than this factor in one iteration drops the columns of
   // earlier windows (0 = never)
   double drop_reused_above = 0;
+  int imvj_max_size = 4000;  // IQN-IMVJ: most accelerated values (its matrix is n^2 doubles)
   // Accelerated data; empty = serial: the data the first participant reads; parallel: all.
   std::vector<std::string> data;
   enum class Scaling { none, value } scaling = Scaling::value;  // per-data-set preconditioning

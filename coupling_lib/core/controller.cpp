@@ -148,7 +148,7 @@ Controller::Decision Controller::cut_back(const std::string& why, double factor)
   inputs_ = window_start_inputs_;
   // An extrapolated first iterate was for the larger window: extrapolate over the smaller one.
   for (const auto& [name, rate] : rate_) inputs_[name] = previous_window_.at(name) + size_ * rate;
-  if (accel_) accel_->forget_history();
+  if (accel_) accel_->window_failed();
   records_.pop_back();
   begin_window();
   return {Action::cutback, why};

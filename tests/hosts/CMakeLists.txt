@@ -25,7 +25,8 @@ set_tests_properties(hosts_elastic_tube_over_mpirun hosts_fsi1_over_mpirun PROPE
 add_test(NAME hosts_latency_costs_two_messages_per_iteration
   COMMAND ${ASPERITY_PYTHON} ${CMAKE_SOURCE_DIR}/bench/hosts/latency.py $<TARGET_FILE:orchestrator>
           --quick --end 0.2 --delays 0,1,10 --out ${ASP_RUNS}/hosts_latency)
-set_tests_properties(hosts_latency_costs_two_messages_per_iteration PROPERTIES SKIP_RETURN_CODE 77)
+# A timing: run alone (in the fresh-clone CI a parallel test inflated the no-delay time by 60 %).
+set_tests_properties(hosts_latency_costs_two_messages_per_iteration PROPERTIES SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
 add_test(NAME hosts_validate_reaches_every_host COMMAND ${ASPERITY_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_hosts_validate.py
   $<TARGET_FILE:orchestrator> ${ASP_CASES}/coupling/elastic_tube.yaml ${ASP_RUNS}/hosts_validate)
 set_tests_properties(hosts_validate_reaches_every_host PROPERTIES SKIP_RETURN_CODE 77)

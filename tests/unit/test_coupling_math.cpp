@@ -109,6 +109,72 @@ TEST(IqnIls, ReusedColumnsSpeedUpTheNextWindow) {
   EXPECT_GT(solve_window(none, 1, 2 * x0), 3);
 }
 
+// IQN-IMVJ: the inverse Jacobian learnt in one window makes the next converge at once, and after
+// windows whose secants span the space it is the exact one, J = I + (A - I)^-1 (x* = h - J r).
+TEST(IqnImvj, KeepsTheInverseJacobianAcrossWindows) {
+  const int n = 6;
+  LinearMap H(n);
+  auto solve_window = [&](Accelerator& q, int w, Eigen::VectorXd x, Eigen::VectorXd* end = nullptr) {
+    q.start_window(w);
+    int its = 1;
+    for (; its < 50; ++its) {
+      Eigen::VectorXd h = H(x);
+      if ((h - x).norm() <= 1e-10 * h.norm()) break;
+      x = q.next(x, h);
+    }
+    q.end_window();
+    if (end) *end = x;
+    return its;
+  };
+  IqnImvj imvj(0.1, 1e-12, 100, 1000);
+  IqnIls ils(0.1, 0, 1e-12, 100);
+  const Eigen::VectorXd x0 = Eigen::VectorXd::Ones(n);
+  // The first window has no Jacobian yet: the same iterations as IQN-ILS without reuse.
+  EXPECT_EQ(solve_window(imvj, 0, x0), solve_window(ils, 0, x0));
+  EXPECT_TRUE(imvj.has_jacobian());
+  Eigen::VectorXd end;
+  const int next = solve_window(imvj, 1, 3 * x0, &end);
+  EXPECT_LE(next, 2);
+  EXPECT_GT(solve_window(ils, 1, 3 * x0), n);
+  EXPECT_LT((end - H.fixed_point()).norm(), 1e-8 * H.fixed_point().norm());
+  // The first step of a window with the exact Jacobian lands on the fixed point.
+  const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(n, n);
+  const Eigen::MatrixXd exact = I + (H.A - I).inverse();
+  IqnImvj fresh(0.1, 1e-12, 100, 1000);
+  solve_window(fresh, 0, x0);
+  fresh.start_window(1);
+  const Eigen::VectorXd x = -2 * x0, step = fresh.next(x, H(x));
+  EXPECT_LT((step - H.fixed_point()).norm(), 1e-8 * H.fixed_point().norm());
+  EXPECT_LT((step - (H(x) - exact * (H(x) - x))).norm(), 1e-8 * step.norm());
+}
+
+// A rescaled Jacobian is the Jacobian of the rescaled problem: with the exact J learnt, the first
+// step in coordinates scaled by f still lands on the fixed point. Forgetting keeps J.
+TEST(IqnImvj, RescalingKeepsTheJacobianAndForgettingKeepsIt) {
+  const int n = 5;
+  LinearMap H(n, 11);
+  IqnImvj q(0.1, 1e-12, 100, 1000);
+  q.start_window(0);
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(n);
+  for (int its = 0; its < 3 * n && (H(x) - x).norm() > 1e-12 * H(x).norm(); ++its) x = q.next(x, H(x));
+  q.end_window();
+  Eigen::VectorXd f(n);
+  f << 2, 0.5, 3, 1, 0.25;
+  q.rescale(f);
+  q.start_window(1);
+  q.forget_history();
+  EXPECT_TRUE(q.has_jacobian());
+  EXPECT_EQ(q.columns(), 0);
+  const Eigen::VectorXd y = Eigen::VectorXd::Ones(n);
+  const Eigen::VectorXd step = q.next(y.cwiseProduct(f), H(y).cwiseProduct(f)).cwiseQuotient(f);
+  EXPECT_LT((step - H.fixed_point()).norm(), 1e-7 * H.fixed_point().norm());
+  EXPECT_THROW(IqnImvj(0.1, 1e-12, 100, 4).next(Eigen::VectorXd::Zero(n), Eigen::VectorXd::Ones(n)), CouplingError);
+  // A window that failed (cut back) drops J: its steps led there (contact lift-off: elements
+  // inverted in every smaller retry while J was kept).
+  q.window_failed();
+  EXPECT_FALSE(q.has_jacobian());
+}
+
 TEST(IqnIls, AStepThatLeftTheResidualUnchangedDropsTheSecantsAndRelaxes) {
   // A participant insensitive to the last step returns the same residual: its secant is zero, and
   // the least squares over the old columns would propose the same step forever (seen on the
