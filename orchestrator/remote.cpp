@@ -1,8 +1,12 @@
 #include "orchestrator/remote.hpp"
 
+#include <netdb.h>
+#include <poll.h>
+#include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -157,6 +161,34 @@ std::vector<std::string> mpirun_argv(const Hosts& hosts, const std::vector<MpiAp
                        mpi_app_command(apps[i])});
   }
   return a;
+}
+
+bool host_answers(const Host& h, double timeout_s) {
+  addrinfo hints{}, *found = nullptr;
+  hints.ai_flags = AI_NUMERICHOST;
+  hints.ai_socktype = SOCK_STREAM;
+  const int port = h.ssh ? h.ssh->port : 22;
+  if (getaddrinfo(h.address.c_str(), std::to_string(port).c_str(), &hints, &found) != 0) return false;
+  const int fd = socket(found->ai_family, SOCK_STREAM | SOCK_NONBLOCK | SOCK_CLOEXEC, 0);
+  bool answered = false;
+  if (fd >= 0) {
+    if (connect(fd, found->ai_addr, found->ai_addrlen) == 0) {
+      answered = true;
+    } else if (errno == EINPROGRESS) {
+      pollfd p{fd, POLLOUT, 0};
+      if (poll(&p, 1, int(timeout_s * 1000)) == 1) {
+        int err = 0;
+        socklen_t len = sizeof err;
+        getsockopt(fd, SOL_SOCKET, SO_ERROR, &err, &len);
+        answered = err == 0 || err == ECONNREFUSED;
+      }
+    } else {
+      answered = errno == ECONNREFUSED;
+    }
+    close(fd);
+  }
+  freeaddrinfo(found);
+  return answered;
 }
 
 std::string dds_config(const Host& self, const Hosts& all) {

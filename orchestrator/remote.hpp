@@ -49,6 +49,11 @@ struct MpiApp {
 std::vector<std::string> mpirun_argv(const Hosts& hosts, const std::vector<MpiApp>& apps, bool as_root);
 std::string mpi_app_command(const MpiApp& app);
 
+// Whether the host answers a TCP connection to its ssh port within `timeout_s` (a refused
+// connection counts as an answer: the host is there). Used to tell a lost host from a failed
+// participant when the launcher cannot say (mpirun waits on a vanished daemon).
+bool host_answers(const Host& h, double timeout_s);
+
 // Cyclone DDS configuration, inline (CYCLONEDDS_URI takes XML), for a participant on `self`:
 // its address only, multicast off, unicast discovery of every host of the run.
 std::string dds_config(const Host& self, const Hosts& all);

@@ -486,6 +486,21 @@ void blame_lost_host(Run& r, Launcher& launcher) {
 // Who of an mpirun launch failed: the participant whose exit code (logs/NAME.exit) is not 0 and
 // came first, else a host whose daemon mpirun lost (its log names the host).
 void blame_in_mpirun(Run& r) {
+  // A host that does not answer any more is the cause, whoever noticed it first.
+  for (const auto& q : r.plan.participants) {
+    const Host& h = r.where.host(q.name);
+    if (h.name != r.where.local_host && !host_answers(h, 2.0)) {
+      r.failed = q.name;
+      r.failed_host = h.name;
+      r.reason = "lost host '" + h.name + "' (" + h.address + "), where participant '" + q.name +
+                 "' ran: it no longer answers";
+      return;
+    }
+  }
+  if (r.failed != kMpirun) {  // the participant is known (its exit code was seen)
+    r.failed_host = r.where.host_of.at(r.failed);
+    return;
+  }
   fs::file_time_type first{};
   for (const auto& q : r.plan.participants) {
     const std::string path = r.dir + "/logs/" + q.name + ".exit";
@@ -518,6 +533,7 @@ void blame_in_mpirun(Run& r) {
 // Shows progress until every participant ended, one failed, or a signal came; then stops the
 // others within 5 s (TERM, then KILL after 3 s).
 void follow(Run& r, Launcher& launcher, ProgressView& view) {
+  const bool by_mpirun = !launcher.children().empty() && launcher.children().back().name == kMpirun;
   while (r.failed.empty() && launcher.any_running()) {
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
     launcher.poll();
@@ -527,6 +543,14 @@ void follow(Run& r, Launcher& launcher, ProgressView& view) {
       r.reason = "interrupted (signal " + std::to_string(int(g_signal)) + "); all participants stopped";
       break;
     }
+    if (by_mpirun)
+      for (const auto& q : r.plan.participants)  // mpirun may wait on a vanished daemon: see for ourselves
+        if (r.failed.empty() && mpi_exit_code(r, q.name) > 0) {
+          r.failed = q.name;
+          r.reason = "participant '" + q.name + "' exited with code " + std::to_string(mpi_exit_code(r, q.name));
+          blame_in_mpirun(r);
+        }
+    if (!r.failed.empty()) break;
     for (const auto& ch : launcher.children())
       if (!ch.running && ch.exit_code != 0) {
         r.failed = ch.name;
@@ -537,7 +561,8 @@ void follow(Run& r, Launcher& launcher, ProgressView& view) {
       }
   }
   if (r.failed == kMpirun) blame_in_mpirun(r);
-  else if (r.where.distributed && r.failed != "orchestrator" && !r.failed.empty()) blame_lost_host(r, launcher);
+  else if (!by_mpirun && r.where.distributed && r.failed != "orchestrator" && !r.failed.empty())
+    blame_lost_host(r, launcher);
   launcher.stop_all(3.0);
   view.finish();
 }

@@ -14,7 +14,12 @@ add_test(NAME hosts_lost_host_stops_and_restarts COMMAND ${ASPERITY_PYTHON} ${CM
   $<TARGET_FILE:orchestrator> ${ASP_CASES}/coupling/layer_on_substrate.yaml ${ASP_RUNS}/hosts_lost
   --cut-after-windows 12 --set time.end=10
   --monitor layer:leak_rate --monitor substrate:glue_settlement --rtol 1e-7)
-set_tests_properties(hosts_lost_host_stops_and_restarts PROPERTIES SKIP_RETURN_CODE 77)
+add_test(NAME hosts_lost_host_stops_and_restarts_mpirun COMMAND ${ASPERITY_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_host_loss.py
+  $<TARGET_FILE:orchestrator> ${ASP_CASES}/coupling/layer_on_substrate.yaml ${ASP_RUNS}/hosts_lost_mpirun
+  --cut-after-windows 12 --set time.end=10 --launcher mpirun
+  --monitor layer:leak_rate --monitor substrate:glue_settlement --rtol 1e-7)
+set_tests_properties(hosts_lost_host_stops_and_restarts hosts_lost_host_stops_and_restarts_mpirun
+  PROPERTIES SKIP_RETURN_CODE 77)
 add_test(NAME hosts_elastic_tube_over_mpirun COMMAND ${lab_check} ${ASP_CASES}/coupling/elastic_tube.yaml
   ${ASP_RUNS}/hosts_tube_mpirun --place fluid=h1,solid=h2 --launcher mpirun)
 add_test(NAME hosts_fsi1_over_mpirun COMMAND ${lab_check} ${ASP_CASES}/verify/turek_hron_fsi1.yaml

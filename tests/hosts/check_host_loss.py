@@ -47,6 +47,7 @@ def main():
     ap.add_argument("--cut-after-windows", type=int, default=10)
     ap.add_argument("--monitor", action="append", required=True)
     ap.add_argument("--rtol", type=float, default=1e-7)
+    ap.add_argument("--launcher", default="ssh")
     ap.add_argument("--set", action="append", default=[])
     a = ap.parse_args()
     sets = begin(a.out, a.set + ["output.checkpoint_every=1"])
@@ -62,7 +63,7 @@ def main():
                               capture_output=True, text=True)
     expect(straight.returncode == 0, "the uninterrupted one-host run")
     with Lab(3) as lab:
-        three = lab.hosts_yaml(d("hosts3.yaml"))
+        three = lab.hosts_yaml(d("hosts3.yaml"), a.launcher)
         placed = ["--set", "participants.substrate.host=h1", "--set", "participants.layer.host=h2"]
         # Ctrl-C reaches the participants on the other hosts: their sessions close, they get TERM.
         stop = d("interrupted")
@@ -108,7 +109,7 @@ def main():
         expect(s.get("status") == "failed" and s.get("failed_host") == "h2" and s.get("failed_participant") == "layer",
                f"the summary names host h2 and participant layer: status {s.get('status')}, host "
                f"{s.get('failed_host')}, participant {s.get('failed_participant')}: {s.get('reason', '')[:160]}")
-        two = lab.hosts_yaml(d("hosts2.yaml"), entries=[lab.host_entry(0), lab.host_entry(1)])
+        two = lab.hosts_yaml(d("hosts2.yaml"), a.launcher, entries=[lab.host_entry(0), lab.host_entry(1)])
         again = lab.run(0, [a.orchestrator, "run", a.case, "--hosts", two, "--out", d("again"), "--restart-from", cut,
                             "--set", "participants.layer.host=h1"] + sets)
         line = next((x for x in again.stdout.splitlines() if "restarting at t" in x), "")
