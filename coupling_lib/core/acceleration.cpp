@@ -55,21 +55,7 @@ void IqnIls::drop_reused() {
   }
 }
 
-void IqnIls::apply_filter() {
-  // QR2: a column nearly in the span of the newer ones carries no new information.
-  for (int j = 1; j < qr_.cols();) {
-    if (std::abs(qr_.R()(j, j)) < filter_ * cols_[size_t(j)].v.norm()) {
-      qr_.remove(j);
-      cols_.erase(cols_.begin() + j);
-    } else {
-      ++j;
-    }
-  }
-  while (int(cols_.size()) > max_columns_) {
-    qr_.remove(qr_.cols() - 1);
-    cols_.pop_back();
-  }
-}
+void IqnIls::apply_filter() { filter_columns(qr_, cols_, filter_, max_columns_); }
 
 Eigen::VectorXd IqnIls::next(const Eigen::VectorXd& x, const Eigen::VectorXd& h) {
   if (qr_.rows() != x.size()) {

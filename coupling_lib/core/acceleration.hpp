@@ -4,6 +4,7 @@
 // already scaled by the caller's per-data-set weights.
 #include <Eigen/Dense>
 
+#include <cmath>
 #include <deque>
 #include <memory>
 
@@ -34,6 +35,25 @@ class Accelerator {
   // Columns currently used (IQN-ILS), for reports.
   virtual int columns() const { return 0; }
 };
+
+// The QR2 filter of the quasi-Newton methods: a column (newest first, matching the QR's order)
+// nearly in the span of the newer ones carries no new information and goes; then the oldest
+// beyond `max_columns`.
+template <class Columns>
+void filter_columns(QrFactorization& qr, Columns& cols, double filter, int max_columns) {
+  for (int j = 1; j < qr.cols();) {
+    if (std::abs(qr.R()(j, j)) < filter * cols[size_t(j)].v.norm()) {
+      qr.remove(j);
+      cols.erase(cols.begin() + j);
+    } else {
+      ++j;
+    }
+  }
+  while (int(cols.size()) > max_columns) {
+    qr.remove(qr.cols() - 1);
+    cols.pop_back();
+  }
+}
 
 class ConstantRelaxation final : public Accelerator {
  public:

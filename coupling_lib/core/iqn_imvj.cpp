@@ -30,20 +30,7 @@ void IqnImvj::rescale(const Eigen::VectorXd& f) {
   if (have_prev_) prev_r_ = prev_r_.cwiseProduct(f), prev_h_ = prev_h_.cwiseProduct(f);
 }
 
-void IqnImvj::apply_filter() {
-  for (int j = 1; j < qr_.cols();) {
-    if (std::abs(qr_.R()(j, j)) < filter_ * cols_[size_t(j)].v.norm()) {
-      qr_.remove(j);
-      cols_.erase(cols_.begin() + j);
-    } else {
-      ++j;
-    }
-  }
-  while (int(cols_.size()) > max_columns_) {
-    qr_.remove(qr_.cols() - 1);
-    cols_.pop_back();
-  }
-}
+void IqnImvj::apply_filter() { filter_columns(qr_, cols_, filter_, max_columns_); }
 
 Eigen::VectorXd IqnImvj::next(const Eigen::VectorXd& x, const Eigen::VectorXd& h) {
   if (x.size() > max_size_)
