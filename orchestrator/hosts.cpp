@@ -5,6 +5,8 @@
 #include <netinet/in.h>
 
 #include <algorithm>
+#include <cstdlib>
+#include <filesystem>
 #include <memory>
 #include <set>
 
@@ -58,6 +60,13 @@ std::string address_problem(const std::string& a) {
 
 bool is_loopback(const std::string& a) { return a.rfind("127.", 0) == 0 || a == "::1"; }
 
+// A path of the hosts file: ~/ is the user's home (as ssh users write keys), else relative to the file.
+std::string login_path(const cfg::CaseFile& file, const std::string& p) {
+  const char* home = std::getenv("HOME");
+  if (p.rfind("~/", 0) == 0 && home) return std::string(home) + p.substr(1);
+  return file.resolve_path(p);
+}
+
 Hosts read_hosts(const cfg::CaseFile& file, const YAML::Node& section) {
   Hosts hs;
   hs.launcher = section["launcher"].as<std::string>();
@@ -75,8 +84,15 @@ Hosts read_hosts(const cfg::CaseFile& file, const YAML::Node& section) {
       SshLogin l;
       if (s["host"]) l.host = s["host"].as<std::string>();
       if (s["user"]) l.user = s["user"].as<std::string>();
-      if (s["key"]) l.key = file.resolve_path(s["key"].as<std::string>());
-      if (s["known_hosts"]) l.known_hosts = file.resolve_path(s["known_hosts"].as<std::string>());
+      if (s["key"]) l.key = login_path(file, s["key"].as<std::string>());
+      if (s["known_hosts"]) l.known_hosts = login_path(file, s["known_hosts"].as<std::string>());
+      auto must_exist = [&](const char* key, const std::string& path) {
+        if (s[key] && !std::filesystem::exists(path))
+          file.fail(s[key], std::string("ssh ") + key + " '" + path + "' of host '" + h.name + "' does not exist",
+                    "give the path of the file (~/ is your home; other relative paths start at this file's folder)");
+      };
+      must_exist("key", l.key);
+      must_exist("known_hosts", l.known_hosts);
       l.port = s["port"].as<int>();
       for (const YAML::Node& o : s["options"]) l.options.push_back(o.as<std::string>());
       h.ssh = l;

@@ -82,6 +82,9 @@ int main(int argc, char** argv) {
     }
   try {
     Args a = parse(argc, argv, 2);
+    if (!a.hosts.empty() && cmd != "run" && cmd != "plan" && cmd != "validate")
+      throw UserError("--hosts is for run, plan and validate; " + cmd +
+                      (cmd == "sweep" ? " takes its hosts from the case's hosts: section" : " places nothing"));
     auto need_case = [&] {
       if (a.positional.size() != 1) throw UserError(cmd + " needs exactly one case file");
       return a.positional.front();

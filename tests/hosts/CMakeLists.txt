@@ -35,3 +35,6 @@ set_tests_properties(hosts_latency_costs_two_messages_per_iteration PROPERTIES S
 add_test(NAME hosts_validate_reaches_every_host COMMAND ${ASPERITY_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_hosts_validate.py
   $<TARGET_FILE:orchestrator> ${ASP_CASES}/coupling/elastic_tube.yaml ${ASP_RUNS}/hosts_validate)
 set_tests_properties(hosts_validate_reaches_every_host PROPERTIES SKIP_RETURN_CODE 77)
+# --hosts where it would be ignored is refused, not dropped.
+asperity_failure_test(hosts_option_refused_by_sweep 2 "--hosts is for run, plan and validate. sweep takes its hosts from the case.s hosts: section"
+  $<TARGET_FILE:orchestrator> sweep ${ASP_CASES}/coupling/elastic_tube.yaml --set time.end=0.1,0.2 --hosts nowhere.yaml)
