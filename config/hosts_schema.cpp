@@ -2,7 +2,9 @@
 
 namespace asperity::cfg {
 
-SchemaPtr hosts_schema() {
+namespace {
+
+SchemaPtr host_list_schema() {
   auto ssh = object({optional("host", string(),
                               "where to log in, if not at `address` (e.g. a login name on a management "
                               "network; `validate` then checks that `address` is one of the host's)"),
@@ -25,21 +27,26 @@ SchemaPtr hosts_schema() {
        optional("ssh", ssh, "login for the ssh launcher"),
        optional("mpi_host", string(), "its name for mpirun --host (default: the address)")},
       "One machine of the run.");
+  return list(host, 1);
+}
+
+}  // namespace
+
+SchemaPtr hosts_schema() {
   return object({with_default("launcher", choice({"local", "ssh", "mpirun"}), "ssh",
                               "how participants on other hosts are started: ssh (one OpenSSH session "
                               "each), mpirun (one OpenMPI MPMD launch, each participant an app context) or "
                               "local (every host is this machine; for tests)"),
-                 required("hosts", list(host, 1), "the machines; the one whose address is this machine's runs the "
+                 required("hosts", host_list_schema(), "the machines; the one whose address is this machine's runs the "
                                                   "orchestrator and the participants that name no host")},
                 "Hosts of a run across several machines (docs/hosts.md).");
 }
 
 const Schema& hosts_file_schema() {
   static const Schema s = [] {
-    Schema root = *object({with_default("parameters", map_of(any()), "{}", "unused in hosts files"),
-                           with_default("launcher", choice({"local", "ssh", "mpirun"}), "ssh", "see hosts.launcher"),
-                           required("hosts", hosts_schema()->fields[1].schema, "see hosts.hosts")},
-                          "A hosts file: the `hosts:` section of a case, on its own.");
+    Schema root = *hosts_schema();
+    root.fields.insert(root.fields.begin(), with_default("parameters", map_of(any()), "{}", "unused in hosts files"));
+    root.doc = "A hosts file: the `hosts:` section of a case, on its own.";
     return root;
   }();
   return s;

@@ -34,12 +34,21 @@ std::vector<std::string> ssh_argv(const Host& h, const std::string& command) {
   return a;
 }
 
-std::string participant_command(const std::string& dir, const std::map<std::string, std::string>& env,
-                                const std::string& executable, const std::vector<std::string>& args, double grace_s) {
+namespace {
+// `env K=V ... PROGRAM ARGS`, every word quoted for sh.
+std::string env_command(const std::map<std::string, std::string>& env, const std::string& executable,
+                        const std::vector<std::string>& args) {
   std::string run = "env";
   for (const auto& [k, v] : env) run += " " + shell_quote(k + "=" + v);
   run += " " + shell_quote(executable);
   for (const std::string& a : args) run += " " + shell_quote(a);
+  return run;
+}
+}  // namespace
+
+std::string participant_command(const std::string& dir, const std::map<std::string, std::string>& env,
+                                const std::string& executable, const std::vector<std::string>& args, double grace_s) {
+  const std::string run = env_command(env, executable, args);
   char grace[32];
   std::snprintf(grace, sizeof grace, "%g", grace_s);
   // fd 3 keeps the session; the participant's stdin is /dev/null. An asynchronous list's stdin
@@ -122,10 +131,7 @@ std::string gather_results(const Host& h, const std::string& remote_dir, const s
 }
 
 std::string mpi_app_command(const MpiApp& app) {
-  std::string run = "env";
-  for (const auto& [k, v] : app.env) run += " " + shell_quote(k + "=" + v);
-  run += " " + shell_quote(app.executable);
-  for (const std::string& a : app.args) run += " " + shell_quote(a);
+  const std::string run = env_command(app.env, app.executable, app.args);
   return "for v in $(env | sed -n 's/^\\(OMPI_[A-Za-z0-9_]*\\|PMIX_[A-Za-z0-9_]*\\|OPAL_[A-Za-z0-9_]*\\)=.*/\\1/p'); "
          "do unset $v; done; cd " +
          shell_quote(app.dir) + " || exit 96; mkdir -p logs; exec >> " + shell_quote(app.log) + " 2>&1; " + run +

@@ -483,13 +483,13 @@ void blame_lost_host(Run& r, Launcher& launcher) {
   if (r.where.host_of.count(r.failed)) r.failed_host = r.where.host_of.at(r.failed);
 }
 
-// Who of an mpirun launch failed: the participant whose exit code (logs/NAME.exit) is not 0 and
-// came first, else a host whose daemon mpirun lost (its log names the host).
+// Who of an mpirun launch failed: a participant on a host that no longer answers, whoever noticed
+// first; else the participant whose exit code (logs/NAME.exit) is not 0 and came first.
 void blame_in_mpirun(Run& r) {
-  // A host that does not answer any more is the cause, whoever noticed it first.
+  std::set<std::string> probed;
   for (const auto& q : r.plan.participants) {
     const Host& h = r.where.host(q.name);
-    if (h.name != r.where.local_host && !host_answers(h, 2.0)) {
+    if (h.name != r.where.local_host && probed.insert(h.name).second && !host_answers(h, 2.0)) {
       r.failed = q.name;
       r.failed_host = h.name;
       r.reason = "lost host '" + h.name + "' (" + h.address + "), where participant '" + q.name +
@@ -510,24 +510,8 @@ void blame_in_mpirun(Run& r) {
       r.reason = "participant '" + q.name + "' exited with code " + std::to_string(mpi_exit_code(r, q.name));
     }
   }
-  if (r.failed != kMpirun) {
-    r.failed_host = r.where.host_of.at(r.failed);
-    return;
-  }
-  for (const std::string& line : last_lines(r.dir + "/logs/mpirun.log", 200)) {
-    if (line.find("lost") == std::string::npos && line.find("unable to") == std::string::npos) continue;
-    for (const auto& q : r.plan.participants) {
-      const Host& h = r.where.host(q.name);
-      if (q.name == kMpirun || h.name == r.where.local_host) continue;
-      if (line.find(h.address) != std::string::npos || (!h.mpi_host.empty() && line.find(h.mpi_host) != std::string::npos)) {
-        r.failed = q.name;
-        r.failed_host = h.name;
-        r.reason = "mpirun lost host '" + h.name + "' (" + h.address + "), where participant '" + q.name + "' ran: " + line;
-        return;
-      }
-    }
-  }
-  r.reason += " (logs/mpirun.log says more)";
+  if (r.failed != kMpirun) r.failed_host = r.where.host_of.at(r.failed);
+  else r.reason += " (logs/mpirun.log says more)";
 }
 
 // Shows progress until every participant ended, one failed, or a signal came; then stops the

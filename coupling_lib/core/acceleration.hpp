@@ -155,7 +155,6 @@ class IqnImvj final : public Accelerator {
     Eigen::VectorXd v, w, jv;  // residual and output differences, J v
   };
   void apply_filter();
-  void fold();  // J += (W - J V) V^+
   double omega0_, filter_;
   int max_columns_, max_size_;
   Eigen::MatrixXd J_;        // empty until a window ends with secants

@@ -66,9 +66,7 @@ Eigen::VectorXd IqnImvj::next(const Eigen::VectorXd& x, const Eigen::VectorXd& h
   return out;
 }
 
-void IqnImvj::end_window() { fold(); }
-
-void IqnImvj::fold() {
+void IqnImvj::end_window() {
   if (cols_.empty()) return;
   const Eigen::Index n = qr_.rows(), m = qr_.cols();
   if (J_.size() == 0) J_ = Eigen::MatrixXd::Zero(n, n);
@@ -77,7 +75,6 @@ void IqnImvj::fold() {
   // J += D V^+ with V^+ = R^-1 Q^T.
   const Eigen::MatrixXd DRinv = qr_.R().transpose().triangularView<Eigen::Lower>().solve(D.transpose()).transpose();
   J_.noalias() += DRinv * qr_.Q().transpose();
-  for (auto& c : cols_) c.jv = J_ * c.v;  // J changed under the columns
 }
 
 }  // namespace asperity::coupling

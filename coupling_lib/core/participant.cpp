@@ -238,8 +238,9 @@ void Participant::Impl::initialize() {
   co.run_id = options_.run_id;
   co.peer_timeout_s = config_.peer_timeout_s;
   co.discovery_timeout_s = options_.discovery_timeout_s;
-  if (!options_.in_process && !RunContext::get().curve_keys.empty())
-    co.placement = RunKeys::load(RunContext::get().curve_keys).placement;
+  RunKeys keys;  // a participant placed on a host of a multi-host run has them
+  if (!options_.in_process && !RunContext::get().curve_keys.empty()) keys = RunKeys::load(RunContext::get().curve_keys);
+  co.placement = keys.placement;
   std::unique_ptr<Transport> transport;
   if (options_.in_process) {
     transport = make_inproc_transport(name_, options_.run_id);
@@ -248,7 +249,7 @@ void Participant::Impl::initialize() {
     to.name = name_;
     to.loopback = options_.host;
     to.network_address = RunContext::get().bind_address;
-    if (!RunContext::get().curve_keys.empty()) to.keys = RunKeys::load(RunContext::get().curve_keys);
+    to.keys = keys;
     if (const char* d = std::getenv("ASPERITY_TEST_NETWORK_DELAY_MS")) to.network_delay_s = std::atof(d) / 1000;
     transport = make_zmq_transport(to);
   }

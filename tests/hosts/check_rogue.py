@@ -73,8 +73,8 @@ def main():
         failures.append("the connection with a stranger's key was not logged as refused (from 198.51.100.4)")
     if "rogue" in solid_log or "ignored a message" in solid_log:
         failures.append("a rogue message reached the coupling")
-    if "answers" in rogue.stdout and not rogue.stdout.strip().endswith("got 0 answers"):
-        failures.append("the rogue got an answer")
+    if not rogue.stdout.strip().endswith("got 0 answers"):
+        failures.append(f"the rogue got an answer, or did not run: {rogue.stdout.strip()} {rogue.stderr.strip()}")
     m1 = json.load(open(os.path.join(one, "summary.json")))["metrics"]
     m2 = json.load(open(os.path.join(spread, "summary.json")))["metrics"]
     for k in sorted(m1):
