@@ -67,6 +67,10 @@ SchemaPtr fluid_stabilisation_schema() {
                  with_default("divergence", nonnegative(""), "0.05", "gamma_div of the divergence CIP term"),
                  with_default("pressure", nonnegative(""), "0.2",
                               "gamma_p of the pressure-gradient CIP term (0.2: docs/fluid.md, Schaefer-Turek study)"),
+                 with_default("grad_div", nonnegative("Pa s"), "0",
+                              "nu_gd of the grad-div term nu_gd (div u, div v), which also joins mu in the pressure "
+                              "weight: for steady flows of water-like fluids (rho/mu >= 1e5) at rest or slow, where "
+                              "the pressure CIP's weight h^3/mu drives spurious flow (docs/fluid.md); 0 = off"),
                  with_default("ghost_viscous", nonnegative(""), "0.05", "gamma_nu of the viscous ghost penalty"),
                  with_default("ghost_full_below", range(number(), 0.0, 1.0), "1",
                               "the ghost penalty acts fully on the faces of cut cells with less fluid than this "
@@ -117,8 +121,9 @@ std::vector<Field> fluid_body_fields() {
       optional("manufactured",
                object({required("velocity", vec2(expression(kXY, "m/s")), "exact divergence-free velocity"),
                        required("pressure", expression(kXY, "Pa"), "exact pressure")}),
-               "a stationary manufactured solution (time.mode steady): forcing and boundary data "
-               "(velocity sides, embedded boundaries, traction sides) follow from it; errors reported"),
+               "a stationary manufactured solution: forcing and boundary data (velocity sides, embedded "
+               "boundaries, traction sides) follow from it; errors reported (time.mode dynamic: the fluid "
+               "starts at rest and approaches it; the errors of the last step)"),
   };
 }
 

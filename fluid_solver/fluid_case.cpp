@@ -100,6 +100,7 @@ FluidSetup fluid_setup_from_case(const cfg::CaseFile& c, const YAML::Node& body)
   s.stabilisation.convective = st["convective"].as<double>();
   s.stabilisation.divergence = st["divergence"].as<double>();
   s.stabilisation.pressure = st["pressure"].as<double>();
+  s.stabilisation.grad_div = st["grad_div"].as<double>();
   s.stabilisation.ghost_viscous = st["ghost_viscous"].as<double>();
   s.stabilisation.ghost_full_below = st["ghost_full_below"].as<double>();
   s.stabilisation.nitsche = st["nitsche"].as<double>();
@@ -113,11 +114,9 @@ FluidSetup fluid_setup_from_case(const cfg::CaseFile& c, const YAML::Node& body)
   const YAML::Node time = c.root()["time"];
   s.steady = time["mode"].as<std::string>() != "dynamic";
   s.bdf2 = body["time_scheme"].as<std::string>() == "bdf2";
-  if (const YAML::Node man = body["manufactured"]) {
-    if (time["mode"].as<std::string>() == "dynamic")
-      c.fail(man, "the manufactured solution is stationary: it needs time.mode: steady or static");
-    s.exact = exact_from_expressions(c, man, s.flow);
-  }
+  // A dynamic run with a (stationary) manufactured solution starts at rest and approaches it:
+  // its errors are those of the last step.
+  if (const YAML::Node man = body["manufactured"]) s.exact = exact_from_expressions(c, man, s.flow);
   // Box sides.
   std::vector<std::string> given;
   for (const YAML::Node& bc : body["boundary_conditions"]) {

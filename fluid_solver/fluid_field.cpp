@@ -250,7 +250,7 @@ void FluidField::cell_terms(int c, const T* x, T* R) const {
       const Vec2 fv = setup_.exact->force(p);
       f[0] = fv.x(), f[1] = fv.y();
     }
-    kernels::volume_point(setup_.flow, sp, x, u_old, u_older, shape(c, p), w, f, R);
+    kernels::volume_point(setup_.flow, setup_.stabilisation, sp, x, u_old, u_older, shape(c, p), w, f, R);
   };
   if (cc.kind == cut::CellKind::fluid) {
     const Vec2 mid = 0.5 * (lo + hi), half = 0.5 * (hi - lo);

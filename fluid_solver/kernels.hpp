@@ -23,7 +23,9 @@ struct Flow {
 struct Stabilisation {
   double convective = 0.01;     // gamma_beta: streamline CIP, rho |u.n| h^2 [d_n u][d_n v]
   double divergence = 0.05;     // gamma_div: rho |u| h^2 [div u][div v]
-  double pressure = 0.2;        // gamma_p: h^2 / (mu/h + rho |u| + rho h/dt) [d_n p][d_n q]
+  double pressure = 0.2;        // gamma_p: h^2 / ((mu + nu_gd)/h + rho |u| + rho h/dt) [d_n p][d_n q]
+  // nu_gd (Pa s): grad-div nu_gd (div u, div v); it joins mu in the pressure weight (water at rest)
+  double grad_div = 0;
   double ghost_viscous = 0.05;  // gamma_nu: (mu h + rho h^3/dt) [d_n u][d_n v] on ghost faces
   // Ghost weight: 1 next to cut cells with less fluid than this, fading linearly to 0 at a full
   // cell; 1 = no fading (full weight on every face of a cut cell)
@@ -75,10 +77,10 @@ T speed(const T* u) {
 }
 
 // Volume terms at one point of weight w: momentum rho (u - u_old)/dt + rho u.grad u
-// - div(2 mu eps(u)) + grad p = f and continuity div u = 0 (tested with +q).
+// - div(2 mu eps(u)) + grad p - nu_gd grad div u = f and continuity div u = 0 (tested with +q).
 template <class T>
-void volume_point(const Flow& fl, const StepParameters& sp, const T* x, const double* u_old, const double* u_older,
-                  const BoxShape& s, double w, const double* f, T* R) {
+void volume_point(const Flow& fl, const Stabilisation& st, const StepParameters& sp, const T* x, const double* u_old,
+                  const double* u_older, const BoxShape& s, double w, const double* f, T* R) {
   const Fields<T> F = fields(x, s);
   T conv[2], eps[2][2];
   for (int i = 0; i < 2; ++i) {
@@ -93,9 +95,10 @@ void volume_point(const Flow& fl, const StepParameters& sp, const T* x, const do
     for (int i = 0; i < 2; ++i) rate[i] = (sp.c0 * F.u[i] + hist[i]) * (fl.rho / sp.dt);
   }
   const T div = F.g[0][0] + F.g[1][1];
+  const T p_eff = F.p - st.grad_div * div;  // grad-div acts like a pressure -nu_gd div u
   for (int a = 0; a < 4; ++a) {
     for (int i = 0; i < 2; ++i) {
-      T r = s.N[a] * (rate[i] + fl.rho * conv[i] - f[i]) - F.p * s.dN[a][i];
+      T r = s.N[a] * (rate[i] + fl.rho * conv[i] - f[i]) - p_eff * s.dN[a][i];
       for (int j = 0; j < 2; ++j) r += (2 * fl.mu) * eps[i][j] * s.dN[a][j];
       R[3 * a + i] += w * r;
     }
@@ -126,7 +129,7 @@ void face_point(const Flow& fl, const Stabilisation& st, const StepParameters& s
   const T c_u =
       st.convective * fl.rho * abs_un * (h * h) + T(ghost * st.ghost_viscous * (fl.mu * h + sigma * h * h * h));
   const T c_div = st.divergence * fl.rho * U * (h * h);
-  const T c_p = st.pressure * (h * h) / (fl.mu / h + fl.rho * U + sigma * h);
+  const T c_p = st.pressure * (h * h) / ((fl.mu + st.grad_div) / h + fl.rho * U + sigma * h);
   for (int side = 0; side < 2; ++side) {
     const BoxShape& s = side == 0 ? s1 : s2;
     const double sign = side == 0 ? 1.0 : -1.0;

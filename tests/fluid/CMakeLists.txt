@@ -24,6 +24,11 @@ add_test(NAME fluid_schaefer_turek_2d1 COMMAND ${check} ${ASP_CASES}/verify/scha
   --expect "summary['metrics']['drag_rel_error'] <= 0.005"
   --expect "summary['metrics']['lift_rel_error'] <= 0.05"
   --expect "summary['metrics']['dp_rel_error'] <= 0.005")
+# Water at rest under a gradient body force (issue 21, item 2): steady Newton fails without
+# grad-div, converges with it (spurious velocity rate >= 1.9, cut cells within 2x of uncut ones);
+# transient converges with and without it (docs/fluid.md, "Water-like fluids").
+add_test(NAME fluid_gradient_force_water COMMAND ${ASPERITY_PYTHON} ${ASP_TOOLS}/check_gradient_force.py ${orch}
+  ${ASP_CASES}/verify/fluid_gradient_force.yaml ${ASP_RUNS}/fluid_gradient_force_water)
 # Turek-Hron CFD1 (rigid flag, Re = 20), h = 0.003125 near the body: measured drag 14.2935
 # (0.02 %), lift 1.1201 (0.10 %). Over grid shifts across the flag the lift moves within
 # 1.114-1.126 (docs/fsi.md, bench/fsi/cut_sensitivity.py): bounds drag 0.5 %, lift 1 %.

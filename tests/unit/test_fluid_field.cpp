@@ -144,8 +144,10 @@ void expect_tangent_matches(const FluidField& f, bool face, int index) {
 }
 }  // namespace
 
-TEST(FluidTangent, CellsCutCellsAndGhostFacesMatchFiniteDifferences) {
-  FluidSetup s = mms_setup(8, true);
+namespace {
+
+// A fluid cell, a cut cell, a ghost face and a plain face at a random transient state.
+void expect_cell_and_face_tangents_match(FluidSetup s) {
   s.steady = false;
   FluidField f(s);
   f.initialize(0);
@@ -171,6 +173,18 @@ TEST(FluidTangent, CellsCutCellsAndGhostFacesMatchFiniteDifferences) {
   expect_tangent_matches(f, false, cut_cell);
   expect_tangent_matches(f, true, ghost);
   expect_tangent_matches(f, true, plain);
+}
+
+}  // namespace
+
+TEST(FluidTangent, CellsCutCellsAndGhostFacesMatchFiniteDifferences) {
+  expect_cell_and_face_tangents_match(mms_setup(8, true));
+}
+
+TEST(FluidTangent, GradDivTermsMatchFiniteDifferences) {
+  FluidSetup s = mms_setup(8, true);
+  s.stabilisation.grad_div = 0.7;  // a volume term and a change of the pressure weight
+  expect_cell_and_face_tangents_match(s);
 }
 
 TEST(FluidMMS, FittedAndCutMeshesConvergeAtTheExpectedRates) {
