@@ -71,7 +71,7 @@ class StandaloneFluid final : public app::StandaloneFields {
       std::snprintf(head, sizeof head,
                     "fluid '%s': Newton did not converge in step %d (t = %.6g): ", field_->setup().name.c_str(), s, t);
       // A steady solve has no step to reduce: it needs a better start or more iterations.
-      const std::string hint =
+      std::string hint =
           field_->setup().steady
               ? "  hint: Newton found no way from its start to this steady flow: reach it in smaller load "
                 "steps (time.mode: static, the inflow or load on a curve, a smaller time.step), raise "
@@ -79,6 +79,17 @@ class StandaloneFluid final : public app::StandaloneFields {
                 "data and units"
               : "  hint: reduce time.step, refine the grid where the flow is steep, or check "
                 "the boundary data and units";
+      // A water-like fluid at rest: the pressure stabilisation's h^3/mu weight drives a spurious
+      // flow of cell Reynolds number ~1e3 (docs/fluid.md, "Water-like fluids at rest").
+      const kernels::Flow& fl = field_->setup().flow;
+      if (field_->setup().steady && fl.rho / fl.mu >= 1e5 && field_->setup().stabilisation.grad_div == 0) {
+        char water[300];
+        std::snprintf(water, sizeof water,
+                      "\n  hint: rho/mu = %.3g: for a water-like fluid at rest or slow, set "
+                      "stabilisation.grad_div to about 1e3 ... 1e4 mu (docs/fluid.md, \"Water-like fluids at rest\")",
+                      fl.rho / fl.mu);
+        hint += water;
+      }
       throw UserError(std::string(head) + rep.failure + "\n" + rep.history() + hint);
     }
     field_->accept_step();

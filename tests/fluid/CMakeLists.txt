@@ -52,6 +52,9 @@ asperity_failure_test(fluid_bad_zero_viscosity 2 "zero_viscosity.yaml:[0-9]+:[0-
   ${fluid} ${bad}/zero_viscosity.yaml --out ${ASP_RUNS}/fluid_bad_zero_viscosity)
 asperity_failure_test(fluid_bad_too_fast 1 "embedded body 'plate' moves 0.05 m in the step from t = 0 to 0.1, more than one cell.*reduce time.step below 0.05 s"
   ${fluid} ${bad}/too_fast.yaml --out ${ASP_RUNS}/fluid_bad_too_fast)
+# A steady water-like fluid whose Newton fails names grad-div (issue 21, item 2).
+asperity_failure_test(fluid_steady_water_hint_names_grad_div 1 "rho/mu = 1e.06: for a water-like fluid at rest or slow, set stabilisation.grad_div"
+  ${fluid} ${ASP_CASES}/verify/fluid_gradient_force.yaml --out ${ASP_RUNS}/fluid_steady_water_hint --set parameters.nu_gd=0)
 asperity_failure_test(fluid_bad_not_solenoidal 2 "not_solenoidal.yaml:[0-9]+:[0-9]+: error: the manufactured velocity is not divergence-free.*stream function"
   ${fluid} ${bad}/not_solenoidal.yaml --out ${ASP_RUNS}/fluid_bad_not_solenoidal)
 asperity_failure_test(fluid_bad_segments 2 "segments_short.yaml:[0-9]+:[0-9]+: error: the x segments end at 0.9.*make the last segment's 'to' the box edge"
