@@ -38,7 +38,10 @@ Vec2 nearest_on(const std::vector<Vec2>& outline, const Vec2& p) {
 std::string body_motion(const cut::BackgroundGrid& g, const std::vector<EmbeddedBody>& bodies, double t, double t_new,
                         double limit_cells) {
   for (const EmbeddedBody& b : bodies) {
-    const std::vector<Vec2> a = b.driven ? b.accepted_vertices : b.vertices_at(t), z = b.vertices_at(t_new);
+    // A driven body: what it moved itself, without a contact closure's shift into its master.
+    const bool own = b.driven && !b.moving_vertices.empty() && !b.accepted_moving_vertices.empty();
+    const std::vector<Vec2> a = own ? b.accepted_moving_vertices : b.driven ? b.accepted_vertices : b.vertices_at(t);
+    const std::vector<Vec2> z = own ? b.moving_vertices : b.vertices_at(t_new);
     if (a.empty()) continue;
     double worst = 0, move = 0, h = 0;
     for (size_t k = 0; k < z.size(); ++k) {

@@ -242,6 +242,7 @@ void FluidAdapter::drive(int body) {
   const Driven& d = driven_.at(body);
   std::vector<Vec2> x(d.loop.size()), v = d.velocity;
   for (size_t k = 0; k < x.size(); ++k) x[k] = d.reference[k] + d.displacement[k];
+  const std::vector<Vec2> moving = x;
   for (const ContactClosure& cc : closures_) {
     if (cc.slave != body) continue;
     const Driven& m = driven_.at(cc.master);
@@ -257,7 +258,7 @@ void FluidAdapter::drive(int body) {
     if (s.body_b == body) x[k] += s.into_a;
     v[k] = 0.5 * (da.velocity[size_t(s.k_a)] + db.velocity[size_t(s.k_b)]);
   }
-  field_->drive_body(body, x, v);
+  field_->drive_body(body, x, v, moving);
   if (field_->setup().bodies[size_t(body)].porous) field_->drive_porous(body, d.seepage, d.permeability);
 }
 

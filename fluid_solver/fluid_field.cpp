@@ -219,12 +219,16 @@ void FluidField::drive_porous(int b, std::vector<Vec2> seepage, std::vector<doub
   body.porous->permeability = std::move(permeability);
 }
 
-void FluidField::drive_body(int b, std::vector<Vec2> vertices, std::vector<Vec2> velocities) {
+void FluidField::drive_body(int b, std::vector<Vec2> vertices, std::vector<Vec2> velocities,
+                            std::vector<Vec2> moving) {
   EmbeddedBody& body = setup_.bodies[size_t(b)];
   if (vertices.size() != velocities.size() || vertices.size() < 3)
     throw UserError("body '" + body.name + "': a driven boundary needs at least 3 vertices with one velocity each");
-  if (!body.driven) body.accepted_vertices = body.vertices_at(t_);
+  if (moving.empty()) moving = vertices;
+  if (!body.driven) body.accepted_vertices = body.accepted_moving_vertices = body.vertices_at(t_);
   else if (body.accepted_vertices.empty()) body.accepted_vertices = vertices;  // the initial outline
+  if (body.accepted_moving_vertices.empty()) body.accepted_moving_vertices = moving;
+  body.moving_vertices = std::move(moving);
   body.driven = true;
   body.vertices = std::move(vertices);
   body.driven_velocities = std::move(velocities);
@@ -448,7 +452,7 @@ void FluidField::prepare_step(double t_new) {
 
 void FluidField::accept_step() {
   for (EmbeddedBody& b : setup_.bodies)
-    if (b.driven) b.accepted_vertices = b.vertices;
+    if (b.driven) b.accepted_vertices = b.vertices, b.accepted_moving_vertices = b.moving_vertices;
   const std::vector<char>& active_node = topo_.active_nodes();
   for (size_t n = 0; n < active_node.size(); ++n)
     if (active_node[n] && !accepted_active_node_[n]) ++exposed_nodes_;
@@ -463,8 +467,11 @@ void FluidField::accept_step() {
 }
 
 FluidField::Checkpoint FluidField::checkpoint() const {
-  Checkpoint c{t_, dt_old_, have_older_, x_old_, x_older_, {}, accepted_active_node_, accepted_active_cell_};
-  for (const EmbeddedBody& b : setup_.bodies) c.accepted_vertices.push_back(b.accepted_vertices);
+  Checkpoint c{t_, dt_old_, have_older_, x_old_, x_older_, {}, {}, accepted_active_node_, accepted_active_cell_};
+  for (const EmbeddedBody& b : setup_.bodies) {
+    c.accepted_vertices.push_back(b.accepted_vertices);
+    c.accepted_moving_vertices.push_back(b.accepted_moving_vertices);
+  }
   return c;
 }
 
@@ -475,7 +482,10 @@ void FluidField::restore(const Checkpoint& c) {
   x_old_ = c.x_old;
   x_older_ = c.x_older;
   x_ = x_old_;
-  for (size_t b = 0; b < setup_.bodies.size(); ++b) setup_.bodies[b].accepted_vertices = c.accepted_vertices[b];
+  for (size_t b = 0; b < setup_.bodies.size(); ++b) {
+    setup_.bodies[b].accepted_vertices = c.accepted_vertices[b];
+    setup_.bodies[b].accepted_moving_vertices = c.accepted_moving_vertices[b];
+  }
   accepted_active_node_ = c.active_node;
   accepted_active_cell_ = c.active_cell;
 }

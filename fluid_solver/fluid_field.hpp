@@ -52,7 +52,8 @@ class FluidField final : public NonlinearProblem {
   // Force of the fluid on body b (per unit depth), variationally consistent.
   // Drives body b by a coupled solid: its boundary vertices (closed loop, in order) and their
   // velocities at the new time. The next solve_step cuts with them.
-  void drive_body(int b, std::vector<Vec2> vertices, std::vector<Vec2> velocities);
+  // moving: the outline before a contact closure moved it (empty: the vertices themselves)
+  void drive_body(int b, std::vector<Vec2> vertices, std::vector<Vec2> velocities, std::vector<Vec2> moving = {});
   Vec2 body_force(int b) const;
   // The same traction as consistent nodal forces on the body's boundary vertices (linear hat
   // functions along each boundary segment): what a coupled solid receives. Sums to body_force.
@@ -82,7 +83,7 @@ class FluidField final : public NonlinearProblem {
     double t, dt_old;
     bool have_older;
     std::vector<double> x_old, x_older;
-    std::vector<std::vector<Vec2>> accepted_vertices;
+    std::vector<std::vector<Vec2>> accepted_vertices, accepted_moving_vertices;
     std::vector<char> active_node, active_cell;
   };
   Checkpoint checkpoint() const;

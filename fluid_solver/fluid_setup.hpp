@@ -44,6 +44,10 @@ struct EmbeddedBody {
   // outside each step; they replace the motion above. Velocities interpolate along segments.
   bool driven = false;
   std::vector<Vec2> driven_velocities, accepted_vertices;
+  // The driven outline before a contact closure moved it (fluid_solver/contact_closure.hpp), now
+  // and accepted: what the body itself moved. The closure moves vertices only into the master,
+  // where there is no fluid, so its shift does not count toward the one-cell motion limit.
+  std::vector<Vec2> moving_vertices, accepted_moving_vertices;
   // A driven poro layer (an fpi interface): the fluid imposes eq:w_fpi, with driven_velocities
   // the skeleton's velocity and, per vertex, the seepage phi (v - v_s) and the material
   // permeability K (Beavers-Joseph: kappa = sqrt(K) / (alpha_bj mu), eq: bjcoeff in 2D).

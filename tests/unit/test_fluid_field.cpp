@@ -573,6 +573,30 @@ TEST(FluidDriven, MotionOfOneToTwoCellsIsSolvedAndReportedWhenAllowed) {
   EXPECT_THROW(coupled.solve_step(0.02), StepTooLargeError);
 }
 
+TEST(FluidDriven, AContactClosuresShiftIsNotCountedAsMotion) {
+  // A contact closure moves a slave's outline into its master (no fluid there) by the closing
+  // gap, which may be more than a cell: the block's bottom closed 0.07 (1.4 cells) down while the
+  // body itself stays is an ordinary step; the same outline moved by the body is refused.
+  auto setup = [] {
+    FluidSetup s = block_channel(0.52, 0.01);
+    s.steady = false;
+    return s;
+  };
+  const std::vector<Vec2> still(4, Vec2::Zero());
+  FluidField closed(setup()), moved(setup());
+  for (FluidField* f : {&closed, &moved}) {
+    f->initialize(0);
+    f->drive_body(0, block(0.52), still, block(0.52));
+    ASSERT_TRUE(f->solve_step(0.01).converged);
+    f->accept_step();
+  }
+  closed.drive_body(0, block(0.45), still, block(0.52));
+  EXPECT_TRUE(closed.solve_step(0.02).converged);
+  EXPECT_EQ(closed.oversized_motion(), "");
+  moved.drive_body(0, block(0.45), still, block(0.45));
+  EXPECT_THROW(moved.solve_step(0.02), StepTooLargeError);
+}
+
 TEST(FluidDriven, MotionIsCountedInTheCellsWhereTheBodyMoves) {
   // Cells of 0.005 near the outlet, 0.05 around the block: the block's edge moving 0.03 (0.6 of
   // its cells, 6 of the smallest) is an ordinary step; 0.06 (1.2 of its cells) is refused.
