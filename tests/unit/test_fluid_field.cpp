@@ -402,6 +402,16 @@ TEST(FluidDriven, AggregatedCellsStayAggregatedWithinARetainingStep) {
   EXPECT_EQ(kept.n_free_dofs(), dofs[0]);
 }
 
+TEST(FluidMMS, GradDivKeepsTheRates) {
+  // Grad-div vanishes on the exact (divergence-free) flow: with nu_gd = 10 mu the cut MMS keeps
+  // its rates (the term is consistent; docs/fluid.md, "Water-like fluids at rest").
+  expect_mms_rates("grad-div", [](int n) {
+    FluidSetup s = mms_setup(n, true);
+    s.stabilisation.grad_div = 10 * s.flow.mu;
+    return s;
+  });
+}
+
 TEST(FluidMMS, FadedGhostPenaltyKeepsTheRates) {
   expect_mms_rates("faded", [](int n) {
     FluidSetup s = mms_setup(n, true);
