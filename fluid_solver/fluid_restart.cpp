@@ -51,6 +51,9 @@ void FluidField::save_state(StateFile& s) const {
   for (const EmbeddedBody& b : setup_.bodies) {
     if (!b.driven) continue;  // a rigid body's motion is a function of time
     s.put("body." + b.name + ".vertices", flatten_points(b.accepted_vertices));
+    // Before a contact closure moved it: the motion limit of the first step after a restart
+    // measures from there (body_motion).
+    s.put("body." + b.name + ".moving_vertices", flatten_points(b.accepted_moving_vertices));
     std::vector<Vec2> w = b.driven_velocities;  // none before the body was first driven: at rest
     if (w.size() != b.accepted_vertices.size()) w.assign(b.accepted_vertices.size(), Vec2::Zero());
     s.put("body." + b.name + ".velocities", flatten_points(w));
@@ -77,6 +80,11 @@ void FluidField::load_state(const StateFile& s) {
                 "coupled solid now " +
                 std::to_string(b.vertices.size()) + " (restarted on another mesh)");
     b.vertices = b.accepted_vertices = v;
+    // A state of an earlier version (or of a body not yet driven) has no moving outline: the
+    // closed one stands in for it.
+    const std::string moving = "body." + b.name + ".moving_vertices";
+    b.accepted_moving_vertices = s.has(moving) ? s.points<Vec2>(moving) : std::vector<Vec2>{};
+    if (b.accepted_moving_vertices.empty()) b.accepted_moving_vertices = v;
     b.driven_velocities = w;
   }
   t_ = t_new_ = s.scalar("t");

@@ -21,7 +21,7 @@ import numpy as np
 
 # Water and the solids (the paper's values).
 RHO, MU = 1000.0, 1.0e-3            # kg/m^3, Pa s
-E_MEMBRANE, E_SUPPORT = 2.3e6, 2.3e6  # Pa (nu 0.49 and 0.3)
+E_MEMBRANE = 2.3e6                  # Pa (nu 0.49; the support: the same E, nu 0.3)
 K0 = 4.6e-5 * 1e-6                  # m^2 (4.6e-5 mm^2)
 PHI0 = 0.5
 

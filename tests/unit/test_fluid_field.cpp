@@ -605,6 +605,19 @@ TEST(FluidDriven, AContactClosuresShiftIsNotCountedAsMotion) {
   EXPECT_EQ(closed.oversized_motion(), "");
   moved.drive_body(0, block(0.45), still, block(0.45));
   EXPECT_THROW(moved.solve_step(0.02), StepTooLargeError);
+  // After a restart from the closed state the motion is measured from the body's own outline.
+  closed.accept_step();
+  StateFile state;
+  closed.save_state(state);
+  FluidField resumed(setup());
+  resumed.initialize(0.02);
+  resumed.load_state(state);
+  // (the moved iterate first: had the state no moving outline, the first iterate would set it)
+  resumed.drive_body(0, block(0.45), still, block(0.45));
+  EXPECT_THROW(resumed.solve_step(0.03), StepTooLargeError);
+  resumed.drive_body(0, block(0.45), still, block(0.52));
+  EXPECT_TRUE(resumed.solve_step(0.03).converged);
+  EXPECT_EQ(resumed.oversized_motion(), "");
 }
 
 TEST(FluidDriven, MotionIsCountedInTheCellsWhereTheBodyMoves) {
