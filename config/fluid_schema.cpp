@@ -80,7 +80,13 @@ SchemaPtr fluid_stabilisation_schema() {
                  with_default("nitsche", positive(""), "10", "1/gamma of the Nitsche penalty on embedded boundaries"),
                  with_default("nitsche_variant", choice({"skew", "symmetric"}), "skew",
                               "sign of the viscous adjoint term: skew (the paper's eq:w_fsi, stable for any "
-                              "penalty) or symmetric (adjoint consistent, needs nitsche large enough)")},
+                              "penalty) or symmetric (adjoint consistent, needs nitsche large enough)"),
+                 with_default("nitsche_penalty", choice({"mean", "pointwise"}), "mean",
+                              "where the Nitsche penalty acts: on the mean of u - g over a cut cell's boundary "
+                              "pieces of each body (one constraint per cell, so a strong penalty cannot pin the "
+                              "velocity of a cut cell to zero along a curve or past a corner) or at every quadrature "
+                              "point; the symmetric variant always uses pointwise (its stability needs the penalty "
+                              "on the whole trace; docs/fluid.md)")},
                 "Face-oriented stabilisation and Nitsche parameters (docs/fluid.md).");
 }
 

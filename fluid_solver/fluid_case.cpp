@@ -105,6 +105,7 @@ FluidSetup fluid_setup_from_case(const cfg::CaseFile& c, const YAML::Node& body)
   s.stabilisation.ghost_full_below = st["ghost_full_below"].as<double>();
   s.stabilisation.nitsche = st["nitsche"].as<double>();
   s.stabilisation.nitsche_adjoint = st["nitsche_variant"].as<std::string>() == "symmetric" ? -1 : 1;
+  s.stabilisation.nitsche_mean_penalty = st["nitsche_penalty"].as<std::string>() == "mean";
   const YAML::Node co = body["cut"];
   s.cut.order = co["order"].as<int>();
   s.cut.min_fraction = co["min_fraction"].as<double>();

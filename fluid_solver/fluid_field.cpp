@@ -262,20 +262,28 @@ void FluidField::cell_terms(int c, const T* x, T* R) const {
       for (double b : gauss_points(2).x) volume(mid + Vec2(half.x() * a, half.y() * b), half.prod());
   } else {
     for (const cut::QuadraturePoint& q : cc.points) volume(q.x, q.w);
-    for (const cut::InterfacePiece& piece : cc.interface) {
+    const bool mean_penalty = setup_.stabilisation.mean_penalty();
+    // one mean per body: grouping by connected parts would switch when a vertex crosses a cell side
+    std::vector<kernels::MeanPenalty<T>> means(mean_penalty ? setup_.bodies.size() : 0);
+    for (size_t k = 0; k < cc.interface.size(); ++k) {
+      const cut::InterfacePiece& piece = cc.interface[k];
       const double L = piece.length();
+      const bool porous = setup_.bodies[size_t(piece.body)].porous.has_value();
       for (double s : gauss_points(2).x) {
         const Vec2 p = piece.a + 0.5 * (1 + s) * (piece.b - piece.a);
-        if (setup_.bodies[size_t(piece.body)].porous) {
+        if (porous) {
           kernels::fpi_point(setup_.flow, setup_.stabilisation, sp, x, shape(c, p), piece.normal,
                              porous_data(piece, p), h, 0.5 * L, R);
           continue;
         }
         const Vec2 gv = boundary_velocity(piece, p);
         const double gd[2] = {gv.x(), gv.y()};
-        kernels::nitsche_point(setup_.flow, setup_.stabilisation, sp, x, shape(c, p), piece.normal, gd, h, 0.5 * L, R);
+        kernels::nitsche_point(setup_.flow, setup_.stabilisation, sp, x, shape(c, p), piece.normal, gd, h, 0.5 * L,
+                               mean_penalty ? 0.0 : 0.5 * L, R);
+        if (mean_penalty) kernels::accumulate_mean_penalty(x, shape(c, p), gd, 0.5 * L, means[size_t(piece.body)]);
       }
     }
+    for (const auto& m : means) kernels::mean_penalty_terms(setup_.flow, setup_.stabilisation, sp, m, h, R);
   }
   if (cc.ghost_only) return;  // a covered cell kept active has no fluid on the box sides either
   // Outflow / traction sides of the box.

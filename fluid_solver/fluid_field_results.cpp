@@ -32,7 +32,26 @@ void FluidField::visit_traction_points(int b, const TractionVisitor& visit) cons
     const cut::CellCut& cc = cut_.cell(c);
     if (cc.kind != cut::CellKind::cut) continue;
     const std::array<double, 12> x = gather(c);
-    for (const cut::InterfacePiece& piece : cc.interface) {
+    // the mean penalty's force per unit length, spread uniformly over the cell's pieces of body b
+    const bool mean_penalty = setup_.stabilisation.mean_penalty() && !porous;
+    Vec2 mean_traction = Vec2::Zero();
+    if (mean_penalty) {
+      kernels::MeanPenalty<double> m;
+      for (const cut::InterfacePiece& piece : cc.interface) {
+        if (piece.body != b) continue;
+        for (double s : gauss_points(2).x) {
+          const Vec2 p = piece.a + 0.5 * (1 + s) * (piece.b - piece.a);
+          const Vec2 gv = boundary_velocity(piece, p);
+          const double gd[2] = {gv.x(), gv.y()};
+          kernels::accumulate_mean_penalty(x.data(), shape(c, p), gd, 0.5 * piece.length(), m);
+        }
+      }
+      if (m.length > 0)
+        mean_traction = kernels::mean_penalty_factor(setup_.flow, setup_.stabilisation, step_parameters(), m, g.h(c)) *
+                        Vec2(m.du[0], m.du[1]);
+    }
+    for (size_t k = 0; k < cc.interface.size(); ++k) {
+      const cut::InterfacePiece& piece = cc.interface[k];
       if (piece.body != b) continue;
       for (double s : gauss_points(2).x) {
         const Vec2 p = piece.a + 0.5 * (1 + s) * (piece.b - piece.a);
@@ -46,9 +65,10 @@ void FluidField::visit_traction_points(int b, const TractionVisitor& visit) cons
         }
         const Vec2 gv = boundary_velocity(piece, p);
         const double gd[2] = {gv.x(), gv.y()};
-        const Vec2 t = kernels::body_traction(setup_.flow, setup_.stabilisation, step_parameters(), x.data(),
-                                              shape(c, p), piece.normal, gd, g.h(c));
-        visit(piece, p, w * t, Vec2::Zero());
+        Vec2 t = kernels::body_traction(setup_.flow, setup_.stabilisation, step_parameters(), x.data(), shape(c, p),
+                                        piece.normal, gd, g.h(c), w, mean_penalty ? 0.0 : w);
+        if (mean_penalty) t += w * mean_traction;
+        visit(piece, p, t, Vec2::Zero());
       }
     }
   }

@@ -31,6 +31,11 @@ struct Stabilisation {
   // cell; 1 = no fading (full weight on every face of a cut cell)
   double ghost_full_below = 1;
   double nitsche = 10;  // 1/gamma of eq:w_fsi
+  // the penalty acts on the mean of u - g over a cut cell's boundary pieces of each body (true)
+  // or at every quadrature point (false); docs/fluid.md
+  bool nitsche_mean_penalty = true;
+  // The symmetric form needs the penalty on the whole trace for its stability: pointwise there.
+  bool mean_penalty() const { return nitsche_mean_penalty && nitsche_adjoint > 0; }
   // adjoint term of the viscous part: +1 the paper's skew form (stable for any penalty), -1 the
   // symmetric one (adjoint consistent; needs the penalty to dominate)
   double nitsche_adjoint = 1;
@@ -143,12 +148,13 @@ void face_point(const Flow& fl, const Stabilisation& st, const StepParameters& s
 }
 
 // Nitsche terms of eq:w_fsi at one point of an embedded boundary with unit normal n (out of the
-// fluid), prescribed velocity g, cell size h, weight w:
-//   -<v, sigma n> - <q n - 2 mu eps(v) n, u - g> + phi/(gamma h) <v, u - g>,
+// fluid), prescribed velocity g, cell size h, weight w: the flux and adjoint terms
+//   -<v, sigma n> - <q n - 2 mu eps(v) n, u - g>
+// and, with weight w_pen, the penalty phi/(gamma h) <v, u - g>,
 //   phi = mu + rho |u| h / 6 + rho h^2 / (12 dt).
 template <class T>
 void nitsche_point(const Flow& fl, const Stabilisation& st, const StepParameters& sp, const T* x, const BoxShape& s,
-                   const Vec2& n, const double* g, double h, double w, T* R) {
+                   const Vec2& n, const double* g, double h, double w, double w_pen, T* R) {
   const Fields<T> F = fields(x, s);
   T sn[2], du[2];
   for (int i = 0; i < 2; ++i) {
@@ -164,10 +170,49 @@ void nitsche_point(const Flow& fl, const Stabilisation& st, const StepParameters
     const double dNn = s.dN[a][0] * n.x() + s.dN[a][1] * n.y();
     const T dN_du = s.dN[a][0] * du[0] + s.dN[a][1] * du[1];
     for (int k = 0; k < 2; ++k)
-      R[3 * a + k] +=
-          w * (-s.N[a] * sn[k] + st.nitsche_adjoint * fl.mu * (dNn * du[k] + n[k] * dN_du) + pen * s.N[a] * du[k]);
+      R[3 * a + k] += w * (-s.N[a] * sn[k] + st.nitsche_adjoint * fl.mu * (dNn * du[k] + n[k] * dN_du)) +
+                      w_pen * pen * s.N[a] * du[k];
     R[3 * a + 2] -= (w * s.N[a]) * du_n;
   }
+}
+
+// The Nitsche penalty on the mean of u - g over a cut cell's boundary pieces of one body
+// (nitsche_mean_penalty): phi/(gamma h) |Gamma_K|^-1 <v, 1> . <u - g, 1>. One constraint per
+// cell, body and component, so a strong penalty cannot pin a cut cell's bilinear velocity to zero
+// along a curve or past a corner inside the cell (docs/fluid.md, "Penalty locking").
+template <class T>
+struct MeanPenalty {
+  T du[2] = {T(0.0), T(0.0)}, u[2] = {T(0.0), T(0.0)};  // integrals of u - g and u
+  double N[4] = {0, 0, 0, 0}, length = 0;
+};
+
+template <class T>
+void accumulate_mean_penalty(const T* x, const BoxShape& s, const double* g, double w, MeanPenalty<T>& m) {
+  T u[2] = {T(0.0), T(0.0)};
+  for (int a = 0; a < 4; ++a)
+    for (int i = 0; i < 2; ++i) u[i] += s.N[a] * x[3 * a + i];
+  for (int i = 0; i < 2; ++i) m.du[i] += w * (u[i] - g[i]), m.u[i] += w * u[i];
+  for (int a = 0; a < 4; ++a) m.N[a] += w * s.N[a];
+  m.length += w;
+}
+
+template <class T>
+T mean_penalty_factor(const Flow& fl, const Stabilisation& st, const StepParameters& sp, const MeanPenalty<T>& m,
+                      double h) {
+  // the speed of the mean velocity: its integral is polynomial, so splitting a piece at collinear
+  // vertices (a solid's outline) changes nothing
+  const T mean_u[2] = {m.u[0] / m.length, m.u[1] / m.length};
+  const T phi = fl.mu + fl.rho * speed(mean_u) * (h / 6) + sp.sigma(fl.rho) * h * h / 12;
+  return phi * (st.nitsche / h) / m.length;
+}
+
+template <class T>
+void mean_penalty_terms(const Flow& fl, const Stabilisation& st, const StepParameters& sp, const MeanPenalty<T>& m,
+                        double h, T* R) {
+  if (m.length <= 0) return;
+  const T f = mean_penalty_factor(fl, st, sp, m, h);
+  for (int a = 0; a < 4; ++a)
+    for (int k = 0; k < 2; ++k) R[3 * a + k] += f * m.N[a] * m.du[k];
 }
 
 // The poro layer's data at an fpi point: the skeleton velocity v_s, the seepage phi (v - v_s), the
@@ -264,9 +309,10 @@ inline PorousTraction porous_traction(const Flow& fl, const Stabilisation& st, c
 }
 
 // The traction the fluid exerts on the body at a Nitsche point (per unit length): the
-// variationally consistent -sigma n + phi/(gamma h) (u - g) (n out of the fluid).
+// variationally consistent -sigma n (weight w) + phi/(gamma h) (u - g) (weight w_pen), n out of
+// the fluid; the weights are those of nitsche_point, so that the force is the residual's.
 inline Vec2 body_traction(const Flow& fl, const Stabilisation& st, const StepParameters& sp, const double* x,
-                          const BoxShape& s, const Vec2& n, const double* g, double h) {
+                          const BoxShape& s, const Vec2& n, const double* g, double h, double w, double w_pen) {
   const Fields<double> F = fields(x, s);
   const double sigma = sp.sigma(fl.rho);
   const double phi = fl.mu + fl.rho * speed(F.u) * (h / 6) + sigma * h * h / 12;
@@ -274,7 +320,7 @@ inline Vec2 body_traction(const Flow& fl, const Stabilisation& st, const StepPar
   for (int i = 0; i < 2; ++i) {
     double sn = -F.p * n[i];
     for (int j = 0; j < 2; ++j) sn += fl.mu * (F.g[i][j] + F.g[j][i]) * n[j];
-    t[i] = -sn + phi * (st.nitsche / h) * (F.u[i] - g[i]);
+    t[i] = -w * sn + w_pen * phi * (st.nitsche / h) * (F.u[i] - g[i]);
   }
   return t;
 }

@@ -10,6 +10,8 @@
    by 1e-6 into the flag leaves fluid slivers in the cells behind that half. A consistent scheme
    changes by O(1e-6); the lift changes by the amount printed (for several Nitsche variants).
 3. FSI1 (cases/verify/turek_hron_fsi1.yaml, r = 1 and 2): uy_A over the same grid shifts.
+4. FSI1, issue 21's variant table: uy_A for grid shifts 0, +-0.3 h, +-0.4 h and Nitsche penalties
+   1/gamma = 3, 10, 30, 100, with the penalty on each cut cell's mean (the default) and pointwise.
 """
 import argparse
 import json
@@ -91,6 +93,29 @@ def main():
             s = json.load(open(os.path.join(run, "summary.json")))
             m = s["metrics"]
             print(f"| {r} | {0.1 * k:.1f} | {s['coupling']['iterations_mean']:g} | {m['uy_A']:.4e} | {m['lift']:.5f} |")
+
+    print("\n4. FSI1 variants: uy_A error (reference 8.209e-4) over grid shifts d and penalties 1/gamma")
+    for r in grids:
+        h = 0.00625 / r
+        for where in ("mean", "pointwise"):
+            print(f"\nr = {r}, nitsche_penalty: {where}\n")
+            print("| 1/gamma | d = 0 | +0.3 h | -0.3 h | +0.4 h | -0.4 h |")
+            print("|---|---|---|---|---|---|")
+            errors = []
+            for pen in (3, 10, 30, 100):
+                row = []
+                for k in (0, 0.3, -0.3, 0.4, -0.4):
+                    run = os.path.join(a.out, f"fsi1_r{r}_{where}_{pen}_{k}")
+                    subprocess.run([os.path.join(BIN, "orchestrator"), "run", FSI1, "--out", run, "--force",
+                                    "--set", f"parameters.r={r}", "--set", y_grid(r, k * h),
+                                    "--set", f"{STAB}.nitsche={pen}", "--set", f"{STAB}.nitsche_penalty={where}"],
+                                   capture_output=True)
+                    e = json.load(open(os.path.join(run, "summary.json")))["metrics"]["uy_A"] / 8.209e-4 - 1
+                    errors.append(e)
+                    row.append(f"{100 * e:+.1f} %")
+                print(f"| {pen} | " + " | ".join(row) + " |")
+            print(f"\nrange {100 * min(errors):+.1f} % ... {100 * max(errors):+.1f} %")
+
 
 if __name__ == "__main__":
     main()

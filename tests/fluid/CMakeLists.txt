@@ -29,6 +29,11 @@ add_test(NAME fluid_schaefer_turek_2d1 COMMAND ${check} ${ASP_CASES}/verify/scha
 # transient converges with and without it (docs/fluid.md, "Water-like fluids").
 add_test(NAME fluid_gradient_force_water COMMAND ${ASPERITY_PYTHON} ${ASP_TOOLS}/check_gradient_force.py ${orch}
   ${ASP_CASES}/verify/fluid_gradient_force.yaml ${ASP_RUNS}/fluid_gradient_force_water)
+# The Nitsche penalty must not decide where the fluid sees a body (issue 21, item 1): CFD1's flag
+# translated by 0.13 h, its lift over 1/gamma = 3, 10, 100 within 2 % with the mean penalty (the
+# default), above 10 % apart with the pointwise one (docs/fluid.md, "Penalty locking").
+add_test(NAME fluid_nitsche_penalty_locking COMMAND ${ASPERITY_PYTHON} ${ASP_TOOLS}/check_nitsche_penalty.py $<TARGET_FILE:fluid_solver>
+  ${ASP_CASES}/verify/turek_hron_cfd1.yaml ${ASP_RUNS}/fluid_nitsche_penalty_locking)
 # Turek-Hron CFD1 (rigid flag, Re = 20), h = 0.003125 near the body: measured drag 14.2935
 # (0.02 %), lift 1.1201 (0.10 %). Over grid shifts across the flag the lift moves within
 # 1.114-1.126 (docs/fsi.md, bench/fsi/cut_sensitivity.py): bounds drag 0.5 %, lift 1 %.
@@ -104,10 +109,10 @@ add_test(NAME fluid_fsi_stiff_equals_rigid COMMAND ${ASPERITY_PYTHON} -c
 set_tests_properties(fluid_fsi_stiff_equals_rigid PROPERTIES FIXTURES_REQUIRED "fsi_rigid;fsi_stiff")
 
 # Turek-Hron FSI1, the case as shipped: fluid D/h = 16 around the cylinder (28k unknowns), flag
-# 280 x 16 SVK cells, one steady window, IQN-ILS to 1e-6. Measured: ux_A 2.2524e-5 (0.8 %),
-# uy_A 8.114e-4 (1.2 %), drag 14.338 (0.3 %), lift 0.7666 (0.4 %), 8 iterations, overhead 0.1 %.
-# Bounds on this grid: ux_A 3 %, uy_A 6 % (over grid shifts uy_A spans 8.11-8.64e-4 on this
-# grid, docs/fsi.md), drag 2 %, lift 5 %.
+# 280 x 16 SVK cells, one steady window, IQN-ILS to 1e-6. Measured: ux_A 2.2496e-5 (0.9 %),
+# uy_A 8.002e-4 (2.5 %), drag 14.333 (0.3 %), lift 0.7651 (0.2 %), 9 iterations, overhead 0.1 %.
+# Bounds on this grid: ux_A 3 %, uy_A 6 % (over grid shifts and penalties uy_A spans -5.9 ... +17.5 %
+# on this grid, docs/fsi.md), drag 2 %, lift 5 %.
 add_test(NAME fsi_turek_hron_fsi1_coarse COMMAND ${check} ${ASP_CASES}/verify/turek_hron_fsi1.yaml
   ${ASP_RUNS}/fsi_turek_hron_fsi1 --participants fluid,flag
   --plots flag_iterations.png,fluid_iterations.png,coupling_residuals.png,coupling_time.png
@@ -121,14 +126,14 @@ add_test(NAME fsi_turek_hron_fsi1_coarse COMMAND ${check} ${ASP_CASES}/verify/tu
 add_test(NAME fsi_fsi1_parallel_implicit COMMAND ${check} ${ASP_CASES}/verify/turek_hron_fsi1.yaml
   ${ASP_RUNS}/fsi_fsi1_parallel --participants fluid,flag --set parameters.r=0.5 --set coupling.scheme=parallel-implicit
   --expect "summary['coupling']['scheme'] == 'parallel-implicit'"
-  --expect "abs(summary['metrics']['uy_A'] / 1.0122163e-3 - 1) < 1e-4"
-  --expect "abs(summary['metrics']['drag'] / 14.7839020 - 1) < 1e-5")
+  --expect "abs(summary['metrics']['uy_A'] / 9.3766758e-4 - 1) < 1e-4"
+  --expect "abs(summary['metrics']['drag'] / 14.7700006 - 1) < 1e-5")
 # ... and with Aitken relaxation instead of IQN-ILS (selectable in the case).
 add_test(NAME fsi_fsi1_aitken COMMAND ${check} ${ASP_CASES}/verify/turek_hron_fsi1.yaml
   ${ASP_RUNS}/fsi_fsi1_aitken --participants fluid,flag --set parameters.r=0.5
   --set coupling.acceleration.type=aitken
-  --expect "abs(summary['metrics']['uy_A'] / 1.0122163e-3 - 1) < 1e-4"
-  --expect "abs(summary['metrics']['drag'] / 14.7839020 - 1) < 1e-5")
+  --expect "abs(summary['metrics']['uy_A'] / 9.3766758e-4 - 1) < 1e-4"
+  --expect "abs(summary['metrics']['drag'] / 14.7700006 - 1) < 1e-5")
 # Tightening the coupling tolerance 1e-4 ... 1e-10 moves the answer less and less (half grid).
 add_test(NAME fsi_fsi1_tolerance_table COMMAND ${ASPERITY_PYTHON} ${ASP_TOOLS}/check_tolerance_table.py ${orch}
   ${ASP_CASES}/verify/turek_hron_fsi1.yaml ${ASP_RUNS}/fsi_fsi1_tolerance --metrics ux_A,uy_A,drag,lift

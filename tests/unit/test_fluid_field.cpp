@@ -187,6 +187,18 @@ TEST(FluidTangent, GradDivTermsMatchFiniteDifferences) {
   expect_cell_and_face_tangents_match(s);
 }
 
+// The Nitsche penalty on the mean of u - g per connected boundary part of a cut cell (the default)
+// and at every quadrature point: exact tangents, the penalty's dependence on |u| included.
+TEST(FluidTangent, MeanAndPointwiseNitschePenaltiesMatchFiniteDifferences) {
+  for (bool mean : {true, false}) {
+    SCOPED_TRACE(mean ? "mean" : "pointwise");
+    FluidSetup s = mms_setup(8, true);
+    s.stabilisation.nitsche_mean_penalty = mean;
+    s.stabilisation.nitsche = 30;
+    expect_cell_and_face_tangents_match(s);
+  }
+}
+
 TEST(FluidMMS, FittedAndCutMeshesConvergeAtTheExpectedRates) {
   expect_mms_rates("fitted", [](int n) { return mms_setup(n, false); });
   expect_mms_rates("cut", [](int n) { return mms_setup(n, true); });
