@@ -34,6 +34,10 @@ add_test(NAME fluid_gradient_force_water COMMAND ${ASPERITY_PYTHON} ${ASP_TOOLS}
 # default), above 10 % apart with the pointwise one (docs/fluid.md, "Penalty locking").
 add_test(NAME fluid_nitsche_penalty_locking COMMAND ${ASPERITY_PYTHON} ${ASP_TOOLS}/check_nitsche_penalty.py $<TARGET_FILE:fluid_solver>
   ${ASP_CASES}/verify/turek_hron_cfd1.yaml ${ASP_RUNS}/fluid_nitsche_penalty_locking)
+# Schaefer-Turek 2D-1's dp on shifted grids at D/h = 32: within 0.3 % at 1/gamma = 30 (the
+# stagnation points need the penalty; at 10 dp is up to 0.9 % low), docs/fluid.md.
+add_test(NAME fluid_schaefer_turek_2d1_shifted_dp COMMAND ${ASPERITY_PYTHON} ${ASP_TOOLS}/check_shifted_dp.py
+  $<TARGET_FILE:fluid_solver> ${ASP_CASES}/verify/schaefer_turek_2d1.yaml ${ASP_RUNS}/fluid_schaefer_turek_2d1_shifted_dp)
 # Turek-Hron CFD1 (rigid flag, Re = 20), h = 0.003125 near the body: measured drag 14.2935
 # (0.02 %), lift 1.1201 (0.10 %). Over grid shifts across the flag the lift moves within
 # 1.114-1.126 (docs/fsi.md, bench/fsi/cut_sensitivity.py): bounds drag 0.5 %, lift 1 %.
