@@ -265,8 +265,7 @@ void FluidField::cell_terms(int c, const T* x, T* R) const {
     const bool mean_penalty = setup_.stabilisation.mean_penalty();
     // one mean per body: grouping by connected parts would switch when a vertex crosses a cell side
     std::vector<kernels::MeanPenalty<T>> means(mean_penalty ? setup_.bodies.size() : 0);
-    for (size_t k = 0; k < cc.interface.size(); ++k) {
-      const cut::InterfacePiece& piece = cc.interface[k];
+    for (const cut::InterfacePiece& piece : cc.interface) {
       const double L = piece.length();
       const bool porous = setup_.bodies[size_t(piece.body)].porous.has_value();
       for (double s : gauss_points(2).x) {

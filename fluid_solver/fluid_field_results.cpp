@@ -50,8 +50,7 @@ void FluidField::visit_traction_points(int b, const TractionVisitor& visit) cons
         mean_traction = kernels::mean_penalty_factor(setup_.flow, setup_.stabilisation, step_parameters(), m, g.h(c)) *
                         Vec2(m.du[0], m.du[1]);
     }
-    for (size_t k = 0; k < cc.interface.size(); ++k) {
-      const cut::InterfacePiece& piece = cc.interface[k];
+    for (const cut::InterfacePiece& piece : cc.interface) {
       if (piece.body != b) continue;
       for (double s : gauss_points(2).x) {
         const Vec2 p = piece.a + 0.5 * (1 + s) * (piece.b - piece.a);

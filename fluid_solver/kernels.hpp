@@ -308,9 +308,9 @@ inline PorousTraction porous_traction(const Flow& fl, const Stabilisation& st, c
   return out;
 }
 
-// The traction the fluid exerts on the body at a Nitsche point (per unit length): the
-// variationally consistent -sigma n (weight w) + phi/(gamma h) (u - g) (weight w_pen), n out of
-// the fluid; the weights are those of nitsche_point, so that the force is the residual's.
+// The force the fluid exerts on the body at a Nitsche point: the variationally consistent
+// traction -sigma n times the weight w plus phi/(gamma h) (u - g) times w_pen (n out of the
+// fluid); the weights are those of nitsche_point, so that the forces sum to the residual's.
 inline Vec2 body_traction(const Flow& fl, const Stabilisation& st, const StepParameters& sp, const double* x,
                           const BoxShape& s, const Vec2& n, const double* g, double h, double w, double w_pen) {
   const Fields<double> F = fields(x, s);

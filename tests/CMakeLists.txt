@@ -10,7 +10,7 @@ gtest_discover_tests(asperity_contact_tests DISCOVERY_TIMEOUT 60)
 add_executable(asperity_poro_tests unit/test_dual.cpp unit/test_poro_material.cpp unit/test_poro_field.cpp)
 target_link_libraries(asperity_poro_tests PRIVATE asperity_poro GTest::gtest_main)
 gtest_discover_tests(asperity_poro_tests DISCOVERY_TIMEOUT 60)
-add_executable(asperity_fluid_tests unit/test_cut_geometry.cpp unit/test_fluid_field.cpp unit/test_contact_closure.cpp)
+add_executable(asperity_fluid_tests unit/test_cut_geometry.cpp unit/test_fluid_field.cpp unit/test_fluid_motion.cpp unit/test_contact_closure.cpp)
 target_link_libraries(asperity_fluid_tests PRIVATE asperity_fluid GTest::gtest_main)
 gtest_discover_tests(asperity_fluid_tests DISCOVERY_TIMEOUT 60)
 add_executable(asperity_coupling_tests unit/test_coupling_math.cpp unit/test_coupling_inproc.cpp

@@ -50,7 +50,7 @@ def main():
         print(f"FAIL: at 1/gamma = 30 a dp error of {100 * worst[30]:.3f} % > 0.3 %")
         ok = False
     if worst[10] <= 0.005:
-        print(f"FAIL: at 1/gamma = 10 every dp error <= 0.5 %: the scenario does not discriminate")
+        print("FAIL: at 1/gamma = 10 every dp error <= 0.5 %: the scenario does not discriminate")
         ok = False
     print("PASS" if ok else "FAILED")
     sys.exit(0 if ok else 1)
