@@ -430,11 +430,13 @@ SchemaPtr coupling_schema() {
                       required("to", list(string(), 1), "the participants that read it"),
                       optional("quantity",
                                choice({"displacement", "position", "velocity", "force", "fluid_force", "seepage",
-                                       "porosity", "permeability", "pressure", "active", "multiplier"}),
+                                       "porosity", "permeability", "pressure", "active", "multiplier", "compliance"}),
                                "meaning for field solvers: displacement, velocity, position, "
                                "force; poro layers also fluid_force, active (contact flags from the "
                                "broker), seepage, porosity, permeability, pressure; the broker: "
-                               "multiplier, active (default: the name)")});
+                               "multiplier, active; a solid to the broker: compliance (its "
+                               "interface's linearised response, (n components)^2 values: the "
+                               "broker's interface Newton, docs/contact.md) (default: the name)")});
   auto measure = object({required("data", string(), "measured data set"),
                          optional("relative", positive(""), "converged when |change| <= relative |value|"),
                          optional("absolute", positive(""), "converged when |change| <= absolute")},

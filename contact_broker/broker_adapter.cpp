@@ -9,6 +9,7 @@
 #include "base/run_context.hpp"
 #include "config/contact_gap.hpp"
 #include "config/contact_monitors.hpp"
+#include "contact_broker/interface_newton.hpp"
 
 namespace asperity::contact {
 using app::Quantity;
@@ -74,10 +75,12 @@ void BrokerAdapter::read_pairs(const app::ParticipantContext& ctx) {
         throw UserError("interface '" + p.name + "': no coupling mesh of body '" + s->body +
                         "' (add meshes: [{name: ..., owner: " + s->body + ", interface: " + p.name + "}])");
     for (const auto& d : ctx.config.data) {
+      const bool reads = std::count(d.readers.begin(), d.readers.end(), name) > 0;
       for (Side* s : {&p.slave, &p.master}) {
         if (d.mesh != s->mesh) continue;
         if (d.writer == s->body && d.meaning() == "position") s->position = d.name;
-        if (d.writer == name && d.meaning() == "force") s->force = d.name;
+        if (d.writer == name && d.meaning() == "force") s->force = d.name, s->force_read_back = reads;
+        if (d.writer == s->body && d.meaning() == "compliance" && reads) s->compliance = d.name;
       }
       if (d.mesh == p.slave.mesh && d.writer == name && d.meaning() == "multiplier") p.lambda = d.name;
       if (d.mesh == p.slave.mesh && d.writer == name && d.meaning() == "active") p.active_flags = d.name;
@@ -92,6 +95,7 @@ void BrokerAdapter::read_pairs(const app::ParticipantContext& ctx) {
     if (p.lambda.empty())
       throw UserError("interface '" + p.name + "': the broker needs a 'multiplier' data set on mesh '" + p.slave.mesh +
                       "' written and read by '" + name + "'");
+    check_newton(p, ctx.config);
     p.closing = cfg::contact_closing_gap(ctx.c, in);
     p.c_n = in["c_n"] ? in["c_n"].as<double>() : default_c_n(ctx.c, p.slave.body, p.slave.boundary, p.master.body);
     // What the broker exchanges, as bindings on the pair's sides (values in mesh order).
@@ -106,8 +110,41 @@ void BrokerAdapter::read_pairs(const app::ParticipantContext& ctx) {
       bindings_.push_back({p.active_flags, p.slave.mesh, slave, Quantity::active, 1, false, {}});
     if (!p.pore_pressure.empty())
       bindings_.push_back({p.pore_pressure, p.slave.mesh, slave, Quantity::pressure, 1, true, {}});
+    if (p.newton())
+      for (const Side* s : {&p.slave, &p.master}) {
+        const std::string key = s == &p.slave ? slave : master;
+        bindings_.push_back({s->compliance, s->mesh, key, Quantity::compliance, 2, true, {}});
+        bindings_.push_back({s->force, s->mesh, key, Quantity::force, 2, true, {}});
+      }
     pairs_.push_back(std::move(p));
   }
+}
+
+// The interface Newton needs both bodies' compliances and the forces they solved with, and is
+// itself the acceleration: a quasi-Newton method on top would break the pairing of the forces
+// with the positions they produced.
+void BrokerAdapter::check_newton(const Pair& p, const coupling::CouplingConfig& config) {
+  if (p.slave.compliance.empty() && p.master.compliance.empty()) return;
+  const std::string where = "interface '" + p.name + "': the broker's interface Newton (docs/contact.md) ";
+  for (const Side* s : {&p.slave, &p.master}) {
+    if (s->compliance.empty())
+      throw UserError(where + "needs the compliance of both bodies; add {name: " + s->body + "_compliance, mesh: " +
+                      s->mesh + ", components: 2, from: " + s->body + ", to: [" + config.controller_name() +
+                      "], quantity: compliance}");
+    if (!s->force_read_back)
+      throw UserError(where + "needs the forces the bodies solved with: add the broker to the readers of '" +
+                      s->force + "' (to: [" + s->body + ", " + config.controller_name() + "])");
+  }
+  if (config.acceleration.kind != coupling::AccelerationConfig::Kind::none)
+    throw UserError(where + "is the coupling's acceleration itself: set coupling.acceleration.type: none");
+  // In a parallel scheme the bodies answer a multiplier one iteration later, so the multipliers
+  // and the positions change in alternate iterations: each alone is unchanged every other time.
+  for (const Side* s : {&p.slave, &p.master})
+    if (std::none_of(config.convergence.begin(), config.convergence.end(),
+                     [&](const coupling::MeasureConfig& m) { return m.data == s->position; }))
+      throw UserError(where + "needs a convergence measure on '" + s->position +
+                      "': the multipliers alone stop changing every other iteration (the bodies answer them one "
+                      "iteration later); add {data: " + s->position + ", absolute: ...} to coupling.convergence");
 }
 
 void BrokerAdapter::start(double t0, const std::optional<StateFile>& restart) {
@@ -191,9 +228,14 @@ void BrokerAdapter::read(const app::BodyBinding& b, std::span<const double> valu
   for (Pair& p : pairs_) {
     const bool slave = b.boundary == side_key(p.name, true);
     if (!slave && b.boundary != side_key(p.name, false)) continue;
+    Side& s = slave ? p.slave : p.master;
     if (b.quantity == Quantity::multiplier) p.multipliers.assign(values.begin(), values.end());
     else if (b.quantity == Quantity::pressure) p.pressure.assign(values.begin(), values.end());
-    else (slave ? p.slave : p.master).x.assign(values.begin(), values.end());
+    else if (b.quantity == Quantity::compliance) s.C.assign(values.begin(), values.end());
+    else if (b.quantity == Quantity::force) {
+      s.f_used = std::move(s.f_in);
+      s.f_in.assign(values.begin(), values.end());
+    } else s.x.assign(values.begin(), values.end());
   }
 }
 
@@ -248,7 +290,10 @@ int BrokerAdapter::update(Pair& p, const app::Participant& part) {
   p.closed.resize(p.multipliers.size(), 0);
   p.offset = p.pressure.empty() ? std::vector<double>(p.multipliers.size(), 0.0)
                                 : pore_pressure_offset(slave, mc.normal, p.pressure, p.closed);
-  const int changes = update_multipliers(mc, p.c_n, p.offset, p.multipliers, p.active);
+  int changes = 0;
+  const bool newton = newton_update(p, mc, changes);
+  if (!newton) changes = update_multipliers(mc, p.c_n, p.offset, p.multipliers, p.active);
+  ++(newton ? newton_updates_ : plain_updates_);
   for (size_t j = 0; j < p.closed.size(); ++j)
     p.closed[j] = p.active[j] || (mc.projected[j] && mc.D[j] > 0 && mc.gap[j] / mc.D[j] < p.closing);
   contact_forces(mc, p.multipliers, p.slave_forces, p.master_forces, mm.n_nodes());
@@ -281,6 +326,25 @@ int BrokerAdapter::update(Pair& p, const app::Participant& part) {
     p.state_csv += row;
   }
   return changes;
+}
+
+bool BrokerAdapter::newton_update(Pair& p, const MortarCoupling& mc, int& changes) const {
+  if (!p.newton()) return false;
+  // The positions read were solved with the forces of the iteration before; in a window's first
+  // iteration they are the last window's, which its converged forces produced (to the tolerance).
+  const bool first = participant_->iteration() == 0;
+  const std::vector<double>& fs = first ? p.slave.f_in : p.slave.f_used;
+  const std::vector<double>& fm = first ? p.master.f_in : p.master.f_used;
+  auto zero = [](const std::vector<double>& v) {
+    return std::all_of(v.begin(), v.end(), [](double x) { return x == 0.0; });
+  };
+  // No answer from a body yet (its compliance is the zero initial value before its first solve).
+  if (zero(p.slave.C) || zero(p.master.C) || fs.size() != p.slave.x.size() || fm.size() != p.master.x.size())
+    return false;
+  const CondensedContact model = condense(mc, p.slave.C, p.master.C, fs, fm);
+  const ActiveSetSolve s = solve_condensed(model, mc, p.c_n, p.offset, p.multipliers, p.active);
+  changes = s.changes;
+  return true;
 }
 
 void BrokerAdapter::save_state(StateFile& s) const {
@@ -353,6 +417,8 @@ void BrokerAdapter::on_window() {
 
 void BrokerAdapter::report(nlohmann::json& extra) const {
   extra["active_set_changes"] = changes_per_window_;
+  extra["interface_newton_updates"] = newton_updates_;  // the others: plain complementarity updates
+  extra["plain_updates"] = plain_updates_;
   extra["active_set_last_change_iteration"] = last_change_per_window_;
   // The last state of every pair per slave node, for plots and checks.
   const std::string run = RunContext::get().run_dir;

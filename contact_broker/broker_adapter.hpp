@@ -60,6 +60,11 @@ class BrokerAdapter {
     std::string body, boundary;
     std::string mesh, position, force;  // coupling names
     std::vector<double> x;              // positions as last read
+    // The interface Newton (interface_newton.hpp): the body's compliance, and the forces it
+    // solved with in this iteration (read back) and in the one before (which produced x).
+    std::string compliance;
+    bool force_read_back = false;
+    std::vector<double> C, f_in, f_used;
   };
   struct Pair {
     std::string name;
@@ -68,6 +73,7 @@ class BrokerAdapter {
     std::string active_flags;  // optional: 1 on active slave nodes (a poro layer's no-outflow terms)
     std::string pore_pressure;  // optional: the slave layer's pore pressure, for the offset f_n
     double c_n = 0, search = 0.1;
+    bool newton() const { return !slave.compliance.empty(); }
     std::vector<double> multipliers;  // as read, then updated
     std::vector<double> pressure;     // the slave's pore pressure as read (empty: a dry pair)
     std::vector<double> offset;       // f_n of the last update
@@ -87,6 +93,9 @@ class BrokerAdapter {
   void read_pairs(const app::ParticipantContext& ctx);
   void check_initial_surfaces(const app::Participant& p) const;
   int update(Pair& pair, const app::Participant& p);
+  // The update by the interface Newton, or false when the bodies' answers are not there yet.
+  bool newton_update(Pair& pair, const MortarCoupling& mc, int& changes) const;
+  static void check_newton(const Pair& pair, const coupling::CouplingConfig& config);
   void write_interface_fields(Pair& pair);
 
   const app::ParticipantContext& ctx_;
@@ -95,7 +104,7 @@ class BrokerAdapter {
   const app::Participant* participant_ = nullptr;
   double t_ = 0, t_new_ = 0;
   bool changed_ = false;
-  int changes_in_window_ = 0, last_change_ = 0;
+  int changes_in_window_ = 0, last_change_ = 0, newton_updates_ = 0, plain_updates_ = 0;
   std::vector<int> changes_per_window_, last_change_per_window_;
 };
 

@@ -79,4 +79,35 @@ void LinearSolver::solve(Mat A, std::span<const double> b, std::span<double> x) 
   ASP_PETSC(VecRestoreArrayRead(x_, &q));
 }
 
+std::vector<double> LinearSolver::solve_unit_columns(Mat A, int n, std::span<const int> columns) {
+  const size_t m = columns.size();
+  std::vector<double> X(size_t(n) * m, 0.0);
+  if (m == 0) return X;
+  if (options_.method != "direct") {
+    std::vector<double> e(size_t(n), 0.0);
+    for (size_t c = 0; c < m; ++c) {
+      e[size_t(columns[c])] = 1;
+      solve(A, e, std::span<double>(X.data() + c * size_t(n), size_t(n)));
+      e[size_t(columns[c])] = 0;
+    }
+    return X;
+  }
+  std::vector<double> dummy(size_t(n), 0.0), first(dummy.size());
+  solve(A, dummy, first);  // sets up (or keeps) the factors of A
+  Mat B, Y;
+  ASP_PETSC(MatCreateSeqDense(PETSC_COMM_SELF, n, PetscInt(m), nullptr, &B));
+  ASP_PETSC(MatCreateSeqDense(PETSC_COMM_SELF, n, PetscInt(m), nullptr, &Y));
+  for (size_t c = 0; c < m; ++c) ASP_PETSC(MatSetValue(B, columns[c], PetscInt(c), 1.0, INSERT_VALUES));
+  ASP_PETSC(MatAssemblyBegin(B, MAT_FINAL_ASSEMBLY));
+  ASP_PETSC(MatAssemblyEnd(B, MAT_FINAL_ASSEMBLY));
+  ASP_PETSC(KSPMatSolve(ksp_, B, Y));
+  const PetscScalar* y;
+  ASP_PETSC(MatDenseGetArrayRead(Y, &y));
+  std::copy(y, y + X.size(), X.begin());
+  ASP_PETSC(MatDenseRestoreArrayRead(Y, &y));
+  MatDestroy(&B);
+  MatDestroy(&Y);
+  return X;
+}
+
 }  // namespace asperity

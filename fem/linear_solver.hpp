@@ -5,6 +5,7 @@
 
 #include <span>
 #include <string>
+#include <vector>
 
 namespace asperity {
 
@@ -27,6 +28,9 @@ class LinearSolver {
   // Solves A x = b. Throws SolverError with a hint when the solve fails (singular matrix, ...).
   void solve(Mat A, std::span<const double> b, std::span<double> x);
   int last_iterations() const { return iterations_; }
+  // A^-1 e_c for the unit vectors of the given unknowns: n x columns.size() values, column-major.
+  // Direct: one multi-right-hand-side solve on the factors (BLAS-3 in MUMPS); Krylov: one solve each.
+  std::vector<double> solve_unit_columns(Mat A, int n, std::span<const int> columns);
 
  private:
   LinearSolverOptions options_;

@@ -35,7 +35,7 @@ std::span<const double> values_of(const Array& a) { return {a.data(), size_t(a.s
 
 Array read_values(const Participant& p, const std::string& mesh, const std::string& data) {
   const DataConfig& d = p.config().data_config(data);
-  Array out(py::ssize_t(p.mesh(mesh).n_nodes() * d.components));
+  Array out(py::ssize_t(d.values(p.mesh(mesh).n_nodes())));
   p.read_data(mesh, data, std::span<double>(out.mutable_data(), size_t(out.size())));
   return out;
 }

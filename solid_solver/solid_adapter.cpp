@@ -15,7 +15,8 @@ SolidAdapter::SolidAdapter(const app::ParticipantContext& ctx)
           },
           [&](const SolidField& f) { return read_monitors(ctx.c, {&f}, true); }) {
   coupling::check_quantities(bindings_, program, {Quantity::displacement, Quantity::force},
-                             {Quantity::displacement, Quantity::position, Quantity::velocity, Quantity::force}, true);
+                             {Quantity::displacement, Quantity::position, Quantity::velocity, Quantity::force, Quantity::compliance},
+                             true);
   for (const app::BodyBinding& b : bindings_)
     if (b.read && b.robin_stiffness > 0) field_.set_interface_spring(b.boundary, b.robin_stiffness);
 }
@@ -26,8 +27,22 @@ void SolidAdapter::read(const app::BodyBinding& b, std::span<const double> value
   else field_.set_interface_forces(b.boundary, values);
 }
 
+NewtonReport SolidAdapter::solve_step(double t) {
+  NewtonReport rep = field_.solve_step(t);
+  if (!rep.converged || t == compliance_t_) return rep;
+  for (const app::BodyBinding& b : bindings_)
+    if (!b.read && b.quantity == Quantity::compliance) compliance_[b.boundary] = field_.interface_compliance(b.boundary);
+  compliance_t_ = t;
+  return rep;
+}
+
 std::vector<double> SolidAdapter::write(const app::BodyBinding& b) const {
   switch (b.quantity) {
+    case Quantity::compliance: {  // zero before the first solve: the broker then waits for one
+      auto c = compliance_.find(b.boundary);
+      const size_t n = 2 * size_t(field_.mesh().boundary_nodes(b.boundary).size());
+      return c != compliance_.end() ? c->second : std::vector<double>(n * n, 0.0);
+    }
     case Quantity::displacement:
       return field_.interface_displacements(b.boundary);
     case Quantity::position:

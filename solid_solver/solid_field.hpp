@@ -122,6 +122,10 @@ class SolidField final : public NonlinearProblem {
   // Forces the supports of a coupled_dirichlet boundary exert on the body, per node, at the
   // current state: what the body pushes onto its neighbour, negated.
   std::vector<double> interface_reactions(const std::string& boundary) const;
+  // The boundary's compliance at the last tangent: d(displacement)/d(nodal force), (2n)^2 values
+  // row-major over the boundary's nodal vectors (interface_mesh order); zero rows and columns at
+  // prescribed components. One back-substitution per column on the tangent's factors.
+  std::vector<double> interface_compliance(const std::string& boundary);
 
   // BDF2 is not zero-stable when every step grows by more than 1 + sqrt(2) (bdf_coefficients).
   static constexpr double kMaxBdfStepGrowth = 2.4142;

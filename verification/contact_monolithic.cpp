@@ -235,19 +235,22 @@ int run_monolithic(const std::string& case_path, const std::vector<std::string>&
     const double t_end = c.root()["time"]["end"].as<double>(), dt = c.root()["time"]["step"].as<double>();
     const int steps = std::max(1, int(std::ceil(t_end / dt - 1e-9)));
     std::vector<int> newton_steps;
+    const auto loop0 = std::chrono::steady_clock::now();  // the steps alone, for side-by-side timing
     for (int step = 1; step <= steps; ++step) {
       const double t = step == steps ? t_end : step * dt;
       newton_steps.push_back(scene.solve_step(t));
       std::cout << "monolithic contact: step " << step << "/" << steps << " t = " << t << ", " << newton_steps.back()
                 << " Newton iterations, " << scene.active_nodes() << " active\n";
     }
+    const double steps_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - loop0).count();
     RunDirectory dir(out);
     nlohmann::json summary = {{"status", "ok"},
                               {"case", case_path},
                               {"solver", "contact_monolithic"},
                               {"steps", steps},
                               {"newton_iterations", newton_steps},
-                              {"wall_s", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()}};
+                              {"wall_s", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()},
+                              {"steps_s", steps_s}};
     scene.write_results(dir, summary);
     dir.write_summary(summary);
     return 0;

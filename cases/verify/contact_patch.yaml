@@ -28,6 +28,9 @@ bodies:
       - {boundary: top_left, type: displacement, components: x, value: [0]}
 interfaces:
   - {name: touch, type: contact, between: [lower.top, upper.bottom]}
+# The broker's interface Newton (docs/contact.md): each solid sends its contact surface's
+# compliance and the broker reads back the forces it sent, so it solves the contact conditions on
+# the bodies' linearised answer; it is the acceleration (type none).
 coupling:
   participants: [lower, upper, contact]
   scheme: multi
@@ -41,12 +44,14 @@ coupling:
     - {name: lower_position, mesh: lower_top, components: 2, from: lower, to: [contact], quantity: position}
     - {name: upper_position, mesh: upper_bottom, components: 2, from: upper, to: [contact], quantity: position}
     - {name: lambda, mesh: lower_top, components: 1, from: contact, to: [contact], quantity: multiplier}
-    - {name: lower_force, mesh: lower_top, components: 2, from: contact, to: [lower], quantity: force}
-    - {name: upper_force, mesh: upper_bottom, components: 2, from: contact, to: [upper], quantity: force}
+    - {name: lower_force, mesh: lower_top, components: 2, from: contact, to: [lower, contact], quantity: force}
+    - {name: lower_compliance, mesh: lower_top, components: 2, from: lower, to: [contact], quantity: compliance}
+    - {name: upper_force, mesh: upper_bottom, components: 2, from: contact, to: [upper, contact], quantity: force}
+    - {name: upper_compliance, mesh: upper_bottom, components: 2, from: upper, to: [contact], quantity: compliance}
   convergence:
     - {data: lower_position, absolute: 1.0e-12}
     - {data: upper_position, absolute: 1.0e-12}
     - {data: lambda, relative: 1.0e-10, absolute: 1.0e-10}
-  acceleration: {type: iqn-ils, initial_relaxation: 0.5, filter: 1.0e-10}
+  acceleration: {type: none}
 participants:
   contact: {executable: contact_broker}

@@ -28,6 +28,9 @@ bodies:
       - {boundary: centre, type: displacement, components: x, value: [0]}
 interfaces:
   - {name: touch, type: contact, between: [block.top, cylinder.arc], search_distance: 0.05}
+# The broker's interface Newton (docs/contact.md): each solid sends its contact surface's
+# compliance and the broker reads back the forces it sent, so it solves the contact conditions on
+# the bodies' linearised answer; it is the acceleration (type none).
 coupling:
   participants: [block, cylinder, contact]
   scheme: multi
@@ -41,12 +44,14 @@ coupling:
     - {name: block_position, mesh: block_top, components: 2, from: block, to: [contact], quantity: position}
     - {name: cylinder_position, mesh: cylinder_arc, components: 2, from: cylinder, to: [contact], quantity: position}
     - {name: lambda, mesh: block_top, components: 1, from: contact, to: [contact], quantity: multiplier}
-    - {name: block_force, mesh: block_top, components: 2, from: contact, to: [block], quantity: force}
-    - {name: cylinder_force, mesh: cylinder_arc, components: 2, from: contact, to: [cylinder], quantity: force}
+    - {name: block_force, mesh: block_top, components: 2, from: contact, to: [block, contact], quantity: force}
+    - {name: block_compliance, mesh: block_top, components: 2, from: block, to: [contact], quantity: compliance}
+    - {name: cylinder_force, mesh: cylinder_arc, components: 2, from: contact, to: [cylinder, contact], quantity: force}
+    - {name: cylinder_compliance, mesh: cylinder_arc, components: 2, from: cylinder, to: [contact], quantity: compliance}
   convergence:
     - {data: block_position, absolute: 1.0e-10}
     - {data: cylinder_position, absolute: 1.0e-10}
     - {data: lambda, relative: 1.0e-8}
-  acceleration: {type: iqn-ils, initial_relaxation: 0.5, reuse: 4, filter: 1.0e-8}
+  acceleration: {type: none}
 participants:
   contact: {executable: contact_broker}

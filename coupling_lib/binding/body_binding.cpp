@@ -90,7 +90,31 @@ void match_nodes(std::vector<BodyBinding>& bindings, const Participant& p, const
   }
 }
 
+namespace {
+// A compliance's row-major matrix between mesh order and boundary-node order (both indices).
+std::vector<double> permute_square(const BodyBinding& b, const std::vector<double>& in, bool to_mesh) {
+  const size_t nc = size_t(b.components), n = nc * b.to_mesh.size();
+  if (in.size() != n * n)
+    throw UserError("compliance '" + b.data + "' has " + std::to_string(in.size()) + " values, the mesh needs " +
+                    std::to_string(n * n) + " (" + std::to_string(n) + " squared)");
+  auto at = [&](size_t k) { return nc * size_t(b.to_mesh[k / nc]) + k % nc; };
+  std::vector<double> out(n * n);
+  for (size_t r = 0; r < n; ++r)
+    for (size_t c = 0; c < n; ++c) {
+      if (to_mesh) out[at(r) * n + at(c)] = in[r * n + c];
+      else out[r * n + c] = in[at(r) * n + at(c)];
+    }
+  return out;
+}
+}  // namespace
+
 std::vector<double> read_binding(const Participant& p, const BodyBinding& b) {
+  if (b.quantity == Quantity::compliance) {
+    const size_t n = size_t(b.components) * b.to_mesh.size();
+    std::vector<double> mesh_values(n * n);
+    p.read_data(b.mesh, b.data, mesh_values);
+    return permute_square(b, mesh_values, false);
+  }
   const size_t nc = size_t(b.components);
   std::vector<double> mesh_values(nc * b.to_mesh.size()), mine(mesh_values.size());
   p.read_data(b.mesh, b.data, mesh_values);
@@ -100,6 +124,10 @@ std::vector<double> read_binding(const Participant& p, const BodyBinding& b) {
 }
 
 void write_binding(Participant& p, const BodyBinding& b, const std::vector<double>& mine) {
+  if (b.quantity == Quantity::compliance) {
+    p.write_data(b.mesh, b.data, permute_square(b, mine, true));
+    return;
+  }
   const size_t nc = size_t(b.components);
   if (mine.size() != nc * b.to_mesh.size())
     throw UserError("data '" + b.data + "' has " + std::to_string(b.components) +

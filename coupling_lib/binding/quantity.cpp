@@ -8,7 +8,7 @@
 
 namespace asperity::coupling {
 namespace {
-constexpr std::array<std::pair<Quantity, const char*>, 11> kNames = {{
+constexpr std::array<std::pair<Quantity, const char*>, 12> kNames = {{
     {Quantity::displacement, "displacement"},
     {Quantity::position, "position"},
     {Quantity::velocity, "velocity"},
@@ -20,6 +20,7 @@ constexpr std::array<std::pair<Quantity, const char*>, 11> kNames = {{
     {Quantity::pressure, "pressure"},
     {Quantity::active, "active"},
     {Quantity::multiplier, "multiplier"},
+    {Quantity::compliance, "compliance"},
 }};
 }  // namespace
 

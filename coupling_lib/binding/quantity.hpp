@@ -18,6 +18,7 @@ enum class Quantity {
   pressure,      // pore pressure, 1 per node
   active,        // contact flags, 1 on active slave nodes, 1 per node
   multiplier,    // the broker's normal contact multipliers, 1 per node
+  compliance,    // d(displacement)/d(force) over the mesh's nodal vectors, (2n)^2 values (row-major)
 };
 
 const char* to_string(Quantity q);

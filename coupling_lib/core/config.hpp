@@ -30,6 +30,13 @@ struct DataConfig {
   // the data's name).
   std::string quantity;
   const std::string& meaning() const { return quantity.empty() ? name : quantity; }
+  // A compliance is a square matrix over the mesh's nodal vectors (row-major, (n c)^2 values):
+  // how the writer's displacements answer its forces, for the contact broker's interface Newton.
+  bool square() const { return meaning() == "compliance"; }
+  long values(int n_nodes) const {
+    const long n = long(n_nodes) * components;
+    return square() ? n * n : n;
+  }
 };
 
 struct MeasureConfig {

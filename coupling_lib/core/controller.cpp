@@ -20,8 +20,8 @@ Controller::Controller(const CouplingConfig& c, const std::map<std::string, int>
   if (c_.implicit() && c_.acceleration.kind != AccelerationConfig::Kind::none) {
     accelerated_ = c_.acceleration.data;
     if (accelerated_.empty())
-      for (const auto& d : c_.data)
-        if (!c_.serial() || d.writer != c_.first) accelerated_.push_back(d.name);
+      for (const auto& d : c_.data)  // a compliance is the writer's linearisation, not an iterate
+        if ((!c_.serial() || d.writer != c_.first) && !d.square()) accelerated_.push_back(d.name);
     accel_ = make_accelerator(c_.acceleration);
   }
   t_ = c_.start_time;

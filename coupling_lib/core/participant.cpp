@@ -199,11 +199,11 @@ void Participant::Impl::write_data(const std::string& mesh, const std::string& d
   if (m == meshes_.end())
     throw CouplingError("write_data('" + data + "') before mesh '" + mesh +
                         "' is known (initial data only on meshes this participant owns)");
-  const size_t n = size_t(m->second.n_nodes()) * size_t(d.components);
+  const size_t n = size_t(d.values(m->second.n_nodes()));
   if (values.size() != n)
     throw CouplingError("write_data('" + data + "'): " + std::to_string(values.size()) + " values given, mesh '" +
                         mesh + "' needs " + std::to_string(n) + " (" + std::to_string(m->second.n_nodes()) +
-                        " nodes x " + std::to_string(d.components) + ")");
+                        " nodes x " + std::to_string(d.components) + (d.square() ? ", squared)" : ")"));
   written_[data] = Eigen::Map<const Eigen::VectorXd>(values.data(), Eigen::Index(n));
 }
 
@@ -316,7 +316,7 @@ void Participant::Impl::controller_initialize() {
   for (const auto& d : config_.data) {
     auto m = meshes_.find(d.mesh);
     if (m == meshes_.end()) throw CouplingError("mesh '" + d.mesh + "' was not defined by its owner");
-    sizes[d.name] = m->second.n_nodes() * d.components;
+    sizes[d.name] = int(d.values(m->second.n_nodes()));
     // A restart: data without initial values from its writer (on a mesh the writer does not own)
     // starts from the restarted window's end, unless the mesh changed (then from zero).
     auto r = restart_values_.find(d.name);

@@ -25,7 +25,7 @@ add_test(NAME contact_liftoff_active_set_grows_then_empties
 set_tests_properties(contact_liftoff_active_set_grows_then_empties PROPERTIES FIXTURES_REQUIRED liftoff)
 add_test(NAME contact_partitioned_converges_to_monolithic
   COMMAND ${ASPERITY_PYTHON} ${ASP_TOOLS}/check_contact_tolerance.py ${orch} $<TARGET_FILE:contact_monolithic>
-          ${ASP_CASES}/verify/hertz.yaml ${ASP_RUNS}/contact_tolerance
+          ${ASP_CASES}/verify/hertz.yaml ${ASP_RUNS}/contact_tolerance --positions block_position,cylinder_position
           --set bodies.block.mesh.file=../meshes/hertz_block_coarse.msh
           --set bodies.cylinder.mesh.file=../meshes/hertz_cylinder_coarse.msh)
 add_test(NAME contact_monolithic_hertz COMMAND $<TARGET_FILE:contact_monolithic> ${ASP_CASES}/verify/hertz.yaml
@@ -42,3 +42,18 @@ add_test(NAME contact_restart_equals_straight_run
   COMMAND ${ASPERITY_PYTHON} ${ASP_TOOLS}/check_restart_equal.py ${orch} ${ASP_CASES}/verify/contact_liftoff.yaml
           ${ASP_RUNS}/contact_restart --t1 1.0 --t2 1.5 --participants block,cylinder,contact
           --monitor contact:touch_force --monitor contact:touch_active_width --rtol 1e-6)
+# The broker's interface Newton refuses a set-up it cannot pair (docs/contact.md).
+asperity_failure_test(contact_newton_needs_both_compliances 1
+  "interface 'touch': the broker's interface Newton .* needs the compliance of both bodies.*add \\{name: upper_compliance"
+  ${orch} run ${ASP_CASES}/bad/contact/newton_one_compliance.yaml --out ${ASP_RUNS}/contact_newton_one_compliance --force)
+asperity_failure_test(contact_newton_needs_forces_read_back 1
+  "needs the forces the bodies solved with: add the broker to the readers of 'upper_force' \\(to: \\[upper, contact\\]\\)"
+  ${orch} run ${ASP_CASES}/bad/contact/newton_forces_not_read_back.yaml --out ${ASP_RUNS}/contact_newton_no_read_back --force)
+asperity_failure_test(contact_newton_is_the_acceleration 1
+  "is the coupling's acceleration itself: set coupling.acceleration.type: none"
+  ${orch} run ${ASP_CASES}/verify/contact_patch.yaml --out ${ASP_RUNS}/contact_newton_accelerated --force
+  --set coupling.acceleration.type=iqn-ils)
+asperity_failure_test(contact_newton_needs_position_measures 1
+  "needs a convergence measure on 'lower_position': the multipliers alone stop changing every other iteration"
+  ${orch} run ${ASP_CASES}/verify/contact_patch.yaml --out ${ASP_RUNS}/contact_newton_lambda_only --force
+  --set "coupling.convergence=[{data: lambda, relative: 1.0e-10}]")

@@ -2,10 +2,11 @@
 """The partitioned contact result converges to the monolithic one as the coupling tolerance
 tightens (the fixed point of the coupled iteration is the monolithic solution).
 
-  check_contact_tolerance.py ORCHESTRATOR CONTACT_MONOLITHIC CASE OUT [--set k=v]...
+  check_contact_tolerance.py ORCHESTRATOR CONTACT_MONOLITHIC CASE OUT [--positions a,b] [--set k=v]...
 
 Runs the monolithic reference once and the partitioned case at multiplier tolerances 1e-4, 1e-6,
-1e-8; compares the multipliers (max difference over the slave nodes, relative to the peak) and the
+1e-8 (relative; the position data sets named by --positions, which the broker's interface Newton
+needs measured, at 1e-2 of it absolute: the interface displacements are ~1e-2); compares the multipliers (max difference over the slave nodes, relative to the peak) and the
 total force; prints the table (also OUT/tolerance.csv) with coupling iterations against Newton steps.
 """
 import csv
@@ -22,10 +23,12 @@ def read(path):
 
 def main():
     orch, mono, case, out = sys.argv[1:5]
-    sets = []
+    sets, positions = [], []
     for i, a in enumerate(sys.argv):
         if a == "--set":
             sets += ["--set", sys.argv[i + 1]]
+        if a == "--positions":
+            positions = sys.argv[i + 1].split(",")
     shutil.rmtree(out, ignore_errors=True)
     os.makedirs(out)
     p = subprocess.run([mono, case, "--out", f"{out}/monolithic"] + sets, capture_output=True, text=True)
@@ -39,7 +42,9 @@ def main():
     rows, failures = [], []
     for tol in ["1e-4", "1e-6", "1e-8"]:
         d = f"{out}/partitioned_{tol}"
-        cmd = [orch, "run", case, "--out", d, "--force", "--set", f"coupling.convergence=[{{data: lambda, relative: {tol}}}]"] + sets
+        measures = [f"{{data: lambda, relative: {tol}}}"]
+        measures += [f"{{data: {p}, absolute: {float(tol) * 1e-2:g}}}" for p in positions]
+        cmd = [orch, "run", case, "--out", d, "--force", "--set", f"coupling.convergence=[{', '.join(measures)}]"] + sets
         p = subprocess.run(cmd, capture_output=True, text=True)
         if p.returncode:
             print(p.stdout[-2000:], p.stderr[-1000:])

@@ -5,6 +5,7 @@
 #include <functional>
 #include <random>
 
+#include "contact_broker/interface_newton.hpp"
 #include "contact_broker/mortar.hpp"
 #include "contact_broker/search.hpp"
 
@@ -196,4 +197,112 @@ TEST(Mortar, PorePressureOffsetIntegratesOverTheContactingPart) {
     if (!active[j]) {
       EXPECT_DOUBLE_EQ(lambda[j], f[j]) << j;
     }
+}
+
+namespace {
+// Two linear elastic "bodies" given by their compliances: positions = reference + C f.
+struct LinearBody {
+  Surface reference;
+  std::vector<double> C;  // row-major 2n x 2n
+  Surface at(const std::vector<double>& f) const {
+    Surface s = reference;
+    const size_t n = 2 * s.x.size();
+    for (size_t r = 0; r < n; ++r) {
+      double d = 0;
+      for (size_t c = 0; c < n; ++c) d += C[r * n + c] * f[c];
+      s.x[r / 2][int(r % 2)] += d;
+    }
+    return s;
+  }
+};
+
+// An SPD compliance that couples neighbouring nodes (as an elastic body's does).
+std::vector<double> coupled_compliance(size_t nodes, double c) {
+  const size_t n = 2 * nodes;
+  std::vector<double> C(n * n, 0.0);
+  for (size_t r = 0; r < n; ++r)
+    for (size_t k = 0; k < n; ++k) {
+      const double d = std::abs(double(r / 2) - double(k / 2));
+      if (r % 2 == k % 2) C[r * n + k] = c * std::exp(-d);
+    }
+  return C;
+}
+}  // namespace
+
+// The broker's interface Newton on two linear bodies: a tilted master pressed into a flat slave
+// over part of its length. Each step solves the contact conditions on the bodies' linear answer
+// (condense, solve_condensed) and the bodies answer the new forces; the steps converge to
+// lambda >= 0, g >= 0, lambda g = 0 on the true (re-evaluated) mortar gaps, and fast. (The
+// parallel coupling takes two iterations per step: the bodies answer one iteration later.)
+TEST(InterfaceNewton, ConvergesToTheContactConditionsOfLinearBodies) {
+  LinearBody slave{lower_top(10, 0.0), coupled_compliance(11, 2e-3)};
+  LinearBody master{upper_bottom(7, [](double x) { return 0.01 * (2 * x - 1); }, -0.1, 1.1), coupled_compliance(8, 1e-3)};
+  const size_t ns = slave.reference.x.size();
+  std::vector<double> lambda(ns, 0.0), fn(ns, 0.0), fs(2 * ns, 0.0), fm(2 * master.reference.x.size(), 0.0);
+  std::vector<char> active;
+  std::vector<double> worst_gap;
+  MortarCoupling mc;
+  for (int step = 0; step < 5; ++step) {
+    mc = mortar_coupling(slave.at(fs), master.at(fm), 0.2);
+    double worst = 0;  // the true gaps of the forces the bodies answered
+    for (size_t j = 0; j < ns; ++j)
+      if (active.size() == ns && active[j]) worst = std::max(worst, std::abs(mc.gap[j] / mc.D[j]));
+    if (step > 0) worst_gap.push_back(worst);
+    const CondensedContact model = condense(mc, slave.C, master.C, fs, fm);
+    const ActiveSetSolve rep = solve_condensed(model, mc, 1.0 / 2e-3, fn, lambda, active);
+    EXPECT_TRUE(rep.settled) << "step " << step;
+    contact_forces(mc, lambda, fs, fm, int(master.reference.x.size()));
+  }
+  // Every answered step within 1e-4 of the 0.01 penetration (measured 3e-9, 7e-7, 5e-10, 3e-11:
+  // the second step meets the normals the first one turned, which the model holds fixed), then
+  // linear convergence by more than 10x per step.
+  for (double w : worst_gap) EXPECT_LT(w, 1e-6);
+  for (size_t k = 2; k < worst_gap.size(); ++k) EXPECT_LT(worst_gap[k], 0.1 * worst_gap[k - 1]) << "step " << k;
+  EXPECT_LT(worst_gap.back(), 1e-10);
+  int n_active = 0;
+  for (size_t j = 0; j < ns; ++j) {
+    const double g = mc.gap[j] / mc.D[j];
+    if (active[j]) {
+      ++n_active;
+      EXPECT_GT(lambda[j], 0) << j;
+    } else {
+      EXPECT_EQ(lambda[j], 0) << j;
+      EXPECT_GT(g, -1e-12) << j;
+    }
+  }
+  EXPECT_GT(n_active, 2);
+  EXPECT_LT(n_active, int(ns) - 2);  // part of the surface only
+}
+
+// The condensed operator A = dg/dlambda against central differences: multipliers -> forces (at
+// the iterate's mortar operators) -> positions (the bodies' compliance) -> re-evaluated weighted
+// gaps. Only the rotation of the normals and the sliding of the projections are left out of A;
+// at a touching state their effect is second order.
+TEST(InterfaceNewton, CondensedOperatorMatchesFiniteDifferences) {
+  LinearBody slave{lower_top(6, 0.0), coupled_compliance(7, 2e-3)};
+  LinearBody master{upper_bottom(5, [](double x) { return 0.002 * std::sin(3 * x); }, -0.1, 1.1),
+                    coupled_compliance(6, 1e-3)};
+  const size_t ns = slave.reference.x.size(), nm = master.reference.x.size();
+  const std::vector<double> fs0(2 * ns, 0.0), fm0(2 * nm, 0.0);
+  const MortarCoupling mc = mortar_coupling(slave.at(fs0), master.at(fm0), 0.2);
+  const CondensedContact model = condense(mc, slave.C, master.C, fs0, fm0);
+  double largest = 0, worst = 0;
+  for (size_t j = 0; j < ns; ++j) {
+    const double h = 1e-3;
+    auto gaps = [&](double dl) {
+      std::vector<double> l(ns, 0.0), fs, fm;
+      l[j] = dl;
+      contact_forces(mc, l, fs, fm, int(nm));
+      return mortar_coupling(slave.at(fs), master.at(fm), 0.2).gap;
+    };
+    const std::vector<double> up = gaps(h), down = gaps(-h);
+    for (size_t i = 0; i < ns; ++i) {
+      largest = std::max(largest, std::abs(model.A(long(i), long(j))));
+      worst = std::max(worst, std::abs((up[i] - down[i]) / (2 * h) - model.A(long(i), long(j))));
+    }
+  }
+  EXPECT_GT(largest, 1e-5);
+  EXPECT_LT(worst, 1e-4 * largest) << "largest " << largest;  // measured 8e-6
+  // g0 is the gap the bodies' zero forces give.
+  for (size_t i = 0; i < ns; ++i) EXPECT_NEAR(model.g0[long(i)], mc.gap[i], 1e-15);
 }

@@ -484,3 +484,45 @@ TEST(SolidRestart, ABdf2StateMovesWithItsStepBefore) {
   EXPECT_LT((tip(moved) - tip(a)).norm(), 1e-11 * tip(a).norm());
   EXPECT_GT((tip(forgetful) - tip(a)).norm(), 1e-6 * tip(a).norm());
 }
+
+// The compliance the broker's interface Newton uses is d(interface displacement)/d(interface
+// force) at the converged state: against central differences of re-solved steps, static (a large
+// load, so the tangent is not the initial one) and dynamic (the tangent carries the mass).
+TEST(SolidCompliance, MatchesFiniteDifferencesOfTheInterfaceResponse) {
+  for (bool dynamic : {false, true}) {
+    SolidField f(cantilever(dynamic));
+    f.initialize(0);
+    const size_t n = 2 * f.interface_mesh("right").nodes.size();
+    std::vector<double> load(n);
+    for (size_t k = 0; k < n; ++k) load[k] = k % 2 ? -3.0 : 1.0;
+    const double t1 = dynamic ? 0.05 : 1.0;
+    const SolidField::Checkpoint start = f.checkpoint();
+    auto response = [&](const std::vector<double>& forces) {
+      f.restore(start);
+      f.set_interface_forces("right", forces);
+      EXPECT_TRUE(f.solve_step(t1).converged);
+      return f.interface_positions("right");
+    };
+    const std::vector<double> x0 = response(load);
+    const std::vector<double> C = f.interface_compliance("right");
+    ASSERT_EQ(C.size(), n * n);
+    double largest = 0, worst = 0;
+    for (size_t c = 0; c < n; ++c) {
+      const double h = 1e-4;
+      std::vector<double> up = load, down = load;
+      up[c] += h, down[c] -= h;
+      const std::vector<double> xp = response(up), xm = response(down);
+      for (size_t r = 0; r < n; ++r) {
+        largest = std::max(largest, std::abs(C[r * n + c]));
+        worst = std::max(worst, std::abs((xp[r] - xm[r]) / (2 * h) - C[r * n + c]));
+      }
+    }
+    EXPECT_GT(largest, 1e-3) << "dynamic " << dynamic;
+    EXPECT_LT(worst, 1e-6 * largest) << "dynamic " << dynamic;
+    // Symmetric (a hyperelastic tangent), and the body moves with the load: x0 is not the mesh.
+    for (size_t r = 0; r < n; ++r)
+      for (size_t c = 0; c < n; ++c) EXPECT_NEAR(C[r * n + c], C[c * n + r], 1e-9 * largest);
+    const int first = f.mesh().boundary_nodes("right")[0];
+    EXPECT_GT(std::abs(x0[1] - f.mesh().nodes[size_t(first)].y()), 1e-2);
+  }
+}
