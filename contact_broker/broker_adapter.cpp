@@ -28,17 +28,6 @@ Surface surface(const coupling::MeshView& m, const std::vector<double>& x) {
 // The binding's key of a pair's side: "<pair>:slave" or "<pair>:master".
 std::string side_key(const std::string& pair, bool slave) { return pair + (slave ? ":slave" : ":master"); }
 
-// c_n: E / h of the softer body, h the slave boundary's mean facet length.
-double default_c_n(const cfg::CaseFile& c, const std::string& slave_body, const std::string& slave_boundary,
-                   const std::string& master_body) {
-  double E = 1e300;
-  for (const YAML::Node& b : c.root()["bodies"]) {
-    const std::string bn = b["name"].as<std::string>();
-    if ((bn == slave_body || bn == master_body) && b["material"]["E"]) E = std::min(E, b["material"]["E"].as<double>());
-  }
-  return E / cfg::mean_boundary_segment(c, slave_body, slave_boundary);
-}
-
 }  // namespace
 
 BrokerAdapter::BrokerAdapter(const app::ParticipantContext& ctx) : ctx_(ctx) {
@@ -97,7 +86,7 @@ void BrokerAdapter::read_pairs(const app::ParticipantContext& ctx) {
                       "' written and read by '" + name + "'");
     check_newton(p, ctx.config);
     p.closing = cfg::contact_closing_gap(ctx.c, in);
-    p.c_n = in["c_n"] ? in["c_n"].as<double>() : default_c_n(ctx.c, p.slave.body, p.slave.boundary, p.master.body);
+    p.c_n = cfg::contact_c_n(ctx.c, in);
     // What the broker exchanges, as bindings on the pair's sides (values in mesh order).
     const std::string slave = side_key(p.name, true), master = side_key(p.name, false);
     bindings_.push_back({p.slave.position, p.slave.mesh, slave, Quantity::position, 2, true, {}});

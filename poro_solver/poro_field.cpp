@@ -503,6 +503,21 @@ double PoroField::state_norm() const {
   return std::sqrt(s);
 }
 
+std::vector<std::pair<int, double>> PoroField::free_terms(int node, int component) const {
+  std::vector<std::pair<int, double>> t;
+  dofs_.dof_terms(5 * node + component, t);
+  for (auto& [f, w] : t) w *= free_col_scale_[size_t(f)];
+  return t;
+}
+
+std::vector<std::pair<int, double>> PoroField::load_rows(int node, int component) const {
+  // assemble: R_free += row scale * T^T (theta * (-load) + ...)
+  std::vector<std::pair<int, double>> t;
+  dofs_.dof_terms(5 * node + component, t);
+  for (auto& [f, w] : t) w *= -row_theta(component) * free_row_scale_[size_t(f)];
+  return t;
+}
+
 void PoroField::add_external(double t, double weight, std::vector<double>& f) const {
   // Nominal tractions on the mixture, and interface forces on the skeleton or the fluid phase.
   add_traction_loads(setup_.mesh, setup_.loads, t, weight, 5, f);

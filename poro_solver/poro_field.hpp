@@ -148,6 +148,12 @@ class PoroField final : public NonlinearProblem {
   void save_state(StateFile& s) const;
   void load_state(const StateFile& s);
 
+  // For drivers with their own Newton (the monolithic contact reference): the scaled free
+  // unknowns physical dof (node, component 0-4: d, v, p) is made of, with d(physical)/d(scaled);
+  // and the scaled residual rows a nodal load on that dof enters, with d(row)/d(load).
+  std::vector<std::pair<int, double>> free_terms(int node, int component) const;
+  std::vector<std::pair<int, double>> load_rows(int node, int component) const;
+
   // NonlinearProblem (scaled unknowns and equations).
   void assemble(bool with_jacobian) override;
   std::span<const double> residual() const override { return assembler_->residual(); }

@@ -57,3 +57,7 @@ asperity_failure_test(contact_newton_needs_position_measures 1
   "needs a convergence measure on 'lower_position': the multipliers alone stop changing every other iteration"
   ${orch} run ${ASP_CASES}/verify/contact_patch.yaml --out ${ASP_RUNS}/contact_newton_lambda_only --force
   --set "coupling.convergence=[{data: lambda, relative: 1.0e-10}]")
+# The monolithic reference's Jacobian against central differences (dry patch: 3e-10 measured).
+add_test(NAME contact_monolithic_jacobian_matches_finite_differences
+  COMMAND $<TARGET_FILE:contact_monolithic> ${ASP_CASES}/verify/contact_patch.yaml
+          --out ${ASP_RUNS}/contact_monolithic_jacobian --check-jacobian 1e-6)

@@ -35,3 +35,15 @@ add_test(NAME wet_no_collision_smooth_wall COMMAND ${check} ${ASP_CASES}/verify/
   --expect "summary['metrics']['lubrication_limit_error'] <= 0.05"
   --expect "summary['metrics']['k_early'] < summary['metrics']['k_late'] < 1"
   --expect "summary['metrics']['gap_end'] > 0")
+# Partitioned = monolithic (verification 4): the drained patch (layer, block, broker) against the
+# in-process Newton over the layer, the block and the multipliers with the pore-pressure offset
+# and the closed facets, stepped to the partitioned run's window ends (its cut-backs alike).
+# Measured: contact force 7.6e-9, pore offset 1.4e-8, final multipliers 2.7e-9 (relative).
+add_test(NAME wet_partitioned_equals_monolithic
+  COMMAND ${ASPERITY_PYTHON} ${ASP_TOOLS}/check_wet_monolithic.py ${orch} $<TARGET_FILE:contact_monolithic>
+          ${ASP_CASES}/verify/wet_patch_drained.yaml ${ASP_RUNS}/wet_monolithic --max-diff 1e-6)
+# The monolithic Jacobian (both bodies' tangents, the multipliers' force columns, the gap and
+# pore-offset rows, the layer's scaling) against central differences: 5e-9 measured.
+add_test(NAME wet_monolithic_jacobian_matches_finite_differences
+  COMMAND $<TARGET_FILE:contact_monolithic> ${ASP_CASES}/verify/wet_patch_drained.yaml
+          --out ${ASP_RUNS}/wet_monolithic_jacobian --check-jacobian 1e-6 --set time.end=0.1)

@@ -1,0 +1,114 @@
+#include "verification/contact_bodies.hpp"
+
+#include "base/errors.hpp"
+#include "poro_solver/poro_case.hpp"
+#include "poro_solver/poro_field.hpp"
+#include "solid_solver/solid_case.hpp"
+#include "solid_solver/solid_field.hpp"
+
+namespace asperity::contact {
+namespace {
+
+template <class Field>
+void take_surface(const Field& f, const std::string& boundary, std::vector<int>& nodes,
+                  std::vector<std::array<int, 2>>& segments) {
+  const InterfaceMesh im = f.interface_mesh(boundary);
+  nodes = f.mesh().boundary_nodes(boundary);  // the order of the fields' interface vectors
+  // interface_mesh's segments index its own node list; renumber to the boundary order
+  std::vector<int> at(size_t(f.mesh().n_nodes()), -1);
+  for (size_t j = 0; j < nodes.size(); ++j) at[size_t(nodes[j])] = int(j);
+  for (const auto& s : im.segments)
+    segments.push_back({at[size_t(im.nodes[size_t(s[0])])], at[size_t(im.nodes[size_t(s[1])])]});
+}
+
+class SolidBody final : public ContactBody {
+ public:
+  SolidBody(solid::SolidSetup setup, const std::string& boundary) : field_(std::move(setup)), boundary_(boundary) {
+    take_surface(field_, boundary_, nodes_, segments_);
+    const auto& s = field_.setup();
+    load_weight_ = s.dynamic && !s.bdf2 ? s.theta : 1.0;
+  }
+  void initialize(double t0) override { field_.initialize(t0); }
+  void begin_step(double t) override { field_.begin_step(t); }
+  void accept_step() override { field_.accept_step(); }
+  void set_forces(const std::vector<double>& f) override { field_.set_interface_forces(boundary_, f); }
+  void assemble() override { field_.assemble(true); }
+  std::span<const double> residual() const override { return field_.residual(); }
+  Mat jacobian() const override { return field_.jacobian(); }
+  void update(std::span<const double> delta) override { field_.update(delta, 1.0); }
+  int n_free() const override { return field_.n_free_dofs(); }
+  std::vector<double> positions() const override { return field_.interface_positions(boundary_); }
+  Terms force_rows(int node, int component) const override {
+    const int d = field_.free_dof(nodes_[size_t(node)], component);
+    return d >= 0 ? Terms{{d, -load_weight_}} : Terms{};  // residual = internal - theta * load
+  }
+  Terms position_cols(int node, int component) const override {
+    const int d = field_.free_dof(nodes_[size_t(node)], component);
+    return d >= 0 ? Terms{{d, 1.0}} : Terms{};
+  }
+
+ private:
+  solid::SolidField field_;
+  std::string boundary_;
+  double load_weight_ = 1;
+};
+
+class PoroBody final : public ContactBody {
+ public:
+  PoroBody(poro::PoroSetup setup, const std::string& boundary) : field_(std::move(setup)), boundary_(boundary) {
+    take_surface(field_, boundary_, nodes_, segments_);
+  }
+  void initialize(double t0) override { field_.initialize(t0); }
+  void begin_step(double t) override { field_.begin_step(t); }
+  void accept_step() override { field_.accept_step(); }
+  void set_forces(const std::vector<double>& f) override {
+    field_.set_interface_forces(boundary_, "contact", poro::PoroField::Phase::skeleton, f);
+  }
+  void set_closed(const std::vector<double>& flags) override { field_.set_contact_flags(boundary_, flags); }
+  void assemble() override { field_.assemble(true); }
+  std::span<const double> residual() const override { return field_.residual(); }
+  Mat jacobian() const override { return field_.jacobian(); }
+  void update(std::span<const double> delta) override { field_.update(delta, 1.0); }
+  int n_free() const override { return field_.n_free_dofs(); }
+  std::vector<double> positions() const override {
+    std::vector<double> x;
+    for (int n : nodes_) {
+      const Eigen::Vector2d p = field_.mesh().nodes[size_t(n)] + field_.nodal_displacement(n);
+      x.insert(x.end(), {p.x(), p.y()});
+    }
+    return x;
+  }
+  bool has_pressure() const override { return true; }
+  std::vector<double> pressures() const override {
+    std::vector<double> p;
+    for (int n : nodes_) p.push_back(field_.nodal_pressure(n));
+    return p;
+  }
+  Terms force_rows(int node, int component) const override {
+    return field_.load_rows(nodes_[size_t(node)], component);
+  }
+  Terms position_cols(int node, int component) const override {
+    return field_.free_terms(nodes_[size_t(node)], component);
+  }
+  Terms pressure_cols(int node) const override { return field_.free_terms(nodes_[size_t(node)], 4); }
+
+ private:
+  poro::PoroField field_;
+  std::string boundary_;
+};
+
+}  // namespace
+
+std::unique_ptr<ContactBody> make_contact_body(const cfg::CaseFile& c, const std::string& name,
+                                               const std::string& boundary) {
+  for (const YAML::Node& b : c.root()["bodies"]) {
+    if (b["name"].as<std::string>() != name) continue;
+    const std::string type = b["type"].as<std::string>();
+    if (type == "solid") return std::make_unique<SolidBody>(solid::solid_setup_from_case(c, b), boundary);
+    if (type == "poro") return std::make_unique<PoroBody>(poro::poro_setup_from_case(c, b), boundary);
+    throw UserError("body '" + name + "' is a " + type + " body: the monolithic contact reference takes solids and poro layers");
+  }
+  throw UserError("no body '" + name + "'");
+}
+
+}  // namespace asperity::contact
