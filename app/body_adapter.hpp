@@ -4,6 +4,7 @@
 // field's stepping, output and monitors. A solver's adapter adds its setup and read/write.
 // Monitor: the solver's monitor type, with monitor_value(m, field) and monitor_names(monitors)
 // found by argument-dependent lookup.
+#include <map>
 #include <string>
 #include <vector>
 
@@ -53,7 +54,18 @@ class BodyAdapter {
 
   Checkpoint checkpoint() const { return field_.checkpoint(); }
   void restore(const Checkpoint& c) { field_.restore(c); }
-  NewtonReport solve_step(double t) { return field_.solve_step(t); }
+  // The field's step; a compliance it writes (the contact broker's interface Newton) is computed
+  // at the window's first solve (its tangent then) and sent unchanged for the window's other
+  // iterations.
+  NewtonReport solve_step(double t) {
+    NewtonReport rep = field_.solve_step(t);
+    if (!rep.converged || t == compliance_t_) return rep;
+    if constexpr (requires(Field& f, const std::string& b) { f.interface_compliance(b); })
+      for (const BodyBinding& b : bindings_)
+        if (!b.read && b.quantity == Quantity::compliance) compliance_[b.boundary] = field_.interface_compliance(b.boundary);
+    compliance_t_ = t;
+    return rep;
+  }
   void accept_step() { field_.accept_step(); }
   double time() const { return field_.time(); }
   StepVerdict verdict() const { return {}; }
@@ -83,9 +95,19 @@ class BodyAdapter {
         monitors_(read_monitors(field_)),
         step_(ctx.c.root()["time"]["step"].as<double>()) {}
 
+  // What write() sends for a compliance binding: zero before the first solve (the broker then
+  // makes a plain update).
+  std::vector<double> compliance(const BodyBinding& b) const {
+    auto c = compliance_.find(b.boundary);
+    const size_t n = 2 * field_.mesh().boundary_nodes(b.boundary).size();
+    return c != compliance_.end() ? c->second : std::vector<double>(n * n, 0.0);
+  }
+
   const ParticipantContext& ctx_;
   std::vector<BodyBinding> bindings_;
   Field field_;
+  std::map<std::string, std::vector<double>> compliance_;  // per boundary
+  double compliance_t_ = -1e300;
   std::vector<Monitor> monitors_;
   double step_;
 };

@@ -17,6 +17,7 @@ using app::Quantity;
 namespace {
 
 const std::vector<std::string>& kMonitored = cfg::contact_monitor_names();
+constexpr long kMaxComplianceSize = 3000;  // values per row: 1500 surface nodes, 72 MB
 
 Surface surface(const coupling::MeshView& m, const std::vector<double>& x) {
   Surface s;
@@ -178,6 +179,17 @@ void BrokerAdapter::connect(app::Participant& p) {
     // are the controller's initial values, zero.
     if (pair.x0.empty()) pair.x0 = p.mesh(pair.slave.mesh).coords;
     pair.master_forces.assign(size_t(2 * p.mesh(pair.master.mesh).n_nodes()), 0.0);
+    // A compliance is dense: (2n)^2 values, held several times by the coupling (inputs, outputs,
+    // the window's start). Past a few thousand surface nodes the quasi-Newton path is the one.
+    if (pair.newton())
+      for (const Side* s : {&pair.slave, &pair.master}) {
+        const long n = 2L * p.mesh(s->mesh).n_nodes();
+        if (n > kMaxComplianceSize)
+          throw UserError("interface '" + pair.name + "': the compliance of '" + s->body + "." + s->boundary + "' (" +
+                          std::to_string(n / 2) + " nodes) would be " + std::to_string(n * n * 8 / 1000000) +
+                          " MB; the interface Newton takes surfaces of up to " + std::to_string(kMaxComplianceSize / 2) +
+                          " nodes: remove the compliance data and use acceleration: {type: iqn-ils} (docs/contact.md)");
+      }
     pair.monitored.assign(kMonitored.size(), 0.0);
   }
   check_initial_surfaces(p);

@@ -17,7 +17,8 @@ PoroAdapter::PoroAdapter(const app::ParticipantContext& ctx)
   coupling::check_quantities(bindings_, program,
                              {Quantity::displacement, Quantity::force, Quantity::fluid_force, Quantity::active},
                              {Quantity::force, Quantity::position, Quantity::displacement, Quantity::velocity,
-                              Quantity::seepage, Quantity::porosity, Quantity::permeability, Quantity::pressure});
+                              Quantity::seepage, Quantity::porosity, Quantity::permeability, Quantity::pressure,
+                              Quantity::compliance});
 }
 
 void PoroAdapter::read(const app::BodyBinding& b, std::span<const double> values) {
@@ -38,6 +39,7 @@ void PoroAdapter::read(const app::BodyBinding& b, std::span<const double> values
 }
 
 std::vector<double> PoroAdapter::write(const app::BodyBinding& b) const {
+  if (b.quantity == Quantity::compliance) return compliance(b);
   if (b.quantity == Quantity::force) {
     std::vector<double> f = field_.interface_reactions(b.boundary);  // what its supports exert
     for (double& v : f) v = -v;

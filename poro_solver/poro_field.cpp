@@ -518,6 +518,30 @@ std::vector<std::pair<int, double>> PoroField::load_rows(int node, int component
   return t;
 }
 
+std::vector<double> PoroField::interface_compliance(const std::string& boundary) {
+  const std::vector<int> nodes = setup_.mesh.boundary_nodes(boundary);
+  const size_t n = 2 * nodes.size(), nf = size_t(dofs_.n_free());
+  assemble(true);  // the tangent at the converged state
+  // A load enters a few scaled rows (load_rows); solve for their unit vectors at once.
+  std::vector<std::vector<std::pair<int, double>>> rows(n), cols(n);
+  std::vector<int> units, slot(nf, -1);
+  for (size_t k = 0; k < n; ++k) {
+    rows[k] = load_rows(nodes[k / 2], int(k % 2));
+    cols[k] = free_terms(nodes[k / 2], int(k % 2));
+    for (const auto& [f, w] : rows[k])
+      if (slot[size_t(f)] < 0) slot[size_t(f)] = int(units.size()), units.push_back(f);
+  }
+  const std::vector<double> X = solver_.solve_unit_columns(assembler_->matrix(), int(nf), units);
+  std::vector<double> C(n * n, 0.0);
+  for (size_t c = 0; c < n; ++c)  // K dx = -(dR/df) df, du = (d u / d x) dx
+    for (const auto& [f, w] : rows[c]) {
+      const double* x = X.data() + size_t(slot[size_t(f)]) * nf;
+      for (size_t r = 0; r < n; ++r)
+        for (const auto& [g, v] : cols[r]) C[r * n + c] -= w * v * x[g];
+    }
+  return C;
+}
+
 void PoroField::add_external(double t, double weight, std::vector<double>& f) const {
   // Nominal tractions on the mixture, and interface forces on the skeleton or the fluid phase.
   add_traction_loads(setup_.mesh, setup_.loads, t, weight, 5, f);

@@ -153,6 +153,10 @@ class PoroField final : public NonlinearProblem {
   // and the scaled residual rows a nodal load on that dof enters, with d(row)/d(load).
   std::vector<std::pair<int, double>> free_terms(int node, int component) const;
   std::vector<std::pair<int, double>> load_rows(int node, int component) const;
+  // The boundary's compliance at the current state: d(skeleton displacement)/d(nodal skeleton
+  // force), (2n)^2 values row-major over its nodal vectors (boundary-node order), the pore fluid
+  // answering as the step lets it (for the contact broker's interface Newton).
+  std::vector<double> interface_compliance(const std::string& boundary);
 
   // NonlinearProblem (scaled unknowns and equations).
   void assemble(bool with_jacobian) override;

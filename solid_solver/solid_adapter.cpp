@@ -27,22 +27,10 @@ void SolidAdapter::read(const app::BodyBinding& b, std::span<const double> value
   else field_.set_interface_forces(b.boundary, values);
 }
 
-NewtonReport SolidAdapter::solve_step(double t) {
-  NewtonReport rep = field_.solve_step(t);
-  if (!rep.converged || t == compliance_t_) return rep;
-  for (const app::BodyBinding& b : bindings_)
-    if (!b.read && b.quantity == Quantity::compliance) compliance_[b.boundary] = field_.interface_compliance(b.boundary);
-  compliance_t_ = t;
-  return rep;
-}
-
 std::vector<double> SolidAdapter::write(const app::BodyBinding& b) const {
   switch (b.quantity) {
-    case Quantity::compliance: {  // zero before the first solve: the broker then waits for one
-      auto c = compliance_.find(b.boundary);
-      const size_t n = 2 * size_t(field_.mesh().boundary_nodes(b.boundary).size());
-      return c != compliance_.end() ? c->second : std::vector<double>(n * n, 0.0);
-    }
+    case Quantity::compliance:
+      return compliance(b);
     case Quantity::displacement:
       return field_.interface_displacements(b.boundary);
     case Quantity::position:

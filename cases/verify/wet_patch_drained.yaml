@@ -61,6 +61,9 @@ metrics:
   - {name: effective_stress_rel_err, type: relative_error, of: touch_effective_force, reference: sigma - p_a}
   # While the ambient pressure is still zero, the layer has drained to zero under the block.
   - {name: pore_offset_before_ambient, type: at_time, of: touch_pore_offset, time: 2}
+# The broker's interface Newton (docs/contact.md): the layer and the block send their contact
+# surfaces' compliance, the broker reads back the forces it sent; it is the acceleration. (With
+# IQN-ILS instead: 62 windows, two of them cut back, 9.9 iterations per window, at most 72.)
 coupling:
   participants: [layer, block, contact]
   scheme: multi
@@ -75,14 +78,16 @@ coupling:
     - {name: layer_pressure, mesh: layer_top, components: 1, from: layer, to: [contact], quantity: pressure}
     - {name: block_position, mesh: block_bottom, components: 2, from: block, to: [contact], quantity: position}
     - {name: lambda, mesh: layer_top, components: 1, from: contact, to: [contact], quantity: multiplier}
-    - {name: layer_force, mesh: layer_top, components: 2, from: contact, to: [layer], quantity: force}
+    - {name: layer_force, mesh: layer_top, components: 2, from: contact, to: [layer, contact], quantity: force}
+    - {name: layer_compliance, mesh: layer_top, components: 2, from: layer, to: [contact], quantity: compliance}
     - {name: layer_active, mesh: layer_top, components: 1, from: contact, to: [layer], quantity: active}
-    - {name: block_force, mesh: block_bottom, components: 2, from: contact, to: [block], quantity: force}
+    - {name: block_force, mesh: block_bottom, components: 2, from: contact, to: [block, contact], quantity: force}
+    - {name: block_compliance, mesh: block_bottom, components: 2, from: block, to: [contact], quantity: compliance}
   convergence:
     - {data: layer_position, absolute: 1.0e-10}
     - {data: block_position, absolute: 1.0e-10}
     - {data: layer_pressure, relative: 1.0e-7}
     - {data: lambda, relative: 1.0e-10, absolute: 1.0e-8}
-  acceleration: {type: iqn-ils, initial_relaxation: 0.5, reuse: 4, filter: 1.0e-10}
+  acceleration: {type: none}
 participants:
   contact: {executable: contact_broker}

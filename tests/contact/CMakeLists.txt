@@ -61,3 +61,7 @@ asperity_failure_test(contact_newton_needs_position_measures 1
 add_test(NAME contact_monolithic_jacobian_matches_finite_differences
   COMMAND $<TARGET_FILE:contact_monolithic> ${ASP_CASES}/verify/contact_patch.yaml
           --out ${ASP_RUNS}/contact_monolithic_jacobian --check-jacobian 1e-6)
+asperity_failure_test(contact_newton_refuses_huge_surfaces 1
+  "the compliance of 'lower.top' \\(1601 nodes\\) would be 82 MB. the interface Newton takes surfaces of up to 1500 nodes"
+  ${orch} run ${ASP_CASES}/verify/contact_patch.yaml --out ${ASP_RUNS}/contact_newton_huge --force
+  --set "bodies.lower.mesh.cells=[1600, 1]")

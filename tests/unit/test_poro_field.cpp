@@ -6,6 +6,7 @@
 
 #include <random>
 
+#include "compliance_check.hpp"
 #include "fem/structured_mesh.hpp"
 #include "poro_solver/poro_field.hpp"
 
@@ -255,4 +256,33 @@ TEST(PoroRestart, StateRoundTripContinuesExactlyAndAnotherMeshIsRefused) {
   } catch (const UserError& e) {
     EXPECT_NE(std::string(e.what()).find("restarts on the mesh it stopped on"), std::string::npos) << e.what();
   }
+}
+
+// The layer's compliance for the contact broker's interface Newton: d(skeleton displacement of
+// the top)/d(nodal skeleton force there) at the converged step, against central differences of
+// re-solved steps (the pore fluid answering within the step).
+TEST(PoroCoupling, ComplianceMatchesFiniteDifferencesOfTheInterfaceResponse) {
+  PoroField f(squeezed_layer());
+  f.initialize(0);
+  const std::vector<int> top = f.mesh().boundary_nodes("top");
+  const size_t n = 2 * top.size();
+  std::vector<double> load(n);
+  for (size_t k = 0; k < n; ++k) load[k] = k % 2 ? -3.0 : 0.5;
+  const PoroField::Checkpoint start = f.checkpoint();
+  auto response = [&](const std::vector<double>& forces) {
+    f.restore(start);
+    f.set_interface_forces("top", "contact", PoroField::Phase::skeleton, forces);
+    EXPECT_TRUE(f.solve_step(0.1).converged);
+    std::vector<double> u;
+    for (int node : top) u.insert(u.end(), {f.nodal_displacement(node).x(), f.nodal_displacement(node).y()});
+    return u;
+  };
+  response(load);
+  const std::vector<double> C = f.interface_compliance("top");
+  ASSERT_EQ(C.size(), n * n);
+  const auto [largest, worst] = check_compliance(C, load, 1e-3, response);
+  EXPECT_GT(largest, 0);
+  EXPECT_LT(worst, 1e-6 * largest) << "largest " << largest;
+  // The rollers hold the corners in x: those rows and columns vanish.
+  EXPECT_EQ(C[0], 0.0);
 }

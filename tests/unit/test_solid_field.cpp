@@ -7,6 +7,7 @@
 #include <fstream>
 #include <functional>
 
+#include "compliance_check.hpp"
 #include "temp_path.hpp"
 #include "fem/structured_mesh.hpp"
 #include "solid_solver/solid_field.hpp"
@@ -506,17 +507,7 @@ TEST(SolidCompliance, MatchesFiniteDifferencesOfTheInterfaceResponse) {
     const std::vector<double> x0 = response(load);
     const std::vector<double> C = f.interface_compliance("right");
     ASSERT_EQ(C.size(), n * n);
-    double largest = 0, worst = 0;
-    for (size_t c = 0; c < n; ++c) {
-      const double h = 1e-4;
-      std::vector<double> up = load, down = load;
-      up[c] += h, down[c] -= h;
-      const std::vector<double> xp = response(up), xm = response(down);
-      for (size_t r = 0; r < n; ++r) {
-        largest = std::max(largest, std::abs(C[r * n + c]));
-        worst = std::max(worst, std::abs((xp[r] - xm[r]) / (2 * h) - C[r * n + c]));
-      }
-    }
+    const auto [largest, worst] = check_compliance(C, load, 1e-4, response);
     EXPECT_GT(largest, 1e-3) << "dynamic " << dynamic;
     EXPECT_LT(worst, 1e-6 * largest) << "dynamic " << dynamic;
     // Symmetric (a hyperelastic tangent), and the body moves with the load: x0 is not the mesh.
