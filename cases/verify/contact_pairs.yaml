@@ -43,6 +43,8 @@ bodies:
 interfaces:
   - {name: a, type: contact, between: [lower_a.top, upper_a.bottom]}
   - {name: b, type: contact, between: [lower_b.top, upper_b.bottom]}
+# The broker's interface Newton for both pairs (docs/contact.md): 12 coupling iterations where
+# IQN-ILS took 68.
 coupling:
   participants: [lower_a, upper_a, lower_b, upper_b, contact]
   scheme: multi
@@ -58,18 +60,24 @@ coupling:
     - {name: la_a_x, mesh: la_a, components: 2, from: lower_a, to: [contact], quantity: position}
     - {name: ua_a_x, mesh: ua_a, components: 2, from: upper_a, to: [contact], quantity: position}
     - {name: lambda_a, mesh: la_a, components: 1, from: contact, to: [contact], quantity: multiplier}
-    - {name: la_a_f, mesh: la_a, components: 2, from: contact, to: [lower_a], quantity: force}
-    - {name: ua_a_f, mesh: ua_a, components: 2, from: contact, to: [upper_a], quantity: force}
+    - {name: la_a_f, mesh: la_a, components: 2, from: contact, to: [lower_a, contact], quantity: force}
+    - {name: lower_a_compliance, mesh: la_a, components: 2, from: lower_a, to: [contact], quantity: compliance}
+    - {name: ua_a_f, mesh: ua_a, components: 2, from: contact, to: [upper_a, contact], quantity: force}
+    - {name: upper_a_compliance, mesh: ua_a, components: 2, from: upper_a, to: [contact], quantity: compliance}
     - {name: la_b_x, mesh: la_b, components: 2, from: lower_b, to: [contact], quantity: position}
     - {name: ua_b_x, mesh: ua_b, components: 2, from: upper_b, to: [contact], quantity: position}
     - {name: lambda_b, mesh: la_b, components: 1, from: contact, to: [contact], quantity: multiplier}
-    - {name: la_b_f, mesh: la_b, components: 2, from: contact, to: [lower_b], quantity: force}
-    - {name: ua_b_f, mesh: ua_b, components: 2, from: contact, to: [upper_b], quantity: force}
+    - {name: la_b_f, mesh: la_b, components: 2, from: contact, to: [lower_b, contact], quantity: force}
+    - {name: lower_b_compliance, mesh: la_b, components: 2, from: lower_b, to: [contact], quantity: compliance}
+    - {name: ua_b_f, mesh: ua_b, components: 2, from: contact, to: [upper_b, contact], quantity: force}
+    - {name: upper_b_compliance, mesh: ua_b, components: 2, from: upper_b, to: [contact], quantity: compliance}
   convergence:
     - {data: lambda_a, relative: 1.0e-10, absolute: 1.0e-10}
     - {data: la_a_x, absolute: 1.0e-12}
+    - {data: ua_a_x, absolute: 1.0e-12}
     - {data: lambda_b, relative: 1.0e-10, absolute: 1.0e-10}
     - {data: la_b_x, absolute: 1.0e-12}
-  acceleration: {type: iqn-ils, initial_relaxation: 0.5, filter: 1.0e-10}
+    - {data: ua_b_x, absolute: 1.0e-12}
+  acceleration: {type: none}
 participants:
   contact: {executable: contact_broker}
