@@ -65,3 +65,8 @@ asperity_failure_test(contact_newton_refuses_huge_surfaces 1
   "the compliance of 'lower.top' \\(1601 nodes\\) would be 82 MB. the interface Newton takes surfaces of up to 1500 nodes"
   ${orch} run ${ASP_CASES}/verify/contact_patch.yaml --out ${ASP_RUNS}/contact_newton_huge --force
   --set "bodies.lower.mesh.cells=[1600, 1]")
+# Lift-off window by window against the monolithic Newton (active sets 3, 5, 7, 7, 5, 3, 0, 0 in
+# both): contact force 2.7e-10 of its largest value measured.
+add_test(NAME contact_liftoff_equals_monolithic
+  COMMAND ${ASPERITY_PYTHON} ${ASP_TOOLS}/check_contact_monolithic.py ${orch} $<TARGET_FILE:contact_monolithic>
+          ${ASP_CASES}/verify/contact_liftoff.yaml ${ASP_RUNS}/contact_liftoff_monolithic --max-diff 1e-6)

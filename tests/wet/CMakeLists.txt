@@ -41,10 +41,10 @@ add_test(NAME wet_no_collision_smooth_wall COMMAND ${check} ${ASP_CASES}/verify/
 # Both partitioned paths: the case as shipped (the broker's interface Newton: 4.0e-9, 6.5e-9,
 # 2.7e-9) and IQN-ILS on all data (the compliances removed: 7.6e-9, 1.4e-8, 2.7e-9).
 add_test(NAME wet_partitioned_equals_monolithic
-  COMMAND ${ASPERITY_PYTHON} ${ASP_TOOLS}/check_wet_monolithic.py ${orch} $<TARGET_FILE:contact_monolithic>
+  COMMAND ${ASPERITY_PYTHON} ${ASP_TOOLS}/check_contact_monolithic.py ${orch} $<TARGET_FILE:contact_monolithic>
           ${ASP_CASES}/verify/wet_patch_drained.yaml ${ASP_RUNS}/wet_monolithic --max-diff 1e-6)
 add_test(NAME wet_partitioned_iqn_equals_monolithic
-  COMMAND ${ASPERITY_PYTHON} ${ASP_TOOLS}/check_wet_monolithic.py ${orch} $<TARGET_FILE:contact_monolithic>
+  COMMAND ${ASPERITY_PYTHON} ${ASP_TOOLS}/check_contact_monolithic.py ${orch} $<TARGET_FILE:contact_monolithic>
           ${ASP_CASES}/verify/wet_patch_drained.yaml ${ASP_RUNS}/wet_monolithic_iqn --max-diff 1e-6
           --set "coupling.acceleration={type: iqn-ils, initial_relaxation: 0.5, reuse: 4, filter: 1.0e-10}"
           --set "coupling.data=[{name: layer_position, mesh: layer_top, components: 2, from: layer, to: [contact], quantity: position}, {name: layer_pressure, mesh: layer_top, components: 1, from: layer, to: [contact], quantity: pressure}, {name: block_position, mesh: block_bottom, components: 2, from: block, to: [contact], quantity: position}, {name: lambda, mesh: layer_top, components: 1, from: contact, to: [contact], quantity: multiplier}, {name: layer_force, mesh: layer_top, components: 2, from: contact, to: [layer], quantity: force}, {name: layer_active, mesh: layer_top, components: 1, from: contact, to: [layer], quantity: active}, {name: block_force, mesh: block_bottom, components: 2, from: contact, to: [block], quantity: force}]")

@@ -1,10 +1,10 @@
 #!/usr/bin/env python3
-"""Wet contact, partitioned = monolithic (issue 23, verification 4): the partitioned run of a
-contact case with a poro layer as the slave (layer, solid and broker through the orchestrator)
-against the in-process monolithic Newton over the layer, the solid and the multipliers with the
-pore-pressure offset and the closed facets (contact_monolithic).
+"""Contact, partitioned = monolithic, window by window: the partitioned run of a two-body contact
+case (solids, or a poro layer as the slave: wet contact, issue 23 verification 4) against the
+in-process monolithic Newton over both bodies and the multipliers (contact_monolithic; with a
+layer, the pore-pressure offset and the closed facets).
 
-  check_wet_monolithic.py ORCHESTRATOR CONTACT_MONOLITHIC CASE OUT [--max-diff 1e-6] [--set k=v]...
+  check_contact_monolithic.py ORCHESTRATOR CONTACT_MONOLITHIC CASE OUT [--max-diff 1e-6] [--set k=v]...
 
 The monolithic run steps to the partitioned run's window ends (a window cut back there is two
 steps here as well). Compares every window: the contact force, the pore-pressure offset (mean over the active nodes)
