@@ -17,7 +17,6 @@ using app::Quantity;
 namespace {
 
 const std::vector<std::string>& kMonitored = cfg::contact_monitor_names();
-constexpr long kMaxComplianceSize = 3000;  // values per row: 1500 surface nodes, 72 MB
 
 Surface surface(const coupling::MeshView& m, const std::vector<double>& x) {
   Surface s;
@@ -85,7 +84,7 @@ void BrokerAdapter::read_pairs(const app::ParticipantContext& ctx) {
     if (p.lambda.empty())
       throw UserError("interface '" + p.name + "': the broker needs a 'multiplier' data set on mesh '" + p.slave.mesh +
                       "' written and read by '" + name + "'");
-    check_newton(p, ctx.config);
+    check_newton(p, ctx);
     p.closing = cfg::contact_closing_gap(ctx.c, in);
     p.c_n = cfg::contact_c_n(ctx.c, in);
     // What the broker exchanges, as bindings on the pair's sides (values in mesh order).
@@ -113,20 +112,32 @@ void BrokerAdapter::read_pairs(const app::ParticipantContext& ctx) {
 // The interface Newton needs both bodies' compliances and the forces they solved with, and is
 // itself the acceleration: a quasi-Newton method on top would break the pairing of the forces
 // with the positions they produced.
-void BrokerAdapter::check_newton(const Pair& p, const coupling::CouplingConfig& config) {
+void BrokerAdapter::check_newton(const Pair& p, const app::ParticipantContext& ctx) {
   if (p.slave.compliance.empty() && p.master.compliance.empty()) return;
+  const coupling::CouplingConfig& config = ctx.config;
   const std::string where = "interface '" + p.name + "': the broker's interface Newton (docs/contact.md) ";
   for (const Side* s : {&p.slave, &p.master}) {
     if (s->compliance.empty())
       throw UserError(where + "needs the compliance of both bodies; add {name: " + s->body + "_compliance, mesh: " +
-                      s->mesh + ", components: 2, from: " + s->body + ", to: [" + config.controller_name() +
-                      "], quantity: compliance}");
+                      s->mesh + ", components: 2, from: " + s->body + ", to: [" + ctx.name + "], quantity: compliance}");
     if (!s->force_read_back)
       throw UserError(where + "needs the forces the bodies solved with: add the broker to the readers of '" +
-                      s->force + "' (to: [" + s->body + ", " + config.controller_name() + "])");
+                      s->force + "' (to: [" + s->body + ", " + ctx.name + "])");
+    if (config.data_config(s->compliance).components != 2)
+      throw UserError(where + "reads compliance '" + s->compliance + "' with " +
+                      std::to_string(config.data_config(s->compliance).components) +
+                      " components per node: a compliance over nodal forces has components: 2");
   }
   if (config.acceleration.kind != coupling::AccelerationConfig::Kind::none)
     throw UserError(where + "is the coupling's acceleration itself: set coupling.acceleration.type: none");
+  // It pairs the forces it sent with the positions they produced: a backtracked iterate (moved
+  // halfway back by the controller) or several body steps per window would break the pairing.
+  if (config.iterate_backtracks > 0)
+    throw UserError(where + "pairs the forces it sent with the positions they produced, which a backtracked "
+                    "iterate breaks: set coupling.iterate_backtracks: 0");
+  if (ctx.c.root()["time"]["step"].as<double>() < config.window_size * (1 - 1e-9))
+    throw UserError(where + "needs one body step per coupling window (its compliance is a step's): set time.step "
+                    "to coupling.window");
   // In a parallel scheme the bodies answer a multiplier one iteration later, so the multipliers
   // and the positions change in alternate iterations: each alone is unchanged every other time.
   for (const Side* s : {&p.slave, &p.master})
@@ -179,17 +190,6 @@ void BrokerAdapter::connect(app::Participant& p) {
     // are the controller's initial values, zero.
     if (pair.x0.empty()) pair.x0 = p.mesh(pair.slave.mesh).coords;
     pair.master_forces.assign(size_t(2 * p.mesh(pair.master.mesh).n_nodes()), 0.0);
-    // A compliance is dense: (2n)^2 values, held several times by the coupling (inputs, outputs,
-    // the window's start). Past a few thousand surface nodes the quasi-Newton path is the one.
-    if (pair.newton())
-      for (const Side* s : {&pair.slave, &pair.master}) {
-        const long n = 2L * p.mesh(s->mesh).n_nodes();
-        if (n > kMaxComplianceSize)
-          throw UserError("interface '" + pair.name + "': the compliance of '" + s->body + "." + s->boundary + "' (" +
-                          std::to_string(n / 2) + " nodes) would be " + std::to_string(n * n * 8 / 1000000) +
-                          " MB; the interface Newton takes surfaces of up to " + std::to_string(kMaxComplianceSize / 2) +
-                          " nodes: remove the compliance data and use acceleration: {type: iqn-ils} (docs/contact.md)");
-      }
     pair.monitored.assign(kMonitored.size(), 0.0);
   }
   check_initial_surfaces(p);
@@ -343,7 +343,16 @@ bool BrokerAdapter::newton_update(Pair& p, const MortarCoupling& mc, int& change
   if (zero(p.slave.C) || zero(p.master.C) || fs.size() != p.slave.x.size() || fm.size() != p.master.x.size())
     return false;
   const CondensedContact model = condense(mc, p.slave.C, p.master.C, fs, fm);
-  const ActiveSetSolve s = solve_condensed(model, mc, p.c_n, p.offset, p.multipliers, p.active);
+  std::vector<double> lambda = p.multipliers;
+  std::vector<char> active = p.active;
+  const ActiveSetSolve s = solve_condensed(model, mc, p.c_n, p.offset, lambda, active);
+  // A singular active block (nodes whose surface components are all prescribed): the plain update.
+  if (!std::all_of(lambda.begin(), lambda.end(), [](double l) { return std::isfinite(l); })) return false;
+  if (!s.settled && RunContext::get().contact_trace)
+    std::fprintf(stderr, "trace: interface '%s': the active set did not settle in %d model iterations\n",
+                 p.name.c_str(), s.iterations);
+  p.multipliers = std::move(lambda);
+  p.active = std::move(active);
   changes = s.changes;
   return true;
 }

@@ -95,7 +95,7 @@ class BrokerAdapter {
   int update(Pair& pair, const app::Participant& p);
   // The update by the interface Newton, or false when the bodies' answers are not there yet.
   bool newton_update(Pair& pair, const MortarCoupling& mc, int& changes) const;
-  static void check_newton(const Pair& pair, const coupling::CouplingConfig& config);
+  static void check_newton(const Pair& pair, const app::ParticipantContext& ctx);
   void write_interface_fields(Pair& pair);
 
   const app::ParticipantContext& ctx_;

@@ -5,10 +5,11 @@
 // Each body sends its compliance C = d(x)/d(f) on its contact surface (solid_solver,
 // SolidField::interface_compliance) and the broker knows the forces f_used that produced the
 // positions x it read. With the mortar operators at x held fixed (forces f_s = B_s lambda,
-// f_m = B_m lambda; weighted gaps linearised as in the monolithic reference,
-// g_j ~ g_j(x) + n_j . (sum_k Mt_jk dx_m,k - sum_l Dt_jl dx_s,l)), the gap is affine in lambda:
-//     g(lambda) = g0 + A lambda,   A = G_m C_m B_m - G_s C_s B_s,
-//     g0 = g(x) - G_m C_m f_m,used + G_s C_s f_s,used.
+// f_m = B_m lambda: B_s = -D_j n_j, B_m = M_jk n_j; weighted gaps linearised as in the monolithic
+// reference, g ~ g(x) + G_s dx_s + G_m dx_m with G_s = -Dt_jl n_j, G_m = Mt_jk n_j), the gap is
+// affine in lambda:
+//     g(lambda) = g0 + A lambda,   A = G_s C_s B_s + G_m C_m B_m,
+//     g0 = g(x) - G_s C_s f_s,used - G_m C_m f_m,used.
 // The complementarity of eq:w_KKT on this model is solved exactly by a primal-dual active-set
 // iteration. The fixed point is unchanged: at a converged iterate the model's gap at the
 // multipliers read is the true gap, so the model's solution satisfies the true conditions.

@@ -94,19 +94,27 @@ std::vector<double> LinearSolver::solve_unit_columns(Mat A, int n, std::span<con
   }
   std::vector<double> dummy(size_t(n), 0.0), first(dummy.size());
   solve(A, dummy, first);  // sets up (or keeps) the factors of A
-  Mat B, Y;
-  ASP_PETSC(MatCreateSeqDense(PETSC_COMM_SELF, n, PetscInt(m), nullptr, &B));
-  ASP_PETSC(MatCreateSeqDense(PETSC_COMM_SELF, n, PetscInt(m), nullptr, &Y));
-  for (size_t c = 0; c < m; ++c) ASP_PETSC(MatSetValue(B, columns[c], PetscInt(c), 1.0, INSERT_VALUES));
-  ASP_PETSC(MatAssemblyBegin(B, MAT_FINAL_ASSEMBLY));
-  ASP_PETSC(MatAssemblyEnd(B, MAT_FINAL_ASSEMBLY));
-  ASP_PETSC(KSPMatSolve(ksp_, B, Y));
-  const PetscScalar* y;
-  ASP_PETSC(MatDenseGetArrayRead(Y, &y));
-  std::copy(y, y + X.size(), X.begin());
-  ASP_PETSC(MatDenseRestoreArrayRead(Y, &y));
-  MatDestroy(&B);
-  MatDestroy(&Y);
+  // In blocks of columns: the dense right-hand sides and solutions are n x block each.
+  const size_t block = 64;
+  for (size_t c0 = 0; c0 < m; c0 += block) {
+    const size_t mb = std::min(block, m - c0);
+    Mat B, Y;
+    ASP_PETSC(MatCreateSeqDense(PETSC_COMM_SELF, n, PetscInt(mb), nullptr, &B));
+    ASP_PETSC(MatCreateSeqDense(PETSC_COMM_SELF, n, PetscInt(mb), nullptr, &Y));
+    for (size_t c = 0; c < mb; ++c) ASP_PETSC(MatSetValue(B, columns[c0 + c], PetscInt(c), 1.0, INSERT_VALUES));
+    ASP_PETSC(MatAssemblyBegin(B, MAT_FINAL_ASSEMBLY));
+    ASP_PETSC(MatAssemblyEnd(B, MAT_FINAL_ASSEMBLY));
+    const PetscErrorCode err = KSPMatSolve(ksp_, B, Y);
+    if (err == 0) {
+      const PetscScalar* y;
+      ASP_PETSC(MatDenseGetArrayRead(Y, &y));
+      std::copy(y, y + size_t(n) * mb, X.begin() + std::ptrdiff_t(c0 * size_t(n)));
+      ASP_PETSC(MatDenseRestoreArrayRead(Y, &y));
+    }
+    MatDestroy(&B);
+    MatDestroy(&Y);
+    if (err != 0) petsc_check(err, "KSPMatSolve", __FILE__, __LINE__);
+  }
   return X;
 }
 

@@ -648,25 +648,33 @@ std::vector<double> SolidField::interface_velocities(const std::string& boundary
   return boundary_vectors(setup_.mesh, boundary, v_, 2);
 }
 
+std::vector<std::pair<int, double>> SolidField::free_terms(int node, int component) const {
+  std::vector<std::pair<int, double>> t;
+  dofs_.dof_terms(2 * node + component, t);
+  return t;
+}
+
 std::vector<double> SolidField::interface_compliance(const std::string& boundary) {
   const std::vector<int> nodes = setup_.mesh.boundary_nodes(boundary);
-  const size_t n = 2 * nodes.size();
-  std::vector<double> C(n * n, 0.0);
+  const size_t n = 2 * nodes.size(), nf = size_t(dofs_.n_free());
   if (!jacobian_assembled_) assemble(true);
-  std::vector<int> dof(n), free;
-  for (size_t k = 0; k < n; ++k)
-    if ((dof[k] = free_dof(nodes[k / 2], int(k % 2))) >= 0) free.push_back(dof[k]);
-  const size_t nf = size_t(dofs_.n_free());
-  // The factors of the step's last tangent, all columns in one solve; the trapezoidal rule
-  // weighs the loads at t_new by theta (assemble).
-  const std::vector<double> X = solver_.solve_unit_columns(assembler_->matrix(), int(nf), free);
-  const double weight = setup_.dynamic && !setup_.bdf2 ? setup_.theta : 1.0;
-  for (size_t c = 0, col = 0; c < n; ++c) {
-    if (dof[c] < 0) continue;
-    for (size_t r = 0; r < n; ++r)
-      if (dof[r] >= 0) C[r * n + c] = weight * X[col * nf + size_t(dof[r])];
-    ++col;
+  // A load on dof d enters the free rows T^T e_d (restrict), weighted as assemble weighs loads;
+  // the response of dof d is T dx. Solve for the unit vectors those rows need, all at once.
+  std::vector<std::vector<std::pair<int, double>>> terms(n);
+  std::vector<int> units, slot(nf, -1);
+  for (size_t k = 0; k < n; ++k) {
+    terms[k] = free_terms(nodes[k / 2], int(k % 2));
+    for (const auto& [f, w] : terms[k])
+      if (slot[size_t(f)] < 0) slot[size_t(f)] = int(units.size()), units.push_back(f);
   }
+  const std::vector<double> X = solver_.solve_unit_columns(assembler_->matrix(), int(nf), units);
+  std::vector<double> C(n * n, 0.0);
+  for (size_t c = 0; c < n; ++c)
+    for (const auto& [f, w] : terms[c]) {
+      const double* x = X.data() + size_t(slot[size_t(f)]) * nf;
+      for (size_t r = 0; r < n; ++r)
+        for (const auto& [g, v] : terms[r]) C[r * n + c] += load_weight() * w * v * x[g];
+    }
   return C;
 }
 

@@ -123,9 +123,13 @@ class SolidField final : public NonlinearProblem {
   // current state: what the body pushes onto its neighbour, negated.
   std::vector<double> interface_reactions(const std::string& boundary) const;
   // The boundary's compliance at the last tangent: d(displacement)/d(nodal force), (2n)^2 values
-  // row-major over the boundary's nodal vectors (interface_mesh order); zero rows and columns at
-  // prescribed components. One back-substitution per column on the tangent's factors.
+  // row-major over the boundary's nodal vectors (mesh.boundary_nodes order); zero rows and
+  // columns at prescribed components. One multi-right-hand-side solve on the tangent's factors.
   std::vector<double> interface_compliance(const std::string& boundary);
+  // The free unknowns physical dof (node, component) is made of, with their coefficients (a
+  // direction-constrained node mixes its two components).
+  std::vector<std::pair<int, double>> free_terms(int node, int component) const;
+  double load_weight() const { return setup_.dynamic && !setup_.bdf2 ? setup_.theta : 1.0; }  // of loads at t_new
 
   // BDF2 is not zero-stable when every step grows by more than 1 + sqrt(2) (bdf_coefficients).
   static constexpr double kMaxBdfStepGrowth = 2.4142;

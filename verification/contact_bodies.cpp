@@ -1,6 +1,6 @@
 #include "verification/contact_bodies.hpp"
 
-#include "base/errors.hpp"
+#include "fem/errors.hpp"
 #include "poro_solver/poro_case.hpp"
 #include "poro_solver/poro_field.hpp"
 #include "solid_solver/solid_case.hpp"
@@ -9,24 +9,21 @@
 namespace asperity::contact {
 namespace {
 
+// The surface in the order of the fields' interface vectors (mesh.boundary_nodes, which is also
+// interface_mesh's node order, so its segments index it directly).
 template <class Field>
 void take_surface(const Field& f, const std::string& boundary, std::vector<int>& nodes,
                   std::vector<std::array<int, 2>>& segments) {
   const InterfaceMesh im = f.interface_mesh(boundary);
-  nodes = f.mesh().boundary_nodes(boundary);  // the order of the fields' interface vectors
-  // interface_mesh's segments index its own node list; renumber to the boundary order
-  std::vector<int> at(size_t(f.mesh().n_nodes()), -1);
-  for (size_t j = 0; j < nodes.size(); ++j) at[size_t(nodes[j])] = int(j);
-  for (const auto& s : im.segments)
-    segments.push_back({at[size_t(im.nodes[size_t(s[0])])], at[size_t(im.nodes[size_t(s[1])])]});
+  nodes = f.mesh().boundary_nodes(boundary);
+  if (im.nodes != nodes) throw SolverError("the interface mesh of '" + boundary + "' is not in boundary order");
+  segments = im.segments;
 }
 
 class SolidBody final : public ContactBody {
  public:
   SolidBody(solid::SolidSetup setup, const std::string& boundary) : field_(std::move(setup)), boundary_(boundary) {
     take_surface(field_, boundary_, nodes_, segments_);
-    const auto& s = field_.setup();
-    load_weight_ = s.dynamic && !s.bdf2 ? s.theta : 1.0;
   }
   void initialize(double t0) override { field_.initialize(t0); }
   void begin_step(double t) override { field_.begin_step(t); }
@@ -38,19 +35,18 @@ class SolidBody final : public ContactBody {
   void update(std::span<const double> delta) override { field_.update(delta, 1.0); }
   int n_free() const override { return field_.n_free_dofs(); }
   std::vector<double> positions() const override { return field_.interface_positions(boundary_); }
-  Terms force_rows(int node, int component) const override {
-    const int d = field_.free_dof(nodes_[size_t(node)], component);
-    return d >= 0 ? Terms{{d, -load_weight_}} : Terms{};  // residual = internal - theta * load
+  Terms force_rows(int node, int component) const override {  // residual = internal - theta * load
+    Terms t = field_.free_terms(nodes_[size_t(node)], component);
+    for (auto& [f, w] : t) w *= -field_.load_weight();
+    return t;
   }
   Terms position_cols(int node, int component) const override {
-    const int d = field_.free_dof(nodes_[size_t(node)], component);
-    return d >= 0 ? Terms{{d, 1.0}} : Terms{};
+    return field_.free_terms(nodes_[size_t(node)], component);
   }
 
  private:
   solid::SolidField field_;
   std::string boundary_;
-  double load_weight_ = 1;
 };
 
 class PoroBody final : public ContactBody {

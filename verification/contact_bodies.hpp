@@ -6,6 +6,7 @@
 // pressure) depend on its unknowns, and, for a layer, the no-outflow flags of its closed facets.
 #include <petscmat.h>
 
+#include <array>
 #include <memory>
 #include <span>
 #include <string>

@@ -359,7 +359,9 @@ std::vector<double> step_times(const cfg::CaseFile& c, const std::string& window
   }
   while (std::getline(in, line)) {
     size_t at = 0;
-    for (int k = 0; k < column; ++k) at = line.find(',', at) + 1;
+    for (int k = 0; k < column && at != std::string::npos; ++k)
+      if ((at = line.find(',', at)) != std::string::npos) ++at;
+    if (at == std::string::npos) throw UserError("'" + windows_csv + "': a row without a t_end value: " + line);
     times.push_back(std::stod(line.substr(at)));
   }
   return times;

@@ -133,4 +133,13 @@ std::uint64_t CouplingConfig::digest() const {
   return h;
 }
 
+void check_square_size(const DataConfig& d, int n_nodes) {
+  const long rows = long(n_nodes) * d.components;
+  if (!d.square() || rows <= kMaxSquareRows) return;
+  throw CouplingError("data '" + d.name + "' is a compliance over mesh '" + d.mesh + "' of " + std::to_string(n_nodes) +
+                      " nodes: " + std::to_string(rows * rows * 8 / 1000000) + " MB, and square data takes at most " +
+                      std::to_string(kMaxSquareRows / d.components) +
+                      " nodes; remove the compliance data and use acceleration: {type: iqn-ils} (docs/contact.md)");
+}
+
 }  // namespace asperity::coupling

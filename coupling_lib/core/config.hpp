@@ -39,6 +39,12 @@ struct DataConfig {
   }
 };
 
+// Square data is dense and held several times by the controller (inputs, outputs, the window's
+// start): at most kMaxSquareRows rows (1500 nodes x 2 components, 72 MB); throws CouplingError
+// saying so (and what to use instead) above that.
+constexpr long kMaxSquareRows = 3000;
+void check_square_size(const DataConfig& d, int n_nodes);
+
 struct MeasureConfig {
   std::string data;
   std::optional<double> relative;  // ||x_out - x_in|| <= relative * ||x_out||

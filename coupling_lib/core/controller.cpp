@@ -222,7 +222,7 @@ void Controller::finish_window(const std::map<std::string, Eigen::VectorXd>& out
   for (const auto& d : c_.data) {  // the next window's first iterate
     const Eigen::VectorXd& now = outputs.at(d.name);
     auto prev = previous_window_.find(d.name);
-    if (c_.extrapolation == 1 && prev != previous_window_.end()) {
+    if (c_.extrapolation == 1 && prev != previous_window_.end() && !d.square()) {  // not a linearisation
       rate_[d.name] = (now - prev->second) / finished;
       inputs_[d.name] = now + size_ * rate_[d.name];
     }

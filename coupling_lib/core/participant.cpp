@@ -316,6 +316,7 @@ void Participant::Impl::controller_initialize() {
   for (const auto& d : config_.data) {
     auto m = meshes_.find(d.mesh);
     if (m == meshes_.end()) throw CouplingError("mesh '" + d.mesh + "' was not defined by its owner");
+    check_square_size(d, m->second.n_nodes());
     sizes[d.name] = int(d.values(m->second.n_nodes()));
     // A restart: data without initial values from its writer (on a mesh the writer does not own)
     // starts from the restarted window's end, unless the mesh changed (then from zero).

@@ -62,7 +62,7 @@ add_test(NAME contact_monolithic_jacobian_matches_finite_differences
   COMMAND $<TARGET_FILE:contact_monolithic> ${ASP_CASES}/verify/contact_patch.yaml
           --out ${ASP_RUNS}/contact_monolithic_jacobian --check-jacobian 1e-6)
 asperity_failure_test(contact_newton_refuses_huge_surfaces 1
-  "the compliance of 'lower.top' \\(1601 nodes\\) would be 82 MB. the interface Newton takes surfaces of up to 1500 nodes"
+  "data 'lower_compliance' is a compliance over mesh 'lower_top' of 1601 nodes: 82 MB, and square data takes at most 1500 nodes. remove the compliance data"
   ${orch} run ${ASP_CASES}/verify/contact_patch.yaml --out ${ASP_RUNS}/contact_newton_huge --force
   --set "bodies.lower.mesh.cells=[1600, 1]")
 # Lift-off window by window against the monolithic Newton (active sets 3, 5, 7, 7, 5, 3, 0, 0 in
@@ -70,3 +70,14 @@ asperity_failure_test(contact_newton_refuses_huge_surfaces 1
 add_test(NAME contact_liftoff_equals_monolithic
   COMMAND ${ASPERITY_PYTHON} ${ASP_TOOLS}/check_contact_monolithic.py ${orch} $<TARGET_FILE:contact_monolithic>
           ${ASP_CASES}/verify/contact_liftoff.yaml ${ASP_RUNS}/contact_liftoff_monolithic --max-diff 1e-6)
+asperity_failure_test(contact_newton_compliance_components 1
+  "reads compliance 'upper_compliance' with 1 components per node: a compliance over nodal forces has components: 2"
+  ${orch} run ${ASP_CASES}/bad/contact/newton_compliance_components.yaml --out ${ASP_RUNS}/contact_newton_components --force)
+asperity_failure_test(contact_newton_refuses_backtracks 1
+  "pairs the forces it sent with the positions they produced, which a backtracked iterate breaks: set coupling.iterate_backtracks: 0"
+  ${orch} run ${ASP_CASES}/verify/contact_patch.yaml --out ${ASP_RUNS}/contact_newton_backtracks --force
+  --set coupling.iterate_backtracks=2)
+asperity_failure_test(contact_newton_needs_one_step_per_window 1
+  "needs one body step per coupling window \\(its compliance is a step's\\): set time.step to coupling.window"
+  ${orch} run ${ASP_CASES}/verify/contact_patch.yaml --out ${ASP_RUNS}/contact_newton_substeps --force
+  --set time.step=0.5)
