@@ -503,44 +503,7 @@ double PoroField::state_norm() const {
   return std::sqrt(s);
 }
 
-std::vector<std::pair<int, double>> PoroField::free_terms(int node, int component) const {
-  std::vector<std::pair<int, double>> t;
-  dofs_.dof_terms(5 * node + component, t);
-  for (auto& [f, w] : t) w *= free_col_scale_[size_t(f)];
-  return t;
-}
 
-std::vector<std::pair<int, double>> PoroField::load_rows(int node, int component) const {
-  // assemble: R_free += row scale * T^T (theta * (-load) + ...)
-  std::vector<std::pair<int, double>> t;
-  dofs_.dof_terms(5 * node + component, t);
-  for (auto& [f, w] : t) w *= -row_theta(component) * free_row_scale_[size_t(f)];
-  return t;
-}
-
-std::vector<double> PoroField::interface_compliance(const std::string& boundary) {
-  const std::vector<int> nodes = setup_.mesh.boundary_nodes(boundary);
-  const size_t n = 2 * nodes.size(), nf = size_t(dofs_.n_free());
-  assemble(true);  // the tangent at the converged state
-  // A load enters a few scaled rows (load_rows); solve for their unit vectors at once.
-  std::vector<std::vector<std::pair<int, double>>> rows(n), cols(n);
-  std::vector<int> units, slot(nf, -1);
-  for (size_t k = 0; k < n; ++k) {
-    rows[k] = load_rows(nodes[k / 2], int(k % 2));
-    cols[k] = free_terms(nodes[k / 2], int(k % 2));
-    for (const auto& [f, w] : rows[k])
-      if (slot[size_t(f)] < 0) slot[size_t(f)] = int(units.size()), units.push_back(f);
-  }
-  const std::vector<double> X = solver_.solve_unit_columns(assembler_->matrix(), int(nf), units);
-  std::vector<double> C(n * n, 0.0);
-  for (size_t c = 0; c < n; ++c)  // K dx = -(dR/df) df, du = (d u / d x) dx
-    for (const auto& [f, w] : rows[c]) {
-      const double* x = X.data() + size_t(slot[size_t(f)]) * nf;
-      for (size_t r = 0; r < n; ++r)
-        for (const auto& [g, v] : cols[r]) C[r * n + c] -= w * v * x[g];
-    }
-  return C;
-}
 
 void PoroField::add_external(double t, double weight, std::vector<double>& f) const {
   // Nominal tractions on the mixture, and interface forces on the skeleton or the fluid phase.
@@ -796,15 +759,6 @@ std::vector<OutputField> PoroField::output_fields() const {
   return {disp, vel, pres, svel, por, perm, seep, jac, stress};
 }
 
-void PoroField::set_interface_forces(const std::string& boundary, const std::string& source, Phase phase,
-                                     std::span<const double> forces) {
-  size_t n = setup_.mesh.boundary_nodes(boundary).size();
-  if (forces.size() != 2 * n)
-    throw UserError("interface forces on '" + boundary + "': expected " + std::to_string(2 * n) +
-                    " values (2 per node), got " + std::to_string(forces.size()));
-  interface_forces_[source] = {boundary, phase, std::vector<double>(forces.begin(), forces.end())};
-}
-
 void PoroField::set_contact_flags(const std::string& boundary, std::span<const double> flags) {
   auto nodes = setup_.mesh.boundary_nodes(boundary);
   if (flags.size() != nodes.size())
@@ -818,13 +772,6 @@ void PoroField::set_contact_flags(const std::string& boundary, std::span<const d
   }
 }
 
-void PoroField::set_interface_displacements(const std::string& boundary, std::span<const double> values) {
-  set_coupled_values(external_values_, "layer '" + setup_.name + "'", boundary, values);
-}
-
-std::vector<double> PoroField::interface_reactions(const std::string& boundary) const {
-  return boundary_vectors(setup_.mesh, boundary, G_global(t_new_), 5);
-}
 
 template void PoroField::cell_parts<double>(int, const double*, double, double*, double*) const;
 template void PoroField::cell_parts<LocalDual>(int, const LocalDual*, double, LocalDual*, LocalDual*) const;

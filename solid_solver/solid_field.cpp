@@ -5,6 +5,7 @@
 
 #include "fem/boundary_loads.hpp"
 #include "fem/boundary_values.hpp"
+#include "fem/compliance.hpp"
 #include "fem/jet.hpp"
 #include "fem/q1.hpp"
 #include "solid_solver/kernels.hpp"
@@ -654,28 +655,19 @@ std::vector<std::pair<int, double>> SolidField::free_terms(int node, int compone
   return t;
 }
 
+std::vector<std::pair<int, double>> SolidField::load_rows(int node, int component) const {
+  // assemble: R_free += T^T (-theta * load)
+  std::vector<std::pair<int, double>> t = free_terms(node, component);
+  const double theta = setup_.dynamic && !setup_.bdf2 ? setup_.theta : 1.0;
+  for (auto& [f, w] : t) w *= -theta;
+  return t;
+}
+
 std::vector<double> SolidField::interface_compliance(const std::string& boundary) {
-  const std::vector<int> nodes = setup_.mesh.boundary_nodes(boundary);
-  const size_t n = 2 * nodes.size(), nf = size_t(dofs_.n_free());
   if (!jacobian_assembled_) assemble(true);
-  // A load on dof d enters the free rows T^T e_d (restrict), weighted as assemble weighs loads;
-  // the response of dof d is T dx. Solve for the unit vectors those rows need, all at once.
-  std::vector<std::vector<std::pair<int, double>>> terms(n);
-  std::vector<int> units, slot(nf, -1);
-  for (size_t k = 0; k < n; ++k) {
-    terms[k] = free_terms(nodes[k / 2], int(k % 2));
-    for (const auto& [f, w] : terms[k])
-      if (slot[size_t(f)] < 0) slot[size_t(f)] = int(units.size()), units.push_back(f);
-  }
-  const std::vector<double> X = solver_.solve_unit_columns(assembler_->matrix(), int(nf), units);
-  std::vector<double> C(n * n, 0.0);
-  for (size_t c = 0; c < n; ++c)
-    for (const auto& [f, w] : terms[c]) {
-      const double* x = X.data() + size_t(slot[size_t(f)]) * nf;
-      for (size_t r = 0; r < n; ++r)
-        for (const auto& [g, v] : terms[r]) C[r * n + c] += load_weight() * w * v * x[g];
-    }
-  return C;
+  return boundary_compliance(
+      solver_, assembler_->matrix(), dofs_.n_free(), setup_.mesh.boundary_nodes(boundary),
+      [&](int node, int c) { return load_rows(node, c); }, [&](int node, int c) { return free_terms(node, c); });
 }
 
 }  // namespace asperity::solid

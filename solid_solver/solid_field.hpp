@@ -126,10 +126,12 @@ class SolidField final : public NonlinearProblem {
   // row-major over the boundary's nodal vectors (mesh.boundary_nodes order); zero rows and
   // columns at prescribed components. One multi-right-hand-side solve on the tangent's factors.
   std::vector<double> interface_compliance(const std::string& boundary);
-  // The free unknowns physical dof (node, component) is made of, with their coefficients (a
-  // direction-constrained node mixes its two components).
+  // For drivers with their own Newton (the monolithic contact reference): the free unknowns
+  // physical dof (node, component) is made of, with their coefficients (a direction-constrained
+  // node mixes its two components); and the residual rows a nodal load on that dof enters, with
+  // d(row)/d(load) (residual = internal - theta * load). As PoroField's.
   std::vector<std::pair<int, double>> free_terms(int node, int component) const;
-  double load_weight() const { return setup_.dynamic && !setup_.bdf2 ? setup_.theta : 1.0; }  // of loads at t_new
+  std::vector<std::pair<int, double>> load_rows(int node, int component) const;
 
   // BDF2 is not zero-stable when every step grows by more than 1 + sqrt(2) (bdf_coefficients).
   static constexpr double kMaxBdfStepGrowth = 2.4142;

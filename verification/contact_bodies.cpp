@@ -20,52 +20,46 @@ void take_surface(const Field& f, const std::string& boundary, std::vector<int>&
   segments = im.segments;
 }
 
-class SolidBody final : public ContactBody {
+// What both fields offer alike: stepping, the Newton's pieces, and the rows and columns of the
+// surface's dofs (free_terms, load_rows).
+template <class Field, class Setup>
+class FieldBody : public ContactBody {
  public:
-  SolidBody(solid::SolidSetup setup, const std::string& boundary) : field_(std::move(setup)), boundary_(boundary) {
+  FieldBody(Setup setup, const std::string& boundary) : field_(std::move(setup)), boundary_(boundary) {
     take_surface(field_, boundary_, nodes_, segments_);
   }
   void initialize(double t0) override { field_.initialize(t0); }
   void begin_step(double t) override { field_.begin_step(t); }
   void accept_step() override { field_.accept_step(); }
-  void set_forces(const std::vector<double>& f) override { field_.set_interface_forces(boundary_, f); }
   void assemble() override { field_.assemble(true); }
   std::span<const double> residual() const override { return field_.residual(); }
   Mat jacobian() const override { return field_.jacobian(); }
   void update(std::span<const double> delta) override { field_.update(delta, 1.0); }
   int n_free() const override { return field_.n_free_dofs(); }
-  std::vector<double> positions() const override { return field_.interface_positions(boundary_); }
-  Terms force_rows(int node, int component) const override {  // residual = internal - theta * load
-    Terms t = field_.free_terms(nodes_[size_t(node)], component);
-    for (auto& [f, w] : t) w *= -field_.load_weight();
-    return t;
-  }
+  Terms force_rows(int node, int component) const override { return field_.load_rows(nodes_[size_t(node)], component); }
   Terms position_cols(int node, int component) const override {
     return field_.free_terms(nodes_[size_t(node)], component);
   }
 
- private:
-  solid::SolidField field_;
+ protected:
+  Field field_;
   std::string boundary_;
 };
 
-class PoroBody final : public ContactBody {
+class SolidBody final : public FieldBody<solid::SolidField, solid::SolidSetup> {
  public:
-  PoroBody(poro::PoroSetup setup, const std::string& boundary) : field_(std::move(setup)), boundary_(boundary) {
-    take_surface(field_, boundary_, nodes_, segments_);
-  }
-  void initialize(double t0) override { field_.initialize(t0); }
-  void begin_step(double t) override { field_.begin_step(t); }
-  void accept_step() override { field_.accept_step(); }
+  using FieldBody::FieldBody;
+  void set_forces(const std::vector<double>& f) override { field_.set_interface_forces(boundary_, f); }
+  std::vector<double> positions() const override { return field_.interface_positions(boundary_); }
+};
+
+class PoroBody final : public FieldBody<poro::PoroField, poro::PoroSetup> {
+ public:
+  using FieldBody::FieldBody;
   void set_forces(const std::vector<double>& f) override {
     field_.set_interface_forces(boundary_, "contact", poro::PoroField::Phase::skeleton, f);
   }
   void set_closed(const std::vector<double>& flags) override { field_.set_contact_flags(boundary_, flags); }
-  void assemble() override { field_.assemble(true); }
-  std::span<const double> residual() const override { return field_.residual(); }
-  Mat jacobian() const override { return field_.jacobian(); }
-  void update(std::span<const double> delta) override { field_.update(delta, 1.0); }
-  int n_free() const override { return field_.n_free_dofs(); }
   std::vector<double> positions() const override {
     std::vector<double> x;
     for (int n : nodes_) {
@@ -80,17 +74,7 @@ class PoroBody final : public ContactBody {
     for (int n : nodes_) p.push_back(field_.nodal_pressure(n));
     return p;
   }
-  Terms force_rows(int node, int component) const override {
-    return field_.load_rows(nodes_[size_t(node)], component);
-  }
-  Terms position_cols(int node, int component) const override {
-    return field_.free_terms(nodes_[size_t(node)], component);
-  }
   Terms pressure_cols(int node) const override { return field_.free_terms(nodes_[size_t(node)], 4); }
-
- private:
-  poro::PoroField field_;
-  std::string boundary_;
 };
 
 }  // namespace

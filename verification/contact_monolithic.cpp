@@ -270,21 +270,18 @@ class MonolithicContact {
           for (const auto& [col, w] : master().position_cols(k, i)) add(lj, nA + col, v * nj[i] * w);
       }
     }
-    // The inactive rows: lambda_j - f_n,j(p).
+    // The inactive rows: lambda_j - f_n,j(p), f_n linear in the pore pressure (column k: the
+    // offset of a unit pressure at node k).
+    for (int j = 0; j < ns_; ++j)
+      if (!active_[size_t(j)]) add(nA + nB + j, nA + nB + j, 1.0);
     std::vector<double> unit(size_t(ns_), 0.0);
-    for (int k = 0; k < ns_; ++k) {
-      std::vector<double> column;
-      if (slave().has_pressure()) {
-        unit[size_t(k)] = 1;
-        column = pore_offset(unit);
-        unit[size_t(k)] = 0;
-      }
-      for (int j = 0; j < ns_; ++j) {
-        if (active_[size_t(j)]) continue;
-        if (k == j) add(nA + nB + j, nA + nB + j, 1.0);
-        if (!column.empty() && column[size_t(j)] != 0)
+    for (int k = 0; k < ns_ && slave().has_pressure(); ++k) {
+      unit[size_t(k)] = 1;
+      const std::vector<double> column = pore_offset(unit);
+      unit[size_t(k)] = 0;
+      for (int j = 0; j < ns_; ++j)
+        if (!active_[size_t(j)] && column[size_t(j)] != 0)
           for (const auto& [col, w] : slave().pressure_cols(k)) add(nA + nB + j, col, -column[size_t(j)] * w);
-      }
     }
     ASP_PETSC(MatAssemblyBegin(J, MAT_FINAL_ASSEMBLY));
     ASP_PETSC(MatAssemblyEnd(J, MAT_FINAL_ASSEMBLY));
